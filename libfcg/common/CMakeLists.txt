@@ -1,0 +1,1 @@
+fcg_part(common SOURCES error.cpp)
