@@ -1,3 +1,2 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fcg-tool/CMakeLists.txt)
-  add_subdirectory(fcg-tool)
-endif()
+add_subdirectory(shapes)
+add_subdirectory(fcg-tool)

@@ -1,1 +1,1 @@
-fcg_part(common SOURCES error.cpp)
+fcg_part(common SOURCES error.cpp text.cpp)

@@ -1,0 +1,104 @@
+// What every C entry point shares: error text (per thread, and per object and
+// thread), the exception barrier, and argument checks.
+#pragma once
+
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <new>
+#include <string>
+#include <thread>
+#include <type_traits>
+#include <cstddef>
+
+#include "common/error.h"
+#include "fcg/status.h"
+
+namespace fcg::capi {
+
+// Per-handle error text, one slot per thread, so a handle shared between
+// threads never hands one thread's message to another. A slot is written only
+// by its own thread; the mutex guards the map's structure.
+class ErrorSlots {
+public:
+    void set(const std::string &message) const;
+    const char *get() const;
+
+private:
+    mutable std::mutex mutex_;
+    mutable std::map<std::thread::id, std::string> slots_;
+};
+
+void set_thread_error(const std::string &message);
+const char *thread_error_text();
+
+// Runs body() behind the exception barrier. On failure the message goes to
+// the thread's last error and, when slots is not NULL, to the handle's.
+template <class Body>
+fcg_status guarded(const ErrorSlots *slots, Body &&body) noexcept {
+    auto failed = [&](fcg_status code, const std::string &message) noexcept {
+        try {
+            set_thread_error(message);
+            if (slots) slots->set(message);
+        } catch (...) {
+        }
+        return code;
+    };
+    try {
+        return body();
+    } catch (const fcg::Error &e) {
+        return failed(e.code(), e.what());
+    } catch (const std::bad_alloc &) {
+        return failed(FCG_E_OUT_OF_MEMORY, "out of memory");
+    } catch (const std::exception &e) {
+        return failed(FCG_E_INTERNAL, std::string("internal error in libfcg: ") + e.what());
+    } catch (...) {
+        return failed(FCG_E_INTERNAL, "internal error in libfcg: unknown exception");
+    }
+}
+
+inline void require(bool ok, const char *message) {
+    if (!ok) fail(FCG_E_INVALID_ARGUMENT, message);
+}
+
+// Options structs: a caller's struct may be older (smaller: the rest keeps its
+// defaults) or newer (larger: accepted only if the fields we do not know are
+// all zero, i.e. left at their defaults by a newer _init()).
+template <class Options>
+void check_struct_size(const Options *in, const char *name) {
+    if (in->struct_size < sizeof(uint32_t))
+        fail(FCG_E_INVALID_ARGUMENT, std::string(name) + ".struct_size is " + std::to_string(in->struct_size) +
+                                         ": fill the struct with its _init() function first");
+    if (in->struct_size > sizeof(Options)) {
+        const unsigned char *tail = reinterpret_cast<const unsigned char *>(in) + sizeof(Options);
+        for (std::size_t i = 0; i < in->struct_size - sizeof(Options); ++i)
+            if (tail[i] != 0)
+                fail(FCG_E_STRUCT_VERSION,
+                     std::string(name) + " is " + std::to_string(in->struct_size) + " bytes and sets fields this libfcg (" +
+                         std::to_string(sizeof(Options)) + " bytes) does not know: the program was built against a newer libfcg");
+    }
+}
+
+// True when the caller's struct reaches the whole of the field at [offset, offset+size).
+inline bool has_field(uint32_t struct_size, std::size_t offset, std::size_t size) {
+    return struct_size >= offset + size;
+}
+#define FCG_COPY_FIELD(dst, src, field)                                                   \
+    do {                                                                                 \
+        if (::fcg::capi::has_field((src)->struct_size, offsetof(std::remove_pointer_t<decltype(src)>, field), \
+                                   sizeof((src)->field)))                                \
+            (dst).field = (src)->field;                                                  \
+    } while (0)
+
+// Fill an output struct the caller sized: only as far as its struct_size goes.
+template <class Out>
+void copy_out(Out *out, const Out &full) {
+    const uint32_t size = out->struct_size;
+    if (size < sizeof(uint32_t))
+        fail(FCG_E_INVALID_ARGUMENT, "the output struct's struct_size is not set (set it to sizeof the struct)");
+    const std::size_t n = size < sizeof(Out) ? size : sizeof(Out);
+    std::memcpy(reinterpret_cast<unsigned char *>(out) + sizeof(uint32_t),
+                reinterpret_cast<const unsigned char *>(&full) + sizeof(uint32_t), n - sizeof(uint32_t));
+}
+
+}  // namespace fcg::capi

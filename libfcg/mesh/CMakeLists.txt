@@ -1,0 +1,4 @@
+fcg_part(mesh
+  SOURCES assimp_reader.cpp weld.cpp surface_repair.cpp mass_properties.cpp
+  DEPS fcg_common
+  PRIVATE_DEPS assimp::assimp)

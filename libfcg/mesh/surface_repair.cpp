@@ -1,0 +1,203 @@
+#include "mesh/surface_repair.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "common/error.h"
+#include "common/text.h"
+#include "mesh/mass_properties.h"
+
+namespace fcg::mesh {
+namespace {
+
+uint64_t edge_key(uint32_t a, uint32_t b) {
+    if (a > b) std::swap(a, b);
+    return (static_cast<uint64_t>(a) << 32) | b;
+}
+
+// Each undirected edge with the triangles that use it.
+struct EdgeUse {
+    uint32_t count = 0;
+    uint32_t tri[2] = {0, 0};
+};
+
+struct Body {
+    std::vector<uint32_t> triangles;  // indices into the kept-triangle list
+    double volume = 0;
+};
+
+}  // namespace
+
+Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPolicy policy,
+                       RepairReport &report) {
+    const auto &V = welded.vertices;
+
+    // 1. Degenerate triangles: repeated corners or (relative) zero area.
+    const double area_floor = 1e-12 * length_scale * length_scale;
+    std::vector<Triangle> tris;
+    std::vector<uint32_t> ids;
+    for (std::size_t t = 0; t < welded.triangles.size(); ++t) {
+        const Triangle &tr = welded.triangles[t];
+        const bool repeated = tr[0] == tr[1] || tr[1] == tr[2] || tr[0] == tr[2];
+        if (repeated || (V[tr[1]] - V[tr[0]]).cross(V[tr[2]] - V[tr[0]]).norm() <= 2 * area_floor) {
+            ++report.degenerate_triangles;
+            continue;
+        }
+        tris.push_back(tr);
+        ids.push_back(static_cast<uint32_t>(t));
+    }
+    if (report.degenerate_triangles)
+        report.warnings.push_back("dropped " + std::to_string(report.degenerate_triangles) +
+                                  " degenerate (zero-area) triangles");
+    if (tris.empty()) fail(FCG_E_DEGENERATE, "every triangle of the mesh is degenerate (zero area)");
+
+    // 2. Edge topology: every edge must be used by exactly two triangles.
+    std::unordered_map<uint64_t, EdgeUse> edges;
+    edges.reserve(tris.size() * 2);
+    std::size_t non_manifold = 0;
+    uint64_t first_bad = 0;
+    for (uint32_t t = 0; t < tris.size(); ++t)
+        for (int k = 0; k < 3; ++k) {
+            EdgeUse &e = edges[edge_key(tris[t][k], tris[t][(k + 1) % 3])];
+            if (e.count < 2) e.tri[e.count] = t;
+            if (++e.count == 3) {
+                if (!non_manifold) first_bad = edge_key(tris[t][k], tris[t][(k + 1) % 3]);
+                ++non_manifold;
+            }
+        }
+    auto edge_text = [&](uint64_t key) {
+        return point_text(V[key >> 32]) + " to " + point_text(V[key & 0xFFFFFFFFu]);
+    };
+    if (non_manifold)
+        fail(FCG_E_NON_MANIFOLD, "the mesh is not manifold: " + std::to_string(non_manifold) +
+                                     " edges are shared by more than two triangles (the first from " +
+                                     edge_text(first_bad) +
+                                     "); a solid's surface meets itself only along edges of two triangles");
+    std::size_t boundary = 0;
+    uint64_t first_open = 0;
+    for (const auto &[key, use] : edges)
+        if (use.count == 1 && (boundary++ == 0 || key < first_open)) first_open = key;
+    if (boundary)
+        fail(FCG_E_OPEN_MESH, "the mesh is open: " + std::to_string(boundary) +
+                                  " boundary edges (edges of one triangle only, e.g. from " +
+                                  edge_text(first_open) +
+                                  "); the surface must be closed to enclose a volume");
+
+    // 3. Bodies and winding: walk each edge-connected body, making every
+    //    neighbour traverse the shared edge in the opposite direction.
+    std::vector<int8_t> flip(tris.size(), -1);  // -1 unvisited, 0 keep, 1 flipped
+    std::vector<Body> bodies;
+    auto oriented = [&](uint32_t t) {
+        Triangle tr = tris[t];
+        if (flip[t] == 1) std::swap(tr[1], tr[2]);
+        return tr;
+    };
+    for (uint32_t seed = 0; seed < tris.size(); ++seed) {
+        if (flip[seed] != -1) continue;
+        Body body;
+        flip[seed] = 0;
+        std::vector<uint32_t> stack{seed};
+        while (!stack.empty()) {
+            const uint32_t t = stack.back();
+            stack.pop_back();
+            body.triangles.push_back(t);
+            const Triangle tr = oriented(t);
+            for (int k = 0; k < 3; ++k) {
+                const uint32_t a = tr[k], b = tr[(k + 1) % 3];
+                const EdgeUse &e = edges[edge_key(a, b)];
+                const uint32_t u = e.tri[0] == t ? e.tri[1] : e.tri[0];
+                // Does u, as it stands, run a->b too (the same way as t)?
+                const Triangle &ut = tris[u];
+                bool same = false;
+                for (int j = 0; j < 3; ++j)
+                    if (ut[j] == a && ut[(j + 1) % 3] == b) same = true;
+                const int8_t want = same ? 1 : 0;
+                if (flip[u] == -1) {
+                    flip[u] = want;
+                    stack.push_back(u);
+                } else if (flip[u] != want) {
+                    fail(FCG_E_NON_ORIENTABLE,
+                         "the mesh is not orientable (like a Moebius strip or Klein bottle): its triangles "
+                         "cannot all be wound consistently (conflict at the edge from " +
+                             point_text(V[a]) + " to " + point_text(V[b]) + ")");
+                }
+            }
+        }
+        std::sort(body.triangles.begin(), body.triangles.end());
+        std::vector<Triangle> bt;
+        for (uint32_t t : body.triangles) bt.push_back(oriented(t));
+        body.volume = mass_properties(V, bt).volume;
+        // Inside-out as a whole: flip the body so its volume is positive.
+        if (body.volume < 0) {
+            for (uint32_t t : body.triangles) flip[t] = static_cast<int8_t>(1 - flip[t]);
+            body.volume = -body.volume;
+        }
+        bodies.push_back(std::move(body));
+    }
+    report.bodies_found = bodies.size();
+
+    // 4. Which body to keep.
+    std::size_t keep = 0;
+    for (std::size_t b = 1; b < bodies.size(); ++b)
+        if (bodies[b].volume > bodies[keep].volume) keep = b;
+    if (bodies.size() > 1) {
+        std::vector<std::size_t> order(bodies.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return bodies[a].volume > bodies[b].volume; });
+        std::string list;
+        for (std::size_t i = 0; i < order.size() && i < 8; ++i)
+            list += (i ? ", " : "") + number_text(bodies[order[i]].volume, 6);
+        if (order.size() > 8) list += ", ...";
+        if (policy == BodiesPolicy::kReject)
+            fail(FCG_E_MULTIPLE_BODIES, "the mesh holds " + std::to_string(bodies.size()) +
+                                            " disconnected bodies (volumes " + list +
+                                            "); grasp one object at a time, or load with the keep-largest policy");
+        report.bodies_dropped = bodies.size() - 1;
+        for (std::size_t b = 0; b < bodies.size(); ++b)
+            if (b != keep) report.dropped_triangles += bodies[b].triangles.size();
+        report.warnings.push_back("the mesh holds " + std::to_string(bodies.size()) +
+                                  " disconnected bodies (volumes " + list + "); kept the largest, dropped " +
+                                  std::to_string(report.bodies_dropped) + " with " +
+                                  std::to_string(report.dropped_triangles) + " triangles");
+    }
+    const Body &body = bodies[keep];
+    if (!(body.volume > 1e-12 * length_scale * length_scale * length_scale))
+        fail(FCG_E_DEGENERATE, "the mesh encloses no volume (it is flat or folded onto itself)");
+
+    // 5. Report the repairs made on the kept body.
+    std::size_t flipped = 0;
+    for (uint32_t t : body.triangles) flipped += flip[t] == 1;
+    if (flipped == body.triangles.size()) {
+        report.inside_out = true;
+        report.warnings.push_back("the mesh was inside out (normals pointing inward); flipped it");
+    } else if (flipped) {
+        report.reoriented_triangles = flipped;
+        report.warnings.push_back("repaired the winding of " + std::to_string(flipped) +
+                                  " triangles to match their neighbours");
+    }
+
+    // 6. The kept body, with its own compact vertex list.
+    Surface s;
+    std::vector<uint32_t> remap(V.size(), 0xFFFFFFFFu);
+    for (uint32_t t : body.triangles) {
+        Triangle tr = oriented(t);
+        for (auto &v : tr) {
+            if (remap[v] == 0xFFFFFFFFu) {
+                remap[v] = static_cast<uint32_t>(s.mesh.vertices.size());
+                s.mesh.vertices.push_back(V[v]);
+            }
+            v = remap[v];
+        }
+        s.mesh.triangles.push_back(tr);
+        s.triangle_ids.push_back(ids[t]);
+    }
+    const MassProperties mp = mass_properties(s.mesh.vertices, s.mesh.triangles);
+    s.volume = mp.volume;
+    s.centroid = mp.centroid;
+    return s;
+}
+
+}  // namespace fcg::mesh

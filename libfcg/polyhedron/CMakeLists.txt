@@ -1,0 +1,3 @@
+fcg_part(polyhedron
+  SOURCES polyhedron.cpp face_merge.cpp face_boundary.cpp polygon2d.cpp
+  DEPS fcg_mesh fcg_common)

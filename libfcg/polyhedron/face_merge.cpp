@@ -1,0 +1,84 @@
+#include "polyhedron/face_merge.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace fcg::polyhedron {
+
+std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
+                                           double distance_tol) {
+    const auto &V = surface.vertices;
+    const auto &T = surface.triangles;
+    const std::size_t n = T.size();
+    std::vector<Eigen::Vector3d> normal(n);
+    std::vector<double> area(n);
+    for (std::size_t t = 0; t < n; ++t) {
+        const Eigen::Vector3d c = (V[T[t][1]] - V[T[t][0]]).cross(V[T[t][2]] - V[T[t][0]]);
+        area[t] = 0.5 * c.norm();
+        normal[t] = c.normalized();
+    }
+    std::unordered_map<uint64_t, std::array<uint32_t, 2>> edge_tris;
+    edge_tris.reserve(n * 2);
+    auto key = [](uint32_t a, uint32_t b) {
+        if (a > b) std::swap(a, b);
+        return (static_cast<uint64_t>(a) << 32) | b;
+    };
+    for (uint32_t t = 0; t < n; ++t)
+        for (int k = 0; k < 3; ++k) {
+            auto [it, fresh] = edge_tris.try_emplace(key(T[t][k], T[t][(k + 1) % 3]), std::array<uint32_t, 2>{t, t});
+            if (!fresh) it->second[1] = t;
+        }
+
+    std::vector<uint32_t> order(n);
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return area[a] > area[b]; });
+
+    const double cos_tol = std::cos(angle_tol);
+    std::vector<char> assigned(n, 0);
+    std::vector<TriangleRegion> regions;
+    for (uint32_t seed : order) {
+        if (assigned[seed]) continue;
+        const Eigen::Vector3d sn = normal[seed];
+        const double sd = sn.dot(V[T[seed][0]]);
+        auto coplanar = [&](uint32_t u) {
+            if (normal[u].dot(sn) < cos_tol) return false;
+            for (uint32_t v : T[u])
+                if (std::abs(sn.dot(V[v]) - sd) > distance_tol) return false;
+            return true;
+        };
+        TriangleRegion r;
+        assigned[seed] = 1;
+        std::vector<uint32_t> stack{seed};
+        while (!stack.empty()) {
+            const uint32_t t = stack.back();
+            stack.pop_back();
+            r.triangles.push_back(t);
+            for (int k = 0; k < 3; ++k) {
+                const auto &pair = edge_tris[key(T[t][k], T[t][(k + 1) % 3])];
+                const uint32_t u = pair[0] == t ? pair[1] : pair[0];
+                if (!assigned[u] && coplanar(u)) {
+                    assigned[u] = 1;
+                    stack.push_back(u);
+                }
+            }
+        }
+        std::sort(r.triangles.begin(), r.triangles.end());
+        Eigen::Vector3d nsum = Eigen::Vector3d::Zero(), csum = Eigen::Vector3d::Zero();
+        for (uint32_t t : r.triangles) {
+            nsum += area[t] * normal[t];
+            csum += area[t] * (V[T[t][0]] + V[T[t][1]] + V[T[t][2]]) / 3.0;
+            r.area += area[t];
+        }
+        r.outward_normal = nsum.normalized();
+        r.point = csum / r.area;
+        regions.push_back(std::move(r));
+    }
+    // Faces numbered in the order of their first triangle, as the file has them.
+    std::sort(regions.begin(), regions.end(),
+              [](const TriangleRegion &a, const TriangleRegion &b) { return a.triangles[0] < b.triangles[0]; });
+    return regions;
+}
+
+}  // namespace fcg::polyhedron

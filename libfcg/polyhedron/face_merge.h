@@ -1,0 +1,26 @@
+// Faces from triangles: maximal edge-connected sets of coplanar triangles.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/triangle_mesh.h"
+
+namespace fcg::polyhedron {
+
+struct TriangleRegion {
+    std::vector<uint32_t> triangles;  // indices into the surface's triangles, ascending
+    Eigen::Vector3d outward_normal;   // area-weighted, unit
+    Eigen::Vector3d point;            // area-weighted centroid, on the plane
+    double area = 0;
+};
+
+// Region growing from the largest unassigned triangle. A neighbour joins when
+// its normal is within `angle_tol` radians of the seed's and its corners lie
+// within `distance_tol` of the seed's plane; judging against the seed (not the
+// growing region) stops a finely tessellated curve from merging by drift.
+// The surface must be closed and manifold (every edge in two triangles).
+std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
+                                           double distance_tol);
+
+}  // namespace fcg::polyhedron

@@ -1,0 +1,228 @@
+#include "polyhedron/polygon2d.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace fcg::polyhedron {
+namespace {
+
+double cross2(const Eigen::Vector2d &a, const Eigen::Vector2d &b) { return a.x() * b.y() - a.y() * b.x(); }
+double orient(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
+    return cross2(b - a, c - a);
+}
+
+// Distance-like turn test: > tol means a strict left turn at b.
+double turn(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
+    const double len = std::max((c - a).norm(), 1e-300);
+    return orient(a, b, c) / len;  // signed distance of b from line a-c, up to sign
+}
+
+bool segments_cross(const Eigen::Vector2d &p1, const Eigen::Vector2d &p2, const Eigen::Vector2d &q1,
+                    const Eigen::Vector2d &q2) {
+    const double d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2);
+    const double d3 = orient(p1, p2, q1), d4 = orient(p1, p2, q2);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+bool inside_triangle(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                     const Eigen::Vector2d &c) {
+    return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
+}
+
+// A polygon vertex: its position and the id of the original point, which
+// bridged-in holes duplicate.
+struct PVert {
+    Eigen::Vector2d p;
+    uint32_t id;
+};
+
+// Join the holes into the outer loop with bridges (rightmost hole first).
+bool bridge_holes(std::vector<PVert> &poly, std::vector<std::vector<PVert>> holes) {
+    std::sort(holes.begin(), holes.end(), [](const auto &a, const auto &b) {
+        auto mx = [](const std::vector<PVert> &h) {
+            double m = -INFINITY;
+            for (const auto &v : h) m = std::max(m, v.p.x());
+            return m;
+        };
+        return mx(a) > mx(b);
+    });
+    for (auto &hole : holes) {
+        std::size_t hm = 0;
+        for (std::size_t i = 1; i < hole.size(); ++i)
+            if (hole[i].p.x() > hole[hm].p.x()) hm = i;
+        const Eigen::Vector2d m = hole[hm].p;
+        // The nearest polygon vertex that m sees: no polygon or hole edge crosses the bridge.
+        std::size_t best = poly.size();
+        double best_d = INFINITY;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const double d = (poly[i].p - m).squaredNorm();
+            if (d >= best_d) continue;
+            bool blocked = false;
+            for (std::size_t j = 0; j < poly.size() && !blocked; ++j)
+                blocked = segments_cross(m, poly[i].p, poly[j].p, poly[(j + 1) % poly.size()].p);
+            for (std::size_t j = 0; j < hole.size() && !blocked; ++j)
+                blocked = segments_cross(m, poly[i].p, hole[j].p, hole[(j + 1) % hole.size()].p);
+            if (!blocked) { best = i; best_d = d; }
+        }
+        if (best == poly.size()) return false;
+        std::vector<PVert> merged(poly.begin(), poly.begin() + best + 1);
+        for (std::size_t k = 0; k <= hole.size(); ++k) merged.push_back(hole[(hm + k) % hole.size()]);
+        merged.push_back(poly[best]);
+        merged.insert(merged.end(), poly.begin() + best + 1, poly.end());
+        poly.swap(merged);
+    }
+    return true;
+}
+
+// Ear clipping of a (weakly) simple counter-clockwise polygon; triangles as
+// indices into poly.
+bool ear_clip(const std::vector<PVert> &poly, std::vector<std::array<uint32_t, 3>> &out) {
+    std::vector<uint32_t> idx(poly.size());
+    std::iota(idx.begin(), idx.end(), 0u);
+    std::size_t guard = 0;
+    while (idx.size() > 3) {
+        bool clipped = false;
+        for (std::size_t i = 0; i < idx.size() && !clipped; ++i) {
+            const uint32_t a = idx[(i + idx.size() - 1) % idx.size()], b = idx[i], c = idx[(i + 1) % idx.size()];
+            if (orient(poly[a].p, poly[b].p, poly[c].p) <= 0) continue;  // reflex or flat: not an ear
+            bool empty = true;
+            for (uint32_t j : idx) {
+                if (j == a || j == b || j == c) continue;
+                if (poly[j].id == poly[a].id || poly[j].id == poly[b].id || poly[j].id == poly[c].id) continue;
+                if (inside_triangle(poly[j].p, poly[a].p, poly[b].p, poly[c].p)) { empty = false; break; }
+            }
+            if (!empty) continue;
+            out.push_back({a, b, c});
+            idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(i));
+            clipped = true;
+        }
+        if (!clipped) {
+            // Only flat (collinear) corners are left, or numerics failed.
+            if (++guard > 2) return false;
+            for (std::size_t i = 0; i < idx.size(); ++i) {
+                const uint32_t a = idx[(i + idx.size() - 1) % idx.size()], b = idx[i], c = idx[(i + 1) % idx.size()];
+                if (std::abs(orient(poly[a].p, poly[b].p, poly[c].p)) == 0) {
+                    idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(i));
+                    break;
+                }
+            }
+        }
+    }
+    if (idx.size() == 3 && orient(poly[idx[0]].p, poly[idx[1]].p, poly[idx[2]].p) > 0)
+        out.push_back({idx[0], idx[1], idx[2]});
+    return true;
+}
+
+// Hertel–Mehlhorn: drop diagonals while both ends stay convex. Pieces are
+// cycles of point ids; `pts` maps ids to positions.
+std::vector<std::vector<uint32_t>> hertel_mehlhorn(std::vector<std::vector<uint32_t>> pieces,
+                                                   const std::vector<Eigen::Vector2d> &pts, double tol) {
+    bool merged_any = true;
+    while (merged_any) {
+        merged_any = false;
+        std::map<std::pair<uint32_t, uint32_t>, std::size_t> directed;  // edge a->b: piece
+        for (std::size_t p = 0; p < pieces.size(); ++p)
+            for (std::size_t k = 0; k < pieces[p].size(); ++k)
+                directed[{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]}] = p;
+        for (const auto &[edge, p] : directed) {
+            auto twin = directed.find({edge.second, edge.first});
+            if (twin == directed.end()) continue;
+            const std::size_t q = twin->second;
+            if (q == p) continue;
+            const auto &P = pieces[p], &Q = pieces[q];
+            const uint32_t a = edge.first, b = edge.second;
+            const std::size_t ia = std::find(P.begin(), P.end(), a) - P.begin();
+            const std::size_t ja = std::find(Q.begin(), Q.end(), a) - Q.begin();
+            const std::size_t jb = std::find(Q.begin(), Q.end(), b) - Q.begin();
+            const std::size_t ib = (ia + 1) % P.size();
+            const uint32_t a_prev = P[(ia + P.size() - 1) % P.size()], a_next = Q[(ja + 1) % Q.size()];
+            const uint32_t b_prev = Q[(jb + Q.size() - 1) % Q.size()], b_next = P[(ib + 1) % P.size()];
+            if (turn(pts[a_prev], pts[a], pts[a_next]) < -tol) continue;
+            if (turn(pts[b_prev], pts[b], pts[b_next]) < -tol) continue;
+            // Merged cycle: P from b round to a, then Q after a round to before b.
+            std::vector<uint32_t> m;
+            for (std::size_t k = 0; k < P.size(); ++k) m.push_back(P[(ib + k) % P.size()]);
+            for (std::size_t k = 1; k + 1 < Q.size(); ++k) m.push_back(Q[(ja + k) % Q.size()]);
+            pieces[p] = std::move(m);
+            pieces.erase(pieces.begin() + static_cast<std::ptrdiff_t>(q));
+            merged_any = true;
+            break;
+        }
+    }
+    return pieces;
+}
+
+}  // namespace
+
+double twice_signed_area(const Loop2 &loop) {
+    double a = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i) a += cross2(loop[i], loop[(i + 1) % loop.size()]);
+    return a;
+}
+
+std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
+    std::vector<std::size_t> keep(loop.size());
+    std::iota(keep.begin(), keep.end(), std::size_t{0});
+    bool changed = true;
+    while (changed && keep.size() > 3) {
+        changed = false;
+        for (std::size_t i = 0; i < keep.size() && keep.size() > 3; ++i) {
+            const auto &a = loop[keep[(i + keep.size() - 1) % keep.size()]];
+            const auto &b = loop[keep[i]];
+            const auto &c = loop[keep[(i + 1) % keep.size()]];
+            const bool duplicate = (b - a).norm() <= tolerance;
+            // On the line a-c and between a and c (a spike back is not collinear).
+            const bool collinear = std::abs(turn(a, b, c)) <= tolerance && (b - a).dot(c - b) > 0;
+            if (duplicate || collinear) {
+                keep.erase(keep.begin() + static_cast<std::ptrdiff_t>(i));
+                changed = true;
+                --i;
+            }
+        }
+    }
+    return keep;
+}
+
+bool is_convex(const Loop2 &loop, double tolerance) {
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+        const auto &a = loop[(i + loop.size() - 1) % loop.size()], &b = loop[i], &c = loop[(i + 1) % loop.size()];
+        if (turn(a, b, c) < -tolerance) return false;
+    }
+    return true;
+}
+
+std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Loop2> &holes, double tolerance,
+                                        const std::vector<Eigen::Vector2d> &fallback_points,
+                                        const std::vector<std::array<uint32_t, 3>> &fallback_triangles) {
+    std::vector<Eigen::Vector2d> pts;
+    std::vector<PVert> poly;
+    for (const auto &p : outer) { poly.push_back({p, static_cast<uint32_t>(pts.size())}); pts.push_back(p); }
+    std::vector<std::vector<PVert>> hv;
+    for (const auto &h : holes) {
+        hv.emplace_back();
+        for (const auto &p : h) { hv.back().push_back({p, static_cast<uint32_t>(pts.size())}); pts.push_back(p); }
+    }
+    std::vector<std::vector<uint32_t>> pieces;
+    std::vector<std::array<uint32_t, 3>> tris;
+    if (bridge_holes(poly, hv) && ear_clip(poly, tris)) {
+        for (const auto &t : tris) pieces.push_back({poly[t[0]].id, poly[t[1]].id, poly[t[2]].id});
+    } else {
+        pts = fallback_points;
+        for (const auto &t : fallback_triangles) pieces.push_back({t[0], t[1], t[2]});
+    }
+    pieces = hertel_mehlhorn(std::move(pieces), pts, tolerance);
+    std::vector<Loop2> out;
+    for (const auto &piece : pieces) {
+        Loop2 loop;
+        for (uint32_t id : piece) loop.push_back(pts[id]);
+        Loop2 clean;
+        for (std::size_t i : simplify_loop(loop, tolerance)) clean.push_back(loop[i]);
+        if (clean.size() >= 3 && twice_signed_area(clean) > 0) out.push_back(std::move(clean));
+    }
+    return out;
+}
+
+}  // namespace fcg::polyhedron

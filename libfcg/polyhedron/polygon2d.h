@@ -1,0 +1,34 @@
+// Plane polygons of a face, in 2-D coordinates of the face's plane:
+// cleaning of boundary loops and decomposition into convex pieces.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace fcg::polyhedron {
+
+using Loop2 = std::vector<Eigen::Vector2d>;
+
+// Twice the signed area (positive for counter-clockwise loops).
+double twice_signed_area(const Loop2 &loop);
+
+// Remove consecutive duplicates and vertices lying on the line of their
+// neighbours within `tolerance` (a length). Returns the kept indices.
+std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance);
+
+// True when the counter-clockwise loop has no reflex vertex (beyond `tolerance`).
+bool is_convex(const Loop2 &loop, double tolerance);
+
+// Split a polygon (counter-clockwise outer loop, clockwise holes) into convex
+// pieces: ear-clipping triangulation with holes bridged in, then
+// Hertel–Mehlhorn merging (at most four times the fewest pieces). Pieces come
+// back as counter-clockwise loops of points. `fallback_triangles` (a valid
+// triangulation of the same region over `fallback_points`, e.g. the mesh's own
+// triangles) is used when ear clipping fails numerically.
+std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Loop2> &holes,
+                                        double tolerance, const std::vector<Eigen::Vector2d> &fallback_points,
+                                        const std::vector<std::array<uint32_t, 3>> &fallback_triangles);
+
+}  // namespace fcg::polyhedron

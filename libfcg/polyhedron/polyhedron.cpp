@@ -1,0 +1,149 @@
+#include "polyhedron/polyhedron.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "common/error.h"
+#include "mesh/weld.h"
+#include "polyhedron/face_boundary.h"
+#include "polyhedron/face_merge.h"
+#include "polyhedron/polygon2d.h"
+
+namespace fcg::polyhedron {
+namespace {
+
+// An orthonormal basis (u, v) of the plane with u x v = n, chosen from n alone.
+void plane_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v) {
+    const Eigen::Vector3d a = std::abs(n.x()) <= std::abs(n.y()) && std::abs(n.x()) <= std::abs(n.z())
+                                  ? Eigen::Vector3d::UnitX()
+                                  : (std::abs(n.y()) <= std::abs(n.z()) ? Eigen::Vector3d::UnitY()
+                                                                        : Eigen::Vector3d::UnitZ());
+    u = n.cross(a).normalized();
+    v = n.cross(u);
+}
+
+double input_diagonal(const mesh::TriangleMesh &m) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (const auto &t : m.triangles)
+        for (uint32_t v : t)
+            if (v < m.vertices.size() && m.vertices[v].allFinite()) {
+                lo = lo.cwiseMin(m.vertices[v]);
+                hi = hi.cwiseMax(m.vertices[v]);
+            }
+    return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
+}
+
+void check_options(const BuildOptions &o) {
+    auto bad = [](const char *what, double v) {
+        fail(FCG_E_INVALID_ARGUMENT, std::string(what) + " must be finite and in range, got " + std::to_string(v));
+    };
+    if (!std::isfinite(o.weld_tolerance) || o.weld_tolerance < 0 || o.weld_tolerance > 1e-2)
+        bad("weld_tolerance (relative, 0 to 1e-2)", o.weld_tolerance);
+    if (!std::isfinite(o.coplanar_angle_rad) || o.coplanar_angle_rad < 0 || o.coplanar_angle_rad > 0.1)
+        bad("coplanar_angle_rad (0 to 0.1)", o.coplanar_angle_rad);
+    if (!std::isfinite(o.coplanar_distance) || o.coplanar_distance < 0 || o.coplanar_distance > 1e-2)
+        bad("coplanar_distance (relative, 0 to 1e-2)", o.coplanar_distance);
+}
+
+}  // namespace
+
+Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions &options) {
+    check_options(options);
+    if (input.triangles.empty()) fail(FCG_E_NO_TRIANGLES, "the mesh holds no triangles");
+    Polyhedron P;
+    P.report.input_vertices = input.vertices.size();
+    P.report.input_triangles = input.triangles.size();
+    const double diag = input_diagonal(input);
+    P.length_scale = diag;
+
+    const mesh::WeldResult welded = mesh::weld_vertices(input, options.weld_tolerance * diag);
+    mesh::Surface surface = mesh::repair_surface(welded.mesh, diag, options.bodies, P.report.repair);
+    P.warnings = P.report.repair.warnings;
+    P.volume = surface.volume;
+    P.center_of_mass = surface.centroid;
+    P.bounds_min = P.bounds_max = surface.mesh.vertices[0];
+    for (const auto &v : surface.mesh.vertices) {
+        P.bounds_min = P.bounds_min.cwiseMin(v);
+        P.bounds_max = P.bounds_max.cwiseMax(v);
+    }
+
+    const double dist_tol = options.coplanar_distance * diag;
+    const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol);
+    for (const TriangleRegion &r : regions) {
+        Face f;
+        f.normal = -r.outward_normal;
+        f.offset = f.normal.dot(r.point);
+        f.area = r.area;
+        for (uint32_t t : r.triangles) f.triangle_ids.push_back(surface.triangle_ids[t]);
+        std::sort(f.triangle_ids.begin(), f.triangle_ids.end());
+
+        // Work in the face's plane: 2-D coordinates, counter-clockwise seen from outside.
+        Eigen::Vector3d u, v;
+        plane_basis(r.outward_normal, u, v);
+        const Eigen::Vector3d origin = r.point;
+        auto to2 = [&](const Eigen::Vector3d &p) { return Eigen::Vector2d((p - origin).dot(u), (p - origin).dot(v)); };
+        auto to3 = [&](const Eigen::Vector2d &q) {
+            // Project onto the fitted plane so every polygon point lies on it exactly.
+            return Eigen::Vector3d(origin + q.x() * u + q.y() * v);
+        };
+
+        std::vector<Loop2> outer_candidates, holes;
+        for (const auto &ids : boundary_loops(surface.mesh, r)) {
+            Loop2 loop;
+            for (uint32_t id : ids) loop.push_back(to2(surface.mesh.vertices[id]));
+            Loop2 clean;
+            for (std::size_t i : simplify_loop(loop, dist_tol)) clean.push_back(loop[i]);
+            if (clean.size() < 3) continue;
+            (twice_signed_area(clean) > 0 ? outer_candidates : holes).push_back(std::move(clean));
+        }
+        if (outer_candidates.empty()) fail(FCG_E_INTERNAL, "a face has no outer boundary");
+        // One connected planar region has one outer loop; should numerics give
+        // more, the largest is the outer boundary and the rest are dropped.
+        std::stable_sort(outer_candidates.begin(), outer_candidates.end(),
+                         [](const Loop2 &a, const Loop2 &b) { return twice_signed_area(a) > twice_signed_area(b); });
+        const Loop2 &outer = outer_candidates[0];
+        std::stable_sort(holes.begin(), holes.end(),
+                         [](const Loop2 &a, const Loop2 &b) { return twice_signed_area(a) < twice_signed_area(b); });
+
+        auto lift = [&](const Loop2 &l) {
+            Polygon3 p;
+            for (const auto &q : l) p.push_back(to3(q));
+            return p;
+        };
+        f.loops.push_back(lift(outer));
+        for (const auto &h : holes) f.loops.push_back(lift(h));
+
+        if (holes.empty() && is_convex(outer, dist_tol)) {
+            f.pieces.push_back(f.loops[0]);
+        } else {
+            // The face's own triangles, renumbered locally: the fallback
+            // triangulation should ear clipping fail.
+            std::vector<Eigen::Vector2d> pts;
+            std::map<uint32_t, uint32_t> local;
+            std::vector<std::array<uint32_t, 3>> tris;
+            for (uint32_t t : r.triangles) {
+                std::array<uint32_t, 3> lt{};
+                for (int k = 0; k < 3; ++k) {
+                    const uint32_t id = surface.mesh.triangles[t][k];
+                    auto [it, fresh] = local.try_emplace(id, static_cast<uint32_t>(pts.size()));
+                    if (fresh) pts.push_back(to2(surface.mesh.vertices[id]));
+                    lt[k] = it->second;
+                }
+                tris.push_back(lt);
+            }
+            for (const auto &piece : convex_decomposition(outer, holes, dist_tol, pts, tris))
+                f.pieces.push_back(lift(piece));
+        }
+        P.report.convex_pieces += f.pieces.size();
+        P.faces.push_back(std::move(f));
+    }
+
+    P.report.vertices = surface.mesh.vertices.size();
+    P.report.triangles = surface.mesh.triangles.size();
+    P.vertices = std::move(surface.mesh.vertices);
+    P.triangles = std::move(surface.mesh.triangles);
+    return P;
+}
+
+}  // namespace fcg::polyhedron

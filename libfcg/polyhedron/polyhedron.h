@@ -1,0 +1,56 @@
+// A closed polyhedron built from a triangle mesh: faces with their polygons
+// and convex pieces, and its exact mass properties.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mesh/surface_repair.h"
+#include "mesh/triangle_mesh.h"
+
+namespace fcg::polyhedron {
+
+using Polygon3 = std::vector<Eigen::Vector3d>;
+
+struct Face {
+    Eigen::Vector3d normal;            // unit, pointing into the object
+    double offset = 0;                 // plane: normal . x = offset
+    double area = 0;
+    std::vector<uint32_t> triangle_ids;  // input triangle ids, ascending
+    std::vector<Polygon3> loops;       // [0] outer (CCW from outside), then holes (CW)
+    std::vector<Polygon3> pieces;      // convex pieces, CCW from outside
+};
+
+struct BuildOptions {
+    mesh::BodiesPolicy bodies = mesh::BodiesPolicy::kKeepLargest;
+    double weld_tolerance = 1e-9;       // relative to the bounding-box diagonal
+    double coplanar_angle_rad = 1e-3;
+    double coplanar_distance = 1e-6;    // relative to the bounding-box diagonal
+};
+
+struct BuildReport {
+    std::size_t input_vertices = 0;
+    std::size_t input_triangles = 0;
+    std::size_t vertices = 0;
+    std::size_t triangles = 0;
+    std::size_t convex_pieces = 0;
+    mesh::RepairReport repair;
+};
+
+struct Polyhedron {
+    std::vector<Eigen::Vector3d> vertices;  // of the kept body
+    std::vector<mesh::Triangle> triangles;  // wound outward
+    std::vector<Face> faces;
+    double volume = 0;
+    Eigen::Vector3d center_of_mass{0, 0, 0};
+    Eigen::Vector3d bounds_min{0, 0, 0}, bounds_max{0, 0, 0};
+    double length_scale = 0;  // bounding-box diagonal of the input
+    BuildReport report;
+    std::vector<std::string> warnings;
+};
+
+// Throws fcg::Error for every way the mesh can be unusable.
+Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions &options);
+
+}  // namespace fcg::polyhedron

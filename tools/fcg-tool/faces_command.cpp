@@ -1,0 +1,193 @@
+// fcg-tool faces: what libfcg made of a mesh, as a summary and a face table.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <fcg/fcg.h>
+
+#include "commands.h"
+#include "json_writer.h"
+#include "object_source.h"
+
+namespace fcg::tool {
+namespace {
+
+struct FaceInfo {
+    double normal[3];
+    double area;
+    std::vector<std::vector<double>> loops;   // each: 3n doubles
+    std::vector<std::vector<double>> pieces;  // each: 3n doubles
+    std::vector<uint32_t> triangles;
+};
+
+std::vector<double> fetch_points(fcg_status (*get)(double *, size_t *, const fcg_object *, size_t, size_t, size_t),
+                                 const fcg_object *obj, size_t face, size_t which) {
+    size_t n = 0;
+    get(nullptr, &n, obj, face, which, 0);  // asks for the size
+    std::vector<double> pts(3 * n);
+    get(pts.data(), &n, obj, face, which, n);
+    return pts;
+}
+
+FaceInfo face_info(const fcg_object *obj, size_t f) {
+    FaceInfo info{};
+    fcg_object_face_normal(info.normal, obj, f);
+    fcg_object_face_area(&info.area, obj, f);
+    size_t loops = 0, pieces = 0, ntri = 0;
+    fcg_object_face_loop_count(&loops, obj, f);
+    for (size_t l = 0; l < loops; ++l) info.loops.push_back(fetch_points(fcg_object_face_loop, obj, f, l));
+    fcg_object_face_piece_count(&pieces, obj, f);
+    for (size_t p = 0; p < pieces; ++p) info.pieces.push_back(fetch_points(fcg_object_face_piece, obj, f, p));
+    fcg_object_face_triangles(nullptr, &ntri, obj, f, 0);
+    info.triangles.resize(ntri);
+    fcg_object_face_triangles(info.triangles.data(), &ntri, obj, f, ntri);
+    return info;
+}
+
+void points_json(JsonWriter &j, const std::vector<double> &pts) {
+    j.begin_array();
+    for (size_t i = 0; i + 2 < pts.size(); i += 3) j.vec3(&pts[i]);
+    j.end_array();
+}
+
+std::vector<std::string> warnings(const fcg_object *obj) {
+    size_t n = 0;
+    fcg_object_warning_count(&n, obj);
+    std::vector<std::string> w;
+    for (size_t i = 0; i < n; ++i) {
+        const char *s = "";
+        fcg_object_warning(&s, obj, i);
+        w.push_back(s);
+    }
+    return w;
+}
+
+void print_json(const ObjectSource &src) {
+    const fcg_object *obj = src.object;
+    fcg_mesh_report rep{};
+    rep.struct_size = sizeof rep;
+    fcg_object_report(&rep, obj);
+    double volume = 0, com[3], lo[3], hi[3];
+    fcg_object_volume(&volume, obj);
+    fcg_object_center_of_mass(com, obj);
+    fcg_object_bounds(lo, hi, obj);
+    size_t nf = 0;
+    fcg_object_face_count(&nf, obj);
+
+    JsonWriter j;
+    j.begin_object();
+    j.key("fcg_version").value(fcg_version_string());
+    j.key("mesh").value(src.name);
+    j.key("triangles").value(static_cast<uint64_t>(rep.input_triangles));
+    j.key("faces").value(static_cast<uint64_t>(nf));
+    j.key("volume").value(volume);
+    j.key("center_of_mass").vec3(com);
+    j.key("bounds").begin_array().vec3(lo).vec3(hi).end_array();
+    j.key("warnings").begin_array();
+    for (const auto &w : warnings(obj)) j.value(w);
+    j.end_array();
+    j.key("report").begin_object();
+    j.key("input_vertices").value(static_cast<uint64_t>(rep.input_vertices));
+    j.key("input_triangles").value(static_cast<uint64_t>(rep.input_triangles));
+    j.key("vertices").value(static_cast<uint64_t>(rep.vertices));
+    j.key("triangles").value(static_cast<uint64_t>(rep.triangles));
+    j.key("degenerate_triangles").value(static_cast<uint64_t>(rep.degenerate_triangles));
+    j.key("reoriented_triangles").value(static_cast<uint64_t>(rep.reoriented_triangles));
+    j.key("inside_out").value(rep.inside_out != 0);
+    j.key("bodies_found").value(static_cast<uint64_t>(rep.bodies_found));
+    j.key("bodies_dropped").value(static_cast<uint64_t>(rep.bodies_dropped));
+    j.key("dropped_triangles").value(static_cast<uint64_t>(rep.dropped_triangles));
+    j.key("convex_pieces").value(static_cast<uint64_t>(rep.convex_pieces));
+    j.end_object();
+    j.key("face_table").begin_array();
+    for (size_t f = 0; f < nf; ++f) {
+        const FaceInfo info = face_info(obj, f);
+        j.begin_object();
+        j.key("id").value(static_cast<uint64_t>(f));
+        j.key("area").value(info.area);
+        j.key("normal").vec3(info.normal);
+        j.key("polygon");
+        points_json(j, info.loops[0]);
+        j.key("holes").begin_array();
+        for (size_t l = 1; l < info.loops.size(); ++l) points_json(j, info.loops[l]);
+        j.end_array();
+        j.key("convex_pieces").begin_array();
+        for (const auto &p : info.pieces) points_json(j, p);
+        j.end_array();
+        j.key("triangles").begin_array();
+        for (uint32_t t : info.triangles) j.value(static_cast<uint64_t>(t));
+        j.end_array();
+        j.end_object();
+    }
+    j.end_array();
+    j.end_object();
+    std::fputs(j.str().c_str(), stdout);
+}
+
+void print_human(const ObjectSource &src) {
+    const fcg_object *obj = src.object;
+    fcg_mesh_report rep{};
+    rep.struct_size = sizeof rep;
+    fcg_object_report(&rep, obj);
+    double volume = 0, com[3], lo[3], hi[3];
+    fcg_object_volume(&volume, obj);
+    fcg_object_center_of_mass(com, obj);
+    fcg_object_bounds(lo, hi, obj);
+    size_t nf = 0;
+    fcg_object_face_count(&nf, obj);
+    std::printf("mesh:           %s\n", src.name.c_str());
+    std::printf("triangles:      %llu in, %llu used\n", static_cast<unsigned long long>(rep.input_triangles),
+                static_cast<unsigned long long>(rep.triangles));
+    std::printf("faces:          %zu (%llu convex pieces)\n", nf, static_cast<unsigned long long>(rep.convex_pieces));
+    std::printf("volume:         %.10g\n", volume);
+    std::printf("center of mass: (%.10g, %.10g, %.10g)\n", com[0], com[1], com[2]);
+    std::printf("bounds:         (%.10g, %.10g, %.10g) to (%.10g, %.10g, %.10g)\n", lo[0], lo[1], lo[2], hi[0], hi[1],
+                hi[2]);
+    const auto w = warnings(obj);
+    if (w.empty()) std::printf("warnings:       none\n");
+    for (const auto &s : w) std::printf("warning:        %s\n", s.c_str());
+    std::printf("\n%5s %14s  %-32s %8s %5s %6s\n", "face", "area", "inward normal", "vertices", "holes", "pieces");
+    for (size_t f = 0; f < nf; ++f) {
+        const FaceInfo info = face_info(obj, f);
+        char normal[64];
+        const auto z = [](double x) { return x == 0 ? 0.0 : x; };  // no "-0.000000"
+        std::snprintf(normal, sizeof normal, "(%.6f, %.6f, %.6f)", z(info.normal[0]), z(info.normal[1]), z(info.normal[2]));
+        std::printf("%5zu %14.8g  %-32s %8zu %5zu %6zu\n", f, info.area, normal, info.loops[0].size() / 3,
+                    info.loops.size() - 1, info.pieces.size());
+    }
+}
+
+}  // namespace
+
+void faces_usage() {
+    std::puts("usage: fcg-tool faces [MESH] [--json]\n"
+              "  Load MESH (any format assimp reads; default: the built-in example) and print\n"
+              "  what libfcg made of it: triangles in, faces out, volume, centre of mass,\n"
+              "  bounds, warnings and a table of faces (inward normals, polygons).\n"
+              "  --json   one JSON document instead of the human summary");
+}
+
+int faces_command(const std::vector<std::string> &args) {
+    std::string mesh;
+    bool json = false;
+    for (const auto &a : args) {
+        if (a == "--json") json = true;
+        else if (a == "--help" || a == "-h") { faces_usage(); return kExitOk; }
+        else if (!a.empty() && a[0] == '-') {
+            std::fprintf(stderr, "fcg-tool faces: unknown option '%s' (see fcg-tool faces --help)\n", a.c_str());
+            return kExitBadInput;
+        } else if (mesh.empty()) mesh = a;
+        else {
+            std::fprintf(stderr, "fcg-tool faces: one mesh at a time (got '%s' and '%s')\n", mesh.c_str(), a.c_str());
+            return kExitBadInput;
+        }
+    }
+    ObjectSource src;
+    if (!load_object(mesh, src)) return kExitBadInput;
+    if (json) print_json(src);
+    else print_human(src);
+    fcg_object_destroy(src.object);
+    return kExitOk;
+}
+
+}  // namespace fcg::tool

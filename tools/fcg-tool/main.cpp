@@ -1,0 +1,43 @@
+// fcg-tool: the command line of libfcg.
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <fcg/fcg.h>
+
+#include "commands.h"
+
+namespace {
+
+void usage() {
+    std::puts("usage: fcg-tool COMMAND [ARGS]\n"
+              "\n"
+              "commands:\n"
+              "  faces [MESH] [--json]   what libfcg makes of a mesh: faces, volume, centre of mass\n"
+              "\n"
+              "  fcg-tool COMMAND --help   help on one command\n"
+              "  fcg-tool --version        the version of fcg-tool and of the libfcg it runs on\n"
+              "\n"
+              "With no MESH a command uses the built-in example (a rhombicuboctahedron, 26 faces).\n"
+              "Exit codes: 0 success, 2 bad usage or bad input (the message is on stderr).");
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        usage();
+        return args.empty() ? fcg::tool::kExitBadInput : fcg::tool::kExitOk;
+    }
+    if (args[0] == "--version") {
+        std::printf("fcg-tool %s (libfcg %s, ABI %d)\n", FCG_VERSION_STRING, fcg_version_string(), fcg_abi_version());
+        return fcg::tool::kExitOk;
+    }
+    const std::string cmd = args[0];
+    args.erase(args.begin());
+    if (cmd == "faces") return fcg::tool::faces_command(args);
+    std::fprintf(stderr, "fcg-tool: unknown command '%s' (see fcg-tool --help)\n", cmd.c_str());
+    return fcg::tool::kExitBadInput;
+}

@@ -1,0 +1,31 @@
+#include "object_source.h"
+
+#include <cstdio>
+#include <vector>
+
+#include "shapes.h"
+
+namespace fcg::tool {
+
+bool load_object(const std::string &path, ObjectSource &out) {
+    fcg_status st;
+    if (path.empty()) {
+        const auto mesh = fcg::shapes::rhombicuboctahedron(1.0);
+        std::vector<double> v;
+        std::vector<uint32_t> t;
+        for (const auto &p : mesh.vertices) v.insert(v.end(), p.begin(), p.end());
+        for (const auto &tri : mesh.triangles) t.insert(t.end(), tri.begin(), tri.end());
+        out.name = kExampleName;
+        st = fcg_object_create(&out.object, v.data(), mesh.vertices.size(), t.data(), mesh.triangles.size(), nullptr);
+    } else {
+        out.name = path;
+        st = fcg_object_load_file(&out.object, path.c_str(), nullptr);
+    }
+    if (st != FCG_OK) {
+        std::fprintf(stderr, "fcg-tool: %s: %s (%s)\n", out.name.c_str(), fcg_last_error(), fcg_status_string(st));
+        return false;
+    }
+    return true;
+}
+
+}  // namespace fcg::tool

@@ -1,0 +1,261 @@
+#include "shapes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+
+namespace fcg::shapes {
+namespace {
+
+Point sub(const Point &a, const Point &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Point cross(const Point &a, const Point &b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Point &a, const Point &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Point &a) { return std::sqrt(dot(a, a)); }
+
+Mesh scaled_hull(std::vector<Point> pts, double edge_now, double edge_wanted) {
+    const double s = edge_wanted / edge_now;
+    for (auto &p : pts)
+        for (double &c : p) c *= s;
+    return convex_hull(pts);
+}
+
+// All sign combinations of (a, b, c), without repeats for zero entries.
+void signs(std::vector<Point> &out, double a, double b, double c) {
+    for (int i = 0; i < 8; ++i) {
+        Point p{i & 1 ? -a : a, i & 2 ? -b : b, i & 4 ? -c : c};
+        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    }
+}
+// Even (cyclic) permutations of (a, b, c) with all signs.
+void cyclic(std::vector<Point> &out, double a, double b, double c) {
+    signs(out, a, b, c);
+    signs(out, b, c, a);
+    signs(out, c, a, b);
+}
+
+}  // namespace
+
+Mesh convex_hull(const std::vector<Point> &pts) {
+    const std::size_t n = pts.size();
+    double scale = 0;
+    for (const auto &p : pts) scale = std::max(scale, norm(p));
+    const double eps = 1e-9 * std::max(scale, 1.0);
+    Mesh m;
+    m.vertices = pts;
+    // Each supporting plane, found from any three points, once.
+    std::vector<std::pair<Point, double>> planes;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = i + 1; j < n; ++j)
+            for (std::size_t k = j + 1; k < n; ++k) {
+                Point nrm = cross(sub(pts[j], pts[i]), sub(pts[k], pts[i]));
+                const double len = norm(nrm);
+                if (len < eps) continue;
+                for (double &c : nrm) c /= len;
+                double d = dot(nrm, pts[i]);
+                bool pos = false, neg = false;
+                for (const auto &p : pts) {
+                    const double s = dot(nrm, p) - d;
+                    pos |= s > eps;
+                    neg |= s < -eps;
+                }
+                if (pos && neg) continue;
+                if (pos) { for (double &c : nrm) c = -c; d = -d; }  // outward
+                bool seen = false;
+                for (const auto &pl : planes)
+                    seen |= dot(pl.first, nrm) > 1 - 1e-9 && std::abs(pl.second - d) < eps;
+                if (!seen) planes.push_back({nrm, d});
+            }
+    for (const auto &[nrm, d] : planes) {
+        std::vector<uint32_t> on;
+        Point c{0, 0, 0};
+        for (uint32_t i = 0; i < n; ++i)
+            if (std::abs(dot(nrm, pts[i]) - d) < eps) {
+                on.push_back(i);
+                for (int k = 0; k < 3; ++k) c[k] += pts[i][k];
+            }
+        for (double &x : c) x /= static_cast<double>(on.size());
+        // Order the facet's points counter-clockwise about the outward normal.
+        Point u = sub(pts[on[0]], c);
+        const double ul = norm(u);
+        for (double &x : u) x /= ul;
+        const Point v = cross(nrm, u);
+        std::sort(on.begin(), on.end(), [&](uint32_t a, uint32_t b) {
+            const Point da = sub(pts[a], c), db = sub(pts[b], c);
+            return std::atan2(dot(da, v), dot(da, u)) < std::atan2(dot(db, v), dot(db, u));
+        });
+        for (std::size_t i = 1; i + 1 < on.size(); ++i) m.triangles.push_back({on[0], on[i], on[i + 1]});
+    }
+    return m;
+}
+
+Mesh tetrahedron(double edge) {
+    // Alternate corners of a cube of side 2: edge 2*sqrt(2).
+    return scaled_hull({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}, 2 * std::sqrt(2.0), edge);
+}
+
+Mesh cube(double edge) { return box({edge, edge, edge}, {0, 0, 0}); }
+
+Mesh octahedron(double edge) {
+    return scaled_hull({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}, std::sqrt(2.0), edge);
+}
+
+Mesh dodecahedron(double edge) {
+    const double phi = (1 + std::sqrt(5.0)) / 2;
+    std::vector<Point> p;
+    signs(p, 1, 1, 1);
+    cyclic(p, 0, 1 / phi, phi);
+    return scaled_hull(p, 2 / phi, edge);
+}
+
+Mesh icosahedron(double edge) {
+    const double phi = (1 + std::sqrt(5.0)) / 2;
+    std::vector<Point> p;
+    cyclic(p, 0, 1, phi);
+    return scaled_hull(p, 2, edge);
+}
+
+Mesh rhombicuboctahedron(double edge) {
+    const double a = 1 + std::sqrt(2.0);
+    std::vector<Point> p;
+    signs(p, 1, 1, a);
+    signs(p, 1, a, 1);
+    signs(p, a, 1, 1);
+    return scaled_hull(p, 2, edge);
+}
+
+Mesh box(Point size, Point center) {
+    std::vector<Point> p;
+    for (int i = 0; i < 8; ++i)
+        p.push_back({center[0] + (i & 1 ? 0.5 : -0.5) * size[0], center[1] + (i & 2 ? 0.5 : -0.5) * size[1],
+                     center[2] + (i & 4 ? 0.5 : -0.5) * size[2]});
+    return convex_hull(p);
+}
+
+Mesh prism(const std::vector<std::array<double, 2>> &poly, double z0, double z1) {
+    const uint32_t n = static_cast<uint32_t>(poly.size());
+    Mesh m;
+    for (const auto &q : poly) m.vertices.push_back({q[0], q[1], z0});
+    for (const auto &q : poly) m.vertices.push_back({q[0], q[1], z1});
+    for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t j = (i + 1) % n;
+        m.triangles.push_back({i, j, n + j});
+        m.triangles.push_back({i, n + j, n + i});
+    }
+    // Caps by ear clipping the (simple, counter-clockwise) polygon.
+    std::vector<uint32_t> idx(n);
+    std::iota(idx.begin(), idx.end(), 0u);
+    auto orient = [&](uint32_t a, uint32_t b, uint32_t c) {
+        return (poly[b][0] - poly[a][0]) * (poly[c][1] - poly[a][1]) -
+               (poly[b][1] - poly[a][1]) * (poly[c][0] - poly[a][0]);
+    };
+    while (idx.size() > 2) {
+        bool clipped = false;
+        for (std::size_t i = 0; i < idx.size() && !clipped; ++i) {
+            const uint32_t a = idx[(i + idx.size() - 1) % idx.size()], b = idx[i], c = idx[(i + 1) % idx.size()];
+            if (orient(a, b, c) <= 0) continue;
+            bool empty = true;
+            for (uint32_t j : idx)
+                if (j != a && j != b && j != c && orient(a, b, j) >= 0 && orient(b, c, j) >= 0 && orient(c, a, j) >= 0)
+                    empty = false;
+            if (!empty) continue;
+            m.triangles.push_back({n + a, n + b, n + c});  // top, seen from +z: counter-clockwise
+            m.triangles.push_back({a, c, b});              // bottom, seen from -z
+            idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(i));
+            clipped = true;
+        }
+        if (!clipped) break;
+    }
+    return m;
+}
+
+std::vector<std::array<double, 2>> l_shape() { return {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}; }
+
+Mesh transformed(Mesh m, double scale, Point t) {
+    for (auto &p : m.vertices)
+        for (int k = 0; k < 3; ++k) p[k] = scale * p[k] + t[k];
+    return m;
+}
+
+namespace {
+struct File {
+    std::FILE *f;
+    explicit File(const std::string &path, const char *mode) : f(std::fopen(path.c_str(), mode)) {}
+    ~File() { if (f) std::fclose(f); }
+};
+Point tri_normal(const Mesh &m, const std::array<uint32_t, 3> &t) {
+    Point n = cross(sub(m.vertices[t[1]], m.vertices[t[0]]), sub(m.vertices[t[2]], m.vertices[t[0]]));
+    const double l = norm(n);
+    if (l > 0) for (double &c : n) c /= l;
+    return n;
+}
+}  // namespace
+
+bool write_stl_ascii(const Mesh &m, const std::string &path) {
+    File f(path, "w");
+    if (!f.f) return false;
+    std::fprintf(f.f, "solid fcg\n");
+    for (const auto &t : m.triangles) {
+        const Point n = tri_normal(m, t);
+        std::fprintf(f.f, "facet normal %.17g %.17g %.17g\nouter loop\n", n[0], n[1], n[2]);
+        for (uint32_t v : t)
+            std::fprintf(f.f, "vertex %.17g %.17g %.17g\n", m.vertices[v][0], m.vertices[v][1], m.vertices[v][2]);
+        std::fprintf(f.f, "endloop\nendfacet\n");
+    }
+    std::fprintf(f.f, "endsolid fcg\n");
+    return std::ferror(f.f) == 0;
+}
+
+bool write_stl_binary(const Mesh &m, const std::string &path) {
+    File f(path, "wb");
+    if (!f.f) return false;
+    char header[80] = {0};
+    std::snprintf(header, sizeof header, "fcg binary stl");
+    std::fwrite(header, 1, 80, f.f);
+    const uint32_t count = static_cast<uint32_t>(m.triangles.size());
+    std::fwrite(&count, 4, 1, f.f);
+    for (const auto &t : m.triangles) {
+        float buf[12];
+        const Point n = tri_normal(m, t);
+        for (int k = 0; k < 3; ++k) buf[k] = static_cast<float>(n[k]);
+        for (int v = 0; v < 3; ++v)
+            for (int k = 0; k < 3; ++k) buf[3 + 3 * v + k] = static_cast<float>(m.vertices[t[v]][k]);
+        std::fwrite(buf, 4, 12, f.f);
+        const uint16_t attr = 0;
+        std::fwrite(&attr, 2, 1, f.f);
+    }
+    return std::ferror(f.f) == 0;
+}
+
+bool write_obj(const Mesh &m, const std::string &path) {
+    File f(path, "w");
+    if (!f.f) return false;
+    for (const auto &p : m.vertices) std::fprintf(f.f, "v %.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    for (const auto &t : m.triangles) std::fprintf(f.f, "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    return std::ferror(f.f) == 0;
+}
+
+bool write_ply_ascii(const Mesh &m, const std::string &path) {
+    File f(path, "w");
+    if (!f.f) return false;
+    std::fprintf(f.f, "ply\nformat ascii 1.0\nelement vertex %zu\nproperty double x\nproperty double y\n"
+                      "property double z\nelement face %zu\nproperty list uchar int vertex_indices\nend_header\n",
+                 m.vertices.size(), m.triangles.size());
+    for (const auto &p : m.vertices) std::fprintf(f.f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    for (const auto &t : m.triangles) std::fprintf(f.f, "3 %u %u %u\n", t[0], t[1], t[2]);
+    return std::ferror(f.f) == 0;
+}
+
+bool write_off(const Mesh &m, const std::string &path) {
+    File f(path, "w");
+    if (!f.f) return false;
+    std::fprintf(f.f, "OFF\n%zu %zu 0\n", m.vertices.size(), m.triangles.size());
+    for (const auto &p : m.vertices) std::fprintf(f.f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+    for (const auto &t : m.triangles) std::fprintf(f.f, "3 %u %u %u\n", t[0], t[1], t[2]);
+    return std::ferror(f.f) == 0;
+}
+
+}  // namespace fcg::shapes

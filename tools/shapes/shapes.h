@@ -1,0 +1,45 @@
+// Known solids as triangle meshes, and writers for the common mesh formats:
+// the built-in example of fcg-tool and the test corpus. Plain C++, no libfcg.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fcg::shapes {
+
+using Point = std::array<double, 3>;
+
+struct Mesh {
+    std::vector<Point> vertices;
+    std::vector<std::array<uint32_t, 3>> triangles;  // wound counter-clockwise seen from outside
+};
+
+// The convex hull of a small point set (brute force, for at most ~100 points);
+// coplanar hull facets are fanned into triangles.
+Mesh convex_hull(const std::vector<Point> &points);
+
+Mesh tetrahedron(double edge);      // regular
+Mesh cube(double edge);
+Mesh octahedron(double edge);       // regular
+Mesh dodecahedron(double edge);     // regular, 12 pentagons
+Mesh icosahedron(double edge);      // regular
+Mesh rhombicuboctahedron(double edge);  // 26 faces: 8 triangles, 18 squares; 44 triangles
+Mesh box(Point size, Point center);
+
+// A right prism over a simple counter-clockwise polygon (x, y) from z0 to z1.
+Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double z1);
+std::vector<std::array<double, 2>> l_shape();  // L: 2x2 square minus a 1x1 corner
+
+// Apply x -> s * x + t.
+Mesh transformed(Mesh m, double scale, Point translate);
+
+// Writers; false on I/O failure.
+bool write_stl_ascii(const Mesh &m, const std::string &path);
+bool write_stl_binary(const Mesh &m, const std::string &path);
+bool write_obj(const Mesh &m, const std::string &path);
+bool write_ply_ascii(const Mesh &m, const std::string &path);
+bool write_off(const Mesh &m, const std::string &path);
+
+}  // namespace fcg::shapes
