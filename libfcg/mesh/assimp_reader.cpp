@@ -86,6 +86,9 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
 [[noreturn]] void import_failed(const Assimp::Importer &importer, const std::string &what) {
     std::string why = importer.GetErrorString();
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    // A point cloud fails assimp's validation ("Mesh contains no faces").
+    if (why.find("contains no faces") != std::string::npos)
+        fail(FCG_E_NO_TRIANGLES, what + " holds no triangles (its meshes have no faces: a point cloud is not a solid)");
     if (why.find("No suitable reader") != std::string::npos)
         fail(FCG_E_FORMAT, "the format of " + what + " is not recognised (no mesh reader accepts it)");
     fail(FCG_E_FORMAT, "cannot read " + what + ": " + (why.empty() ? "the file does not parse" : why));

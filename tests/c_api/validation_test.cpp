@@ -1,0 +1,287 @@
+// Every way a mesh can be unusable: the status code and a message a person can act on.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "test_support.h"
+
+using fcg::shapes::Mesh;
+using fcg::test::TempDir;
+
+namespace {
+
+struct Outcome {
+    fcg_status status;
+    std::string message;
+    fcg_object *obj;
+};
+
+Outcome load_file(const std::string &path, const fcg_load_options *opts = nullptr) {
+    fcg_object *obj = nullptr;
+    const fcg_status st = fcg_object_load_file(&obj, path.c_str(), opts);
+    return {st, fcg_last_error(), obj};
+}
+
+Outcome create(const Mesh &m, const fcg_load_options *opts = nullptr) {
+    fcg_status st;
+    fcg_object *obj = fcg::test::from_mesh(m, &st, opts);
+    return {st, st == FCG_OK ? "" : fcg_last_error(), obj};
+}
+
+fcg_mesh_report report(const fcg_object *obj) {
+    fcg_mesh_report r{};
+    r.struct_size = sizeof r;
+    fcg_object_report(&r, obj);
+    return r;
+}
+
+std::string first_warning(const fcg_object *obj) {
+    const char *w = "";
+    fcg_object_warning(&w, obj, 0);
+    return w;
+}
+
+Mesh two_bodies(double big_edge) {
+    Mesh a = fcg::shapes::cube(1.0);
+    const Mesh b = fcg::shapes::box({big_edge, big_edge, big_edge}, {10, 0, 0});
+    const uint32_t off = static_cast<uint32_t>(a.vertices.size());
+    a.vertices.insert(a.vertices.end(), b.vertices.begin(), b.vertices.end());
+    for (auto t : b.triangles) a.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+    return a;
+}
+
+TEST(Validation, MissingFile) {
+    const auto r = load_file("/nonexistent/dir/part.stl");
+    EXPECT_EQ(r.status, FCG_E_IO);
+    EXPECT_EQ(r.obj, nullptr);
+    EXPECT_CONTAINS(r.message, "/nonexistent/dir/part.stl");
+    EXPECT_CONTAINS(r.message, "No such file");
+}
+
+TEST(Validation, DirectoryIsNotAMesh) {
+    TempDir dir;
+    const auto r = load_file(dir.path(""));
+    EXPECT_EQ(r.status, FCG_E_IO);
+    EXPECT_CONTAINS(r.message, "is a directory");
+}
+
+TEST(Validation, EmptyFile) {
+    TempDir dir;
+    const auto r = load_file(dir.write("empty.stl", ""));
+    EXPECT_EQ(r.status, FCG_E_FORMAT);
+    EXPECT_CONTAINS(r.message, "empty");
+}
+
+TEST(Validation, UnknownFormat) {
+    TempDir dir;
+    const auto r = load_file(dir.write("notes.qqq", "this is not a mesh, just some words\n"));
+    EXPECT_EQ(r.status, FCG_E_FORMAT);
+    EXPECT_CONTAINS(r.message, "not recognised");
+}
+
+TEST(Validation, CorruptStl) {
+    TempDir dir;
+    const auto r = load_file(dir.write("broken.stl", std::string("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n")));
+    EXPECT_NE(r.status, FCG_OK);
+    EXPECT_EQ(r.obj, nullptr);
+    EXPECT_FALSE(r.message.empty());
+}
+
+TEST(Validation, PointCloudHasNoTriangles) {
+    TempDir dir;
+    const auto r = load_file(dir.write("cloud.ply",
+                                       "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                       "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"));
+    EXPECT_EQ(r.status, FCG_E_NO_TRIANGLES);
+    EXPECT_CONTAINS(r.message, "no triangles");
+}
+
+TEST(Validation, LinesOnlyObjHasNoTriangles) {
+    TempDir dir;
+    const auto r = load_file(dir.write("wire.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"));
+    EXPECT_EQ(r.status, FCG_E_NO_TRIANGLES);
+    EXPECT_CONTAINS(r.message, "no triangles");
+}
+
+TEST(Validation, NoTrianglesFromArrays) {
+    const auto r = create(Mesh{});
+    EXPECT_EQ(r.status, FCG_E_NO_TRIANGLES);
+}
+
+TEST(Validation, NonFiniteCoordinate) {
+    Mesh m = fcg::shapes::cube(1);
+    m.vertices[3][1] = std::nan("");
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_NON_FINITE);
+    EXPECT_CONTAINS(r.message, "vertex 3");
+    EXPECT_CONTAINS(r.message, "non-finite");
+    m.vertices[3][1] = INFINITY;
+    EXPECT_EQ(create(m).status, FCG_E_NON_FINITE);
+}
+
+TEST(Validation, NonFiniteCoordinateInFile) {
+    TempDir dir;
+    const Mesh m = fcg::shapes::cube(1);
+    fcg::shapes::write_obj(m, dir.path("c.obj"));
+    std::string text = "v nan 0 0\n";
+    // Rewrite the first vertex as NaN.
+    FILE *f = std::fopen(dir.path("c.obj").c_str(), "r");
+    char line[256];
+    bool first = true;
+    while (std::fgets(line, sizeof line, f)) {
+        if (first && line[0] == 'v') { first = false; continue; }
+        text += line;
+    }
+    std::fclose(f);
+    const auto r = load_file(dir.write("nan.obj", text));
+    // assimp reads "nan" as a number; either way the load must fail clearly.
+    EXPECT_TRUE(r.status == FCG_E_NON_FINITE || r.status == FCG_E_FORMAT) << r.status << " " << r.message;
+    EXPECT_EQ(r.obj, nullptr);
+}
+
+TEST(Validation, IndexOutOfRange) {
+    Mesh m = fcg::shapes::cube(1);
+    m.triangles[5][2] = 8;  // a cube has vertices 0..7
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(r.message, "triangle 5 refers to vertex 8");
+}
+
+TEST(Validation, DegenerateTrianglesAreDroppedAndCounted) {
+    Mesh m = fcg::shapes::cube(1);
+    // A triangle with a repeated corner, and one whose corners are distinct
+    // vertices at one position (a CAD export's sliver): both zero-area.
+    m.triangles.push_back({0, 0, 1});
+    m.vertices.push_back(m.vertices[2]);
+    m.vertices.push_back(m.vertices[2]);
+    m.triangles.push_back({2, 8, 9});
+    const auto r = create(m);
+    ASSERT_EQ(r.status, FCG_OK) << r.message;
+    EXPECT_EQ(report(r.obj).degenerate_triangles, 2u);
+    EXPECT_EQ(report(r.obj).triangles, 12u);
+    EXPECT_CONTAINS(first_warning(r.obj), "dropped 2 degenerate");
+    double v = 0;
+    fcg_object_volume(&v, r.obj);
+    EXPECT_NEAR(v, 1.0, 1e-12);
+    fcg_object_destroy(r.obj);
+}
+
+TEST(Validation, AllDegenerate) {
+    Mesh m;
+    m.vertices = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    m.triangles = {{0, 1, 2}};
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_DEGENERATE);
+    EXPECT_CONTAINS(r.message, "degenerate");
+}
+
+TEST(Validation, OpenMeshCountsBoundaryEdges) {
+    Mesh m = fcg::shapes::cube(1);
+    m.triangles.pop_back();
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_OPEN_MESH);
+    EXPECT_CONTAINS(r.message, "3 boundary edges");
+    EXPECT_CONTAINS(r.message, "closed");
+}
+
+TEST(Validation, NonManifoldEdge) {
+    // Two cubes sharing one edge: that edge belongs to four triangles.
+    Mesh m = fcg::shapes::box({1, 1, 1}, {0.5, 0.5, 0.5});
+    const Mesh b = fcg::shapes::box({1, 1, 1}, {1.5, 1.5, 0.5});
+    const uint32_t off = static_cast<uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+    for (auto t : b.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_NON_MANIFOLD);
+    EXPECT_CONTAINS(r.message, "1 edges are shared by more than two triangles");
+}
+
+TEST(Validation, InconsistentWindingIsRepaired) {
+    Mesh m = fcg::shapes::cube(2);
+    std::swap(m.triangles[3][1], m.triangles[3][2]);
+    std::swap(m.triangles[7][1], m.triangles[7][2]);
+    const auto r = create(m);
+    ASSERT_EQ(r.status, FCG_OK) << r.message;
+    EXPECT_EQ(report(r.obj).reoriented_triangles, 2u);
+    EXPECT_CONTAINS(first_warning(r.obj), "repaired the winding of 2 triangles");
+    double v = 0;
+    fcg_object_volume(&v, r.obj);
+    EXPECT_NEAR(v, 8.0, 1e-12);
+    size_t nf = 0;
+    fcg_object_face_count(&nf, r.obj);
+    EXPECT_EQ(nf, 6u);
+    fcg_object_destroy(r.obj);
+}
+
+TEST(Validation, NonOrientableSurfaceIsRejected) {
+    // The 6-vertex real projective plane: closed, every edge in two
+    // triangles, and no consistent winding exists.
+    Mesh m;
+    m.vertices = {{0, 0, 1}, {1, 0.1, 0}, {0.3, 1, 0.2}, {-1, 0.4, -0.1}, {-0.2, -1, 0.3}, {0.5, -0.6, -1}};
+    const uint32_t t[10][3] = {{0, 1, 3}, {0, 1, 5}, {0, 2, 4}, {0, 2, 5}, {0, 3, 4},
+                               {1, 2, 3}, {1, 2, 4}, {1, 4, 5}, {2, 3, 5}, {3, 4, 5}};
+    for (auto &tr : t) m.triangles.push_back({tr[0], tr[1], tr[2]});
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_NON_ORIENTABLE);
+    EXPECT_CONTAINS(r.message, "not orientable");
+}
+
+TEST(Validation, InsideOutMeshIsFlipped) {
+    Mesh m = fcg::shapes::cube(1);
+    for (auto &t : m.triangles) std::swap(t[1], t[2]);
+    const auto r = create(m);
+    ASSERT_EQ(r.status, FCG_OK) << r.message;
+    EXPECT_EQ(report(r.obj).inside_out, 1u);
+    EXPECT_EQ(report(r.obj).reoriented_triangles, 0u);
+    EXPECT_CONTAINS(first_warning(r.obj), "inside out");
+    double v = 0, n[3];
+    fcg_object_volume(&v, r.obj);
+    EXPECT_NEAR(v, 1.0, 1e-12);
+    // Normals still point inward: towards the centre.
+    size_t nf = 0;
+    fcg_object_face_count(&nf, r.obj);
+    for (size_t f = 0; f < nf; ++f) {
+        const auto d = fcg::test::face_data(r.obj, f);
+        fcg_object_face_normal(n, r.obj, f);
+        EXPECT_LT(n[0] * d.loops[0][0] + n[1] * d.loops[0][1] + n[2] * d.loops[0][2], 0);
+    }
+    fcg_object_destroy(r.obj);
+}
+
+TEST(Validation, SeveralBodiesKeepLargestByDefault) {
+    const auto r = create(two_bodies(2.0));
+    ASSERT_EQ(r.status, FCG_OK) << r.message;
+    const auto rep = report(r.obj);
+    EXPECT_EQ(rep.bodies_found, 2u);
+    EXPECT_EQ(rep.bodies_dropped, 1u);
+    EXPECT_EQ(rep.dropped_triangles, 12u);
+    EXPECT_CONTAINS(first_warning(r.obj), "2 disconnected bodies");
+    double v = 0, c[3];
+    fcg_object_volume(&v, r.obj);
+    fcg_object_center_of_mass(c, r.obj);
+    EXPECT_NEAR(v, 8.0, 1e-12);
+    EXPECT_NEAR(c[0], 10.0, 1e-12);
+    fcg_object_destroy(r.obj);
+}
+
+TEST(Validation, SeveralBodiesRejectedOnRequest) {
+    fcg_load_options o;
+    ASSERT_EQ(fcg_load_options_init(&o, sizeof o), FCG_OK);
+    o.bodies = FCG_BODIES_REJECT;
+    const auto r = create(two_bodies(2.0), &o);
+    EXPECT_EQ(r.status, FCG_E_MULTIPLE_BODIES);
+    EXPECT_CONTAINS(r.message, "2 disconnected bodies (volumes 8, 1)");
+}
+
+TEST(Validation, FlatClosedSurfaceHasNoVolume) {
+    Mesh m;
+    // One triangle, both sides: closed, every edge in two triangles, flat.
+    m.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}};
+    m.triangles = {{0, 1, 2}, {0, 2, 1}};
+    const auto r = create(m);
+    EXPECT_EQ(r.status, FCG_E_DEGENERATE);
+    EXPECT_CONTAINS(r.message, "no volume");
+}
+
+}  // namespace
