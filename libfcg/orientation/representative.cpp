@@ -1,0 +1,200 @@
+#include "orientation/representative.h"
+
+#include <cmath>
+
+#include "orientation/simplex.h"
+#include "orientation/tetra.h"
+
+namespace fcg::orientation {
+
+const char *to_string(NStarPath p) {
+    switch (p) {
+    case NStarPath::kNotSpanning: return "not-spanning";
+    case NStarPath::kNormals: return "normals";
+    case NStarPath::kLp: return "lp";
+    case NStarPath::kLpImproved: return "lp+moves";
+    case NStarPath::kLpFine: return "lp-fine";
+    case NStarPath::kCapPush: return "cap-push";
+    case NStarPath::kFailed: return "failed";
+    }
+    return "?";
+}
+
+namespace {
+
+// Tangent basis at unit n (fixed choice, so results are reproducible).
+void tangent_basis(const Vec3 &n, Vec3 &u, Vec3 &w) {
+    u = any_orthogonal(n);
+    w = n.cross(u);
+}
+
+// The LP of ALGORITHM.md: edges e_ik of an inscribed cone with `edges`
+// edges and half-angle `half` around each n_i; forces f_i = sum_k l_ik e_ik,
+// sum_i f_i = 0, sum l = 1, maximise t <= sum_k l_ik for every i. Returns
+// t (0 if infeasible) and the forces.
+double solve_balance_lp(const Quad &n, double half, int edges, Quad &f) {
+    const int nl = 4 * edges;
+    const int nv = nl + 1 + 4;  // lambdas, t, slacks s_i
+    const int t_col = nl;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(8, nv);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(8);
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(nv);
+    std::array<std::vector<Vec3>, 4> e;
+    for (int i = 0; i < 4; ++i) {
+        Vec3 u, w;
+        tangent_basis(n[i], u, w);
+        for (int k = 0; k < edges; ++k) {
+            const double phi = 2 * M_PI * k / edges;
+            const Vec3 ek = std::cos(half) * n[i] +
+                            std::sin(half) * (std::cos(phi) * u + std::sin(phi) * w);
+            e[i].push_back(ek);
+            const int col = i * edges + k;
+            A.block<3, 1>(0, col) = ek;  // rows 0-2: sum of forces = 0
+            A(3, col) = 1.0;             // row 3: sum lambda = 1
+            A(4 + i, col) = 1.0;         // rows 4-7: weight_i - t - s_i = 0
+        }
+        A(4 + i, t_col) = -1.0;
+        A(4 + i, t_col + 1 + i) = -1.0;
+    }
+    b(3) = 1.0;
+    c(t_col) = 1.0;
+    const LpSolution s = solve_lp(A, b, c);
+    if (s.status != LpSolution::Status::kOptimal) return 0.0;
+    for (int i = 0; i < 4; ++i) {
+        f[i].setZero();
+        for (int k = 0; k < edges; ++k) f[i] += s.x(i * edges + k) * e[i][k];
+    }
+    return s.x(t_col);
+}
+
+// Smallest LP weight that still gives a usable direction (f_i is a positive
+// combination of vectors within < pi/2 of n_i, so |f_i| >= weight * cos).
+constexpr double kMinWeight = 1e-9;
+
+// Rotate unit p towards (t = +) or away from unit c by angle t; p = ±c gets
+// a fixed orthogonal direction.
+Vec3 push_away(const Vec3 &p, const Vec3 &c, double t) {
+    Vec3 w = p - p.dot(c) * c;
+    if (w.norm() < 1e-12) w = any_orthogonal(c);
+    w.normalize();
+    const double a = angle_between(c, p) + t;
+    return std::cos(a) * c + std::sin(a) * w;
+}
+
+// Keep p within `cap` of n (clamp along the great circle through n).
+Vec3 clamp_to_cap(const Vec3 &n, double cap, const Vec3 &p) {
+    const double a = angle_between(n, p);
+    if (a <= cap) return p.normalized();
+    Vec3 w = p - p.dot(n) * n;
+    if (w.norm() < 1e-15) return n;  // p = -n: no preferred side
+    w.normalize();
+    return std::cos(cap) * n + std::sin(cap) * w;
+}
+
+}  // namespace
+
+namespace {
+
+// Leximin order on sorted facet distances: raise the smallest, and on a tie
+// the next one. A plain max-min search stalls on flat starts (e.g. the
+// cube's side normals): moving one tip leaves the facet of the other three
+// through the origin, so the minimum cannot rise by a single move, but the
+// other distances can, and they unlock it on later moves.
+bool leximin_better(const std::array<double, 4> &a, const std::array<double, 4> &b) {
+    constexpr double kTie = 1e-15;
+    for (int k = 0; k < 4; ++k) {
+        if (a[k] > b[k] + kTie) return true;
+        if (a[k] < b[k] - kTie) return false;
+    }
+    return false;
+}
+
+}  // namespace
+
+Quad raise_inradius(const Quad &n, double cap, Quad p) {
+    // Pattern search: for each finger in turn try 16 compass moves of the
+    // current step in its tangent plane and keep the leximin-best strict
+    // improvement; halve the step when no finger improves. Deterministic;
+    // a local method, asked only to make conv(p) solid around the origin
+    // and not too flat.
+    constexpr int kDirs = 16;
+    std::array<double, 4> best = sorted_facet_distances(p);
+    double step = std::max(cap, 1e-3) * 0.25;
+    const double min_step = 1e-7;
+    int evaluations = 0;
+    const int max_evaluations = 40000;
+    while (step > min_step && evaluations < max_evaluations) {
+        bool improved = false;
+        for (int i = 0; i < 4; ++i) {
+            Vec3 u, w;
+            tangent_basis(p[i], u, w);
+            Vec3 best_p = p[i];
+            for (int k = 0; k < kDirs; ++k) {
+                const double phi = 2 * M_PI * k / kDirs;
+                Quad q = p;
+                q[i] = clamp_to_cap(n[i], cap, geodesic(p[i], std::cos(phi) * u + std::sin(phi) * w, step));
+                const std::array<double, 4> d = sorted_facet_distances(q);
+                ++evaluations;
+                if (leximin_better(d, best)) {
+                    best = d;
+                    best_p = q[i];
+                }
+            }
+            if (best_p != p[i]) {
+                p[i] = best_p;
+                improved = true;
+            }
+        }
+        if (!improved) step *= 0.5;
+    }
+    return p;
+}
+
+Representative representative_directions(const Quad &n, double alpha, const SpanningTest &span,
+                                         const RepresentativeOptions &opt) {
+    Representative r;
+    if (!span.spans) return r;
+    const double rho_n = origin_inradius(n);
+    if (rho_n > 0.0) {  // the paper's first criterion: n* = n
+        r.path = NStarPath::kNormals;
+        r.n_star = n;
+        r.inradius = rho_n;
+        return r;
+    }
+    // Good enough without moves: not much flatter than the margin allows.
+    const double wanted = std::max(opt.min_inradius, opt.flat_fraction * std::sin(span.margin));
+    const double cap = opt.inner_factor * alpha;
+
+    Quad f;
+    double t = solve_balance_lp(n, cap, opt.edges, f);
+    NStarPath path = NStarPath::kLp;
+    double cap_used = cap;
+    if (t <= kMinWeight) {
+        t = solve_balance_lp(n, opt.fine_inner_factor * alpha, opt.fine_edges, f);
+        path = NStarPath::kLpFine;
+        cap_used = opt.fine_inner_factor * alpha;
+    }
+    Quad p;
+    if (t > kMinWeight) {
+        for (int i = 0; i < 4; ++i) p[i] = f[i].normalized();
+        r.lp_weight = t;
+    } else {
+        // No balanced LP solution: start from the tips pushed straight off
+        // the smallest cap's centre and let the moves find a solid one.
+        path = NStarPath::kCapPush;
+        cap_used = opt.fine_inner_factor * alpha;
+        for (int i = 0; i < 4; ++i) p[i] = push_away(n[i], span.cap.centre, cap_used);
+    }
+    double rho = origin_inradius(p);
+    if (rho < wanted) {
+        p = raise_inradius(n, cap_used, p);
+        rho = origin_inradius(p);
+        if (path == NStarPath::kLp) path = NStarPath::kLpImproved;
+    }
+    r.n_star = p;
+    r.inradius = rho;
+    r.path = rho > opt.min_inradius ? path : NStarPath::kFailed;
+    return r;
+}
+
+}  // namespace fcg::orientation

@@ -1,0 +1,147 @@
+// End-to-end orientation stage on sets with known answers, the quality
+// factor V_e, bad input, determinism.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "common/error.h"
+#include "orientation/orientation.h"
+#include "orientation/tetra.h"
+#include "random_sets.h"
+
+namespace fcg::orientation {
+namespace {
+
+const Quad kCubeSides{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)};
+const Quad kTetra{Vec3(1, 1, 1).normalized(), Vec3(1, -1, -1).normalized(), Vec3(-1, 1, -1).normalized(),
+                  Vec3(-1, -1, 1).normalized()};
+
+TEST(Orientation, CubeSideFacesAcceptedThroughFriction) {
+    const OrientationResult r = evaluate_orientation(kCubeSides, 0.25);
+    ASSERT_TRUE(r.accepted) << r.reason;
+    EXPECT_NEAR(r.r_star, M_PI / 2, 1e-12);
+    EXPECT_NEAR(r.margin, std::atan(0.25), 1e-12);
+    EXPECT_NE(r.path, NStarPath::kNormals);  // 0 is only on the boundary of conv(n)
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_LE(angle_between(r.n_star[i], kCubeSides[i]), r.alpha);
+        EXPECT_GT(r.beta[i], 0.0);
+    }
+    EXPECT_GT(r.ve, 0.0);
+    EXPECT_TRUE(r.reason.empty());
+}
+
+TEST(Orientation, CubeSideFacesRejectedWithoutFriction) {
+    const OrientationResult r = evaluate_orientation(kCubeSides, 0.0);
+    EXPECT_FALSE(r.accepted);
+    EXPECT_EQ(r.path, NStarPath::kNotSpanning);
+    EXPECT_NE(r.reason.find("do not span"), std::string::npos) << r.reason;
+}
+
+TEST(Orientation, RegularTetrahedronWithoutFriction) {
+    const OrientationResult r = evaluate_orientation(kTetra, 0.0);
+    ASSERT_TRUE(r.accepted) << r.reason;
+    EXPECT_EQ(r.path, NStarPath::kNormals);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(r.n_star[i], kTetra[i]);
+        EXPECT_NEAR((r.n_f[i] - kTetra[i]).norm(), 0.0, 1e-15);
+        EXPECT_EQ(r.beta[i], 0.0);  // mu = 0: the friction cone is a ray
+    }
+    EXPECT_NEAR(r.ve, 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(r.q3, 1.0, 1e-14);
+}
+
+TEST(Orientation, RegularTetrahedronConesLimitedByT) {
+    // With enough friction beta is set by T_i: the planes through the
+    // origin parallel to the faces are at asin(1/3) from each n_i.
+    const OrientationResult r = evaluate_orientation(kTetra, 1.0);
+    ASSERT_TRUE(r.accepted);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_NEAR((r.n_f[i] - kTetra[i]).norm(), 0.0, 1e-12);
+        EXPECT_NEAR(r.beta[i], std::asin(1.0 / 3.0), 1e-12);
+        EXPECT_LT(r.beta[i], r.alpha);
+    }
+    // With little friction the friction cone itself fits in T_i.
+    const OrientationResult s = evaluate_orientation(kTetra, 0.2);
+    for (int i = 0; i < 4; ++i) EXPECT_NEAR(s.beta[i], std::atan(0.2), 1e-14);
+}
+
+TEST(Orientation, NormalsInSmallCapRejected) {
+    // Normals within 40 degrees of -z: 40 < 90 - atan(0.5) = 63.4 degrees.
+    const Vec3 c = -Vec3::UnitZ();
+    const double r = 40 * M_PI / 180;
+    const Quad n{testing::Rng::at(c, r, 0.0), testing::Rng::at(c, r, 2.1), testing::Rng::at(c, r, 4.2),
+                 testing::Rng::at(c, 0.3, 1.0)};
+    const OrientationResult o = evaluate_orientation(n, 0.5);
+    EXPECT_FALSE(o.accepted);
+    EXPECT_LT(o.r_star, M_PI / 2 - std::atan(0.5));
+    EXPECT_NEAR(o.r_star, r, 1e-12);
+    EXPECT_LT(o.margin, 0.0);
+    EXPECT_FALSE(o.reason.empty());
+}
+
+TEST(Orientation, VeOfRegularTetrahedronIsOneThird) {
+    EXPECT_NEAR(quality_ve(kTetra), 1.0 / 3.0, 1e-15);
+    EXPECT_NEAR(quality_q3(kTetra), 1.0, 1e-14);
+    EXPECT_EQ(quality_ve(kCubeSides), 0.0);  // flat: origin not strictly inside
+    // Origin outside: V_e = 0 (signed inradius negative).
+    const Quad cap{Vec3::UnitZ(), Vec3(1, 0, 1).normalized(), Vec3(0, 1, 1).normalized(),
+                   Vec3(-1, -1, 1).normalized()};
+    EXPECT_LT(origin_inradius(cap), 0.0);
+    EXPECT_EQ(quality_ve(cap), 0.0);
+}
+
+TEST(Orientation, BadInputGivesClearErrors) {
+    auto expect_error = [](const Quad &n, double mu, fcg_status code, const char *words) {
+        try {
+            evaluate_orientation(n, mu);
+            ADD_FAILURE() << "no error for " << words;
+        } catch (const Error &e) {
+            EXPECT_EQ(e.code(), code) << e.what();
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    };
+    Quad nan = kTetra;
+    nan[1].x() = NAN;
+    Quad inf = kTetra;
+    inf[3].z() = INFINITY;
+    Quad longer = kTetra;
+    longer[2] *= 2.0;
+    Quad zero = kTetra;
+    zero[0].setZero();
+    expect_error(nan, 0.3, FCG_E_NON_FINITE, "normal 2 has a NaN");
+    expect_error(inf, 0.3, FCG_E_NON_FINITE, "normal 4 has a NaN or infinite");
+    expect_error(longer, 0.3, FCG_E_INVALID_ARGUMENT, "normal 3 is not a unit vector");
+    expect_error(zero, 0.3, FCG_E_INVALID_ARGUMENT, "normal 1 is not a unit vector");
+    expect_error(kTetra, -0.1, FCG_E_INVALID_ARGUMENT, "mu must be >= 0");
+    expect_error(kTetra, NAN, FCG_E_NON_FINITE, "mu must be finite");
+    expect_error(kTetra, INFINITY, FCG_E_NON_FINITE, "mu must be finite");
+    // A normal off by rounding only is fine.
+    Quad rounding = kTetra;
+    rounding[0] *= 1 + 1e-12;
+    EXPECT_NO_THROW(evaluate_orientation(rounding, 0.3));
+}
+
+TEST(Orientation, DeterministicAcrossThreads) {
+    // No global state: the same sets on two threads give identical results.
+    testing::Rng rng(8);
+    std::vector<Quad> sets;
+    for (int s = 0; s < 200; ++s) sets.push_back(testing::near_hemisphere_set(rng, std::atan(0.3)));
+    auto run = [&](std::vector<OrientationResult> &out) {
+        for (const Quad &n : sets) out.push_back(evaluate_orientation(n, 0.3));
+    };
+    std::vector<OrientationResult> a, b;
+    std::thread ta(run, std::ref(a)), tb(run, std::ref(b));
+    ta.join();
+    tb.join();
+    for (size_t k = 0; k < sets.size(); ++k) {
+        EXPECT_EQ(a[k].accepted, b[k].accepted);
+        EXPECT_EQ(a[k].path, b[k].path);
+        for (int i = 0; i < 4; ++i) {
+            EXPECT_EQ(a[k].n_f[i], b[k].n_f[i]);
+            EXPECT_EQ(a[k].beta[i], b[k].beta[i]);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace fcg::orientation
