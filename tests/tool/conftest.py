@@ -1,0 +1,16 @@
+import os
+import subprocess
+
+import pytest
+
+
+@pytest.fixture(scope="session")
+def tool():
+    path = os.environ.get("FCG_TOOL")
+    # Run through CTest, which sets FCG_TOOL; without it the test must fail, not skip.
+    assert path and os.path.exists(path), "FCG_TOOL must name the fcg-tool binary (run through ctest)"
+    return path
+
+
+def run(tool, *args, timeout=120):
+    return subprocess.run([tool, *args], capture_output=True, text=True, timeout=timeout)

@@ -1,0 +1,174 @@
+"""fcg-tool as a user runs it: help, version, exit codes, human and JSON output,
+checked against geometry computed here independently (scipy's qhull)."""
+import base64
+import json
+import math
+import struct
+
+import numpy as np
+from scipy.spatial import ConvexHull
+
+from conftest import run
+
+RHOMBI_VOLUME = (12 + 10 * math.sqrt(2)) / 3
+
+
+def test_help_and_version(tool):
+    r = run(tool, "--help")
+    assert r.returncode == 0 and "faces" in r.stdout
+    assert run(tool).returncode == 2  # no command is bad usage
+    r = run(tool, "--version")
+    assert r.returncode == 0 and r.stdout.startswith("fcg-tool 0.1.0")
+    r = run(tool, "frobnicate")
+    assert r.returncode == 2 and "unknown command" in r.stderr
+    r = run(tool, "faces", "--bogus")
+    assert r.returncode == 2 and "unknown option" in r.stderr
+    assert run(tool, "faces", "--help").returncode == 0
+
+
+def test_builtin_example_human(tool):
+    r = run(tool, "faces")
+    assert r.returncode == 0, r.stderr
+    assert "faces:          26 (26 convex pieces)" in r.stdout
+    assert "triangles:      44 in, 44 used" in r.stdout
+
+
+def face_volume(doc):
+    # Divergence theorem over the face polygons: V = 1/3 sum A_f (p_f . n_out).
+    v = 0.0
+    for f in doc["face_table"]:
+        n_out = -np.array(f["normal"])
+        p = np.array(f["polygon"][0])
+        v += f["area"] * p.dot(n_out) / 3
+    return v
+
+
+def polygon_area(points, normal):
+    pts = np.array(points)
+    s = np.zeros(3)
+    for i in range(len(pts)):
+        s += np.cross(pts[i], pts[(i + 1) % len(pts)])
+    return -0.5 * s.dot(normal)  # counter-clockwise seen from outside
+
+
+def test_builtin_example_json(tool):
+    r = run(tool, "faces", "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    for key in ("mesh", "triangles", "faces", "volume", "center_of_mass", "bounds", "warnings", "face_table"):
+        assert key in doc
+    assert doc["faces"] == 26 and doc["triangles"] == 44 and len(doc["face_table"]) == 26
+    assert doc["warnings"] == []
+    assert abs(doc["volume"] - RHOMBI_VOLUME) < 1e-12
+    assert max(abs(c) for c in doc["center_of_mass"]) < 1e-12
+    pts = np.array([p for f in doc["face_table"] for p in f["polygon"]])
+    hull = ConvexHull(pts)
+    assert abs(hull.volume - doc["volume"]) < 1e-9
+    assert abs(face_volume(doc) - doc["volume"]) < 1e-9
+    assert np.allclose(doc["bounds"][0], pts.min(axis=0)) and np.allclose(doc["bounds"][1], pts.max(axis=0))
+    for f in doc["face_table"]:
+        n = np.array(f["normal"])
+        assert abs(np.linalg.norm(n) - 1) < 1e-12
+        assert abs(polygon_area(f["polygon"], n) - f["area"]) < 1e-12
+        # inward: the centre (0,0,0) is on the normal's side of the face plane
+        assert n.dot(-np.array(f["polygon"][0])) > 0
+        assert f["id"] == doc["face_table"].index(f)
+
+
+def test_json_is_deterministic(tool):
+    assert run(tool, "faces", "--json").stdout == run(tool, "faces", "--json").stdout
+
+
+def cube_gltf(path, translation, scale):
+    """A glTF 2 cube with its node transform; buffer as a data URI."""
+    v = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    idx = [i for a, b, c, d in quads for i in (a, b, c, a, c, d)]
+    blob = b"".join(struct.pack("<3f", *p) for p in v) + b"".join(struct.pack("<H", i) for i in idx)
+    doc = {
+        "asset": {"version": "2.0"},
+        "scene": 0, "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0, "translation": translation, "scale": scale}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 96},
+                        {"buffer": 0, "byteOffset": 96, "byteLength": 72}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [1, 1, 1]},
+                      {"bufferView": 1, "componentType": 5123, "count": 36, "type": "SCALAR"}],
+    }
+    path.write_text(json.dumps(doc))
+
+
+def test_gltf_node_transform_is_applied(tool, tmp_path):
+    p = tmp_path / "cube.gltf"
+    cube_gltf(p, [10, -5, 2], [2, 3, 0.5])
+    r = run(tool, "faces", "--json", str(p))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["faces"] == 6
+    assert abs(doc["volume"] - 3.0) < 1e-6
+    assert np.allclose(doc["center_of_mass"], [11, -3.5, 2.25], atol=1e-6)
+    assert np.allclose(doc["bounds"], [[10, -5, 2], [12, -2, 2.5]], atol=1e-6)
+
+
+def cube_dae(path, unit_meter=None):
+    v = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    idx = " ".join(str(i) for a, b, c, d in quads for i in (a, b, c, a, c, d))
+    pos = " ".join(f"{c}" for p in v for c in p)
+    unit = f'<unit meter="{unit_meter}" name="u"/>' if unit_meter else ""
+    path.write_text(f"""<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset>{unit}<up_axis>Z_UP</up_axis></asset>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="24">{pos}</float_array>
+      <technique_common><accessor source="#pa" count="8" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="12"><input semantic="VERTEX" source="#v" offset="0"/><p>{idx}</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n">
+    <translate>5 0 0</translate><instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>""")
+
+
+def test_collada_keeps_file_axes(tool, tmp_path):
+    p = tmp_path / "cube.dae"
+    cube_dae(p)
+    r = run(tool, "faces", "--json", str(p))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["faces"] == 6 and abs(doc["volume"] - 1) < 1e-6
+    # Z_UP is not rotated to Y_UP: the file's own axes, node translation applied.
+    assert np.allclose(doc["center_of_mass"], [5.5, 0.5, 0.5], atol=1e-6)
+
+
+def test_bad_input_exit_code_2(tool, tmp_path):
+    r = run(tool, "faces", str(tmp_path / "missing.stl"))
+    assert r.returncode == 2 and "No such file" in r.stderr and r.stdout == ""
+    r = run(tool, "faces", str(tmp_path))
+    assert r.returncode == 2 and "directory" in r.stderr
+    (tmp_path / "empty.obj").write_text("")
+    r = run(tool, "faces", str(tmp_path / "empty.obj"))
+    assert r.returncode == 2 and "empty" in r.stderr
+    (tmp_path / "open.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n")
+    r = run(tool, "faces", "--json", str(tmp_path / "open.obj"))
+    assert r.returncode == 2 and "3 boundary edges" in r.stderr and r.stdout == ""
+    r = run(tool, "faces", "a.stl", "b.stl")
+    assert r.returncode == 2 and "one mesh" in r.stderr
+
+
+def test_warnings_reach_the_json(tool, tmp_path):
+    # An inside-out tetrahedron: loaded, flipped, and said so.
+    (tmp_path / "inv.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3\n")
+    r = run(tool, "faces", "--json", str(tmp_path / "inv.obj"))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert any("inside out" in w for w in doc["warnings"])
+    assert abs(doc["volume"] - 1 / 6) < 1e-7
+    r = run(tool, "faces", str(tmp_path / "inv.obj"))
+    assert "warning:" in r.stdout and "inside out" in r.stdout
