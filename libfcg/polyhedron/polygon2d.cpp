@@ -205,15 +205,29 @@ std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Lo
         hv.emplace_back();
         for (const auto &p : h) { hv.back().push_back({p, static_cast<uint32_t>(pts.size())}); pts.push_back(p); }
     }
+    // Hertel–Mehlhorn keeps the triangulation's diagonals it cannot drop, so
+    // the triangulation decides how many pieces remain (an L needs its
+    // diagonal from the reflex corner). Ear clipping from a few different
+    // starting corners and keeping the fewest pieces finds it in practice.
     std::vector<std::vector<uint32_t>> pieces;
-    std::vector<std::array<uint32_t, 3>> tris;
-    if (bridge_holes(poly, hv) && ear_clip(poly, tris)) {
-        for (const auto &t : tris) pieces.push_back({poly[t[0]].id, poly[t[1]].id, poly[t[2]].id});
-    } else {
+    if (bridge_holes(poly, hv)) {
+        const std::size_t tries = std::min<std::size_t>(poly.size(), 16);
+        for (std::size_t start = 0; start < tries; ++start) {
+            std::vector<PVert> rotated(poly.begin() + static_cast<std::ptrdiff_t>(start), poly.end());
+            rotated.insert(rotated.end(), poly.begin(), poly.begin() + static_cast<std::ptrdiff_t>(start));
+            std::vector<std::array<uint32_t, 3>> tris;
+            if (!ear_clip(rotated, tris)) continue;
+            std::vector<std::vector<uint32_t>> tri_pieces;
+            for (const auto &t : tris) tri_pieces.push_back({rotated[t[0]].id, rotated[t[1]].id, rotated[t[2]].id});
+            auto merged = hertel_mehlhorn(std::move(tri_pieces), pts, tolerance);
+            if (pieces.empty() || merged.size() < pieces.size()) pieces = std::move(merged);
+        }
+    }
+    if (pieces.empty()) {
         pts = fallback_points;
         for (const auto &t : fallback_triangles) pieces.push_back({t[0], t[1], t[2]});
+        pieces = hertel_mehlhorn(std::move(pieces), pts, tolerance);
     }
-    pieces = hertel_mehlhorn(std::move(pieces), pts, tolerance);
     std::vector<Loop2> out;
     for (const auto &piece : pieces) {
         Loop2 loop;
