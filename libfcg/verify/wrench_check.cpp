@@ -1,0 +1,52 @@
+#include "verify/wrench_check.h"
+
+#include <sstream>
+
+#include "verify/hull_margin.h"
+#include "verify/wrenches.h"
+
+namespace fcg::verify {
+namespace {
+
+std::string format_epsilon(double eps) {
+    std::ostringstream s;
+    s.precision(3);
+    s << eps;
+    return s.str();
+}
+
+}  // namespace
+
+WrenchCheck check_wrench_space(const std::vector<Contact> &contacts, const WrenchOptions &options) {
+    const WrenchMatrix w = contact_wrenches(contacts, options);  // validates
+    WrenchCheck out;
+    out.wrench_count = static_cast<int>(w.cols());
+
+    // The flat test uses the same tolerance as the margin test, so it only
+    // rejects sets the margin test would reject anyway (see origin_margin()).
+    const HullMargin hull = origin_margin(w, options.tolerance);
+    switch (hull.status) {
+    case HullMargin::Status::flat:
+        out.reason = "wrenches do not span R^6 (" + hull.detail + ")";
+        return out;
+    case HullMargin::Status::failed:
+        // Not seen in testing; reported as not force closure so that a grasp
+        // we could not verify is never passed as verified.
+        out.reason = "wrench hull could not be built (" + hull.detail + ")";
+        return out;
+    case HullMargin::Status::ok:
+        break;
+    }
+    out.epsilon = hull.margin;
+    out.facet_count = hull.facets;
+    out.force_closure = hull.margin > options.tolerance;
+    if (!out.force_closure) {
+        out.reason = hull.margin >= 0.0 ? "origin within tolerance of the wrench hull boundary (epsilon = " +
+                                             format_epsilon(hull.margin) + ")"
+                                       : "origin outside the wrench hull (epsilon = " +
+                                             format_epsilon(hull.margin) + ")";
+    }
+    return out;
+}
+
+}  // namespace fcg::verify

@@ -1,0 +1,48 @@
+#include "verify/wrenches.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace fcg::verify {
+
+void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v) {
+    // The axis least aligned with n is at least ~55 degrees away from it, so
+    // n x a is never near zero.
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+        if (std::abs(n[i]) < std::abs(n[axis])) axis = i;
+    u = n.cross(Eigen::Vector3d::Unit(axis)).normalized();
+    v = n.cross(u);
+}
+
+Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m) {
+    if (mu == 0.0) return n;
+    Eigen::Vector3d u, v;
+    tangent_basis(n, u, v);
+    Eigen::Matrix3Xd edges(3, m);
+    const double pi = std::acos(-1.0);
+    for (int k = 0; k < m; ++k) {
+        const double t = 2.0 * pi * k / m;
+        edges.col(k) = (n + mu * (std::cos(t) * u + std::sin(t) * v)).normalized();
+    }
+    return edges;
+}
+
+WrenchMatrix contact_wrenches(const std::vector<Contact> &contacts, const WrenchOptions &options) {
+    validate(contacts, options);
+    const int per_contact = options.mu == 0.0 ? 1 : options.cone_edges;
+    WrenchMatrix w(6, static_cast<Eigen::Index>(contacts.size()) * per_contact);
+    Eigen::Index col = 0;
+    for (const Contact &c : contacts) {
+        // Re-normalise: validate() allowed a slack of kNormalUnitSlack.
+        const Eigen::Matrix3Xd e = cone_edges(c.normal.normalized(), options.mu, per_contact);
+        const Eigen::Vector3d arm = (c.point - options.center) / options.torque_scale;
+        for (Eigen::Index k = 0; k < e.cols(); ++k, ++col) {
+            w.col(col).head<3>() = e.col(k);
+            w.col(col).tail<3>() = arm.cross(e.col(k));
+        }
+    }
+    return w;
+}
+
+}  // namespace fcg::verify

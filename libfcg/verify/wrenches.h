@@ -1,0 +1,31 @@
+// Contact wrenches from inscribed polyhedral friction cones.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "verify/options.h"
+
+namespace fcg::verify {
+
+using Wrench = Eigen::Matrix<double, 6, 1>;
+using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+
+// The deterministic tangent basis (u, v) of a unit normal n, part of the
+// contract because the polyhedral cone's orientation (and so epsilon, by a
+// little) depends on it: a is the coordinate axis with the smallest |n_i|
+// (lowest index on ties), u = normalize(n x a), v = n x u.
+// Depends only on n, so translating or scaling a grasp leaves it unchanged.
+void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v);
+
+// Unit edge directions of the friction cone of normal n, as columns:
+// e_k = normalize(n + mu (cos t_k u + sin t_k v)), t_k = 2 pi k / m,
+// k = 0..m-1. With mu == 0 a single column, n itself: m copies of one force
+// would only give qhull duplicate points.
+Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m);
+
+// All contact wrenches, one column per cone edge, contact by contact:
+// w = (e, (p - c) x e / L). Validates its input first (see validate()).
+WrenchMatrix contact_wrenches(const std::vector<Contact> &contacts, const WrenchOptions &options);
+
+}  // namespace fcg::verify
