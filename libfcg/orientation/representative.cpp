@@ -122,7 +122,7 @@ Quad raise_inradius(const Quad &n, double cap, Quad p) {
     double step = std::max(cap, 1e-3) * 0.25;
     const double min_step = 1e-7;
     int evaluations = 0;
-    const int max_evaluations = 40000;
+    const int max_evaluations = 4000;
     while (step > min_step && evaluations < max_evaluations) {
         bool improved = false;
         for (int i = 0; i < 4; ++i) {

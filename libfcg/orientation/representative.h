@@ -46,8 +46,10 @@ struct RepresentativeOptions {
 Representative representative_directions(const Quad &n, double alpha, const SpanningTest &span,
                                          const RepresentativeOptions &opt = {});
 
-// Single-finger moves (deterministic pattern search) that raise
-// origin_inradius(p) keeping angle(p_i, n_i) <= cap. Exposed for tests.
+// Single-finger moves (deterministic pattern search, at most 4000 trial
+// moves) that raise origin_inradius(p), leximin on the four facet
+// distances so that flat starts can be left, keeping angle(p_i, n_i) <= cap.
+// A local method. Exposed for tests.
 Quad raise_inradius(const Quad &n, double cap, Quad p);
 
 }  // namespace fcg::orientation

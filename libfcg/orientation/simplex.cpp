@@ -13,7 +13,8 @@ constexpr double kFeasTol = 1e-9;     // phase-1 residual accepted as feasible
 // Tableau: rows 0..m-1 are constraints [A | I_art | b], row m the objective
 // row holding reduced costs (maximisation: a positive entry can enter).
 struct Tableau {
-    Eigen::MatrixXd t;
+    // Row-major: every pivot is a sweep of row operations.
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> t;
     std::vector<int> basis;
     int m, ncols;  // ncols excludes the rhs column
 
@@ -25,15 +26,21 @@ struct Tableau {
         basis[r] = col;
     }
 
-    // Bland's rule: lowest-index improving column, lowest-basis-index tie
-    // break in the ratio test. Terminates on degenerate problems.
+    // Dantzig's rule (largest reduced cost) for speed; after a run of
+    // degenerate pivots switch to Bland's rule (lowest-index improving
+    // column, lowest basis index among ratio ties), which cannot cycle: the
+    // balance rows (sum of forces = 0) make these LPs heavily degenerate.
     LpSolution::Status run(int allowed_cols, int max_iter) {
+        int degenerate_run = 0;
+        bool bland = false;
         for (int it = 0; it < max_iter; ++it) {
             int enter = -1;
+            double best_cost = kCostTol;
             for (int j = 0; j < allowed_cols; ++j) {
-                if (t(m, j) > kCostTol) {
+                if (t(m, j) > best_cost) {
                     enter = j;
-                    break;
+                    if (bland) break;
+                    best_cost = t(m, j);
                 }
             }
             if (enter < 0) return LpSolution::Status::kOptimal;
@@ -50,6 +57,8 @@ struct Tableau {
                 }
             }
             if (leave < 0) return LpSolution::Status::kUnbounded;
+            degenerate_run = best <= 1e-15 ? degenerate_run + 1 : 0;
+            if (degenerate_run > 2 * m) bland = true;
             pivot(leave, enter);
         }
         return LpSolution::Status::kIterationLimit;

@@ -1,5 +1,6 @@
 #include "orientation/spanning.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "orientation/input.h"
@@ -7,17 +8,24 @@
 namespace fcg::orientation {
 namespace {
 
-// Radius of the smallest cap centred at c that holds all four normals.
-double cap_radius_at(const Quad &n, const Vec3 &c) {
-    double r = 0.0;
-    for (const Vec3 &v : n) r = std::max(r, angle_between(c, v));
-    return r;
+// Candidates are ranked by the cosine of their radius, min_i c.n_i (cheap;
+// larger is better); only the winner's radius is computed as an angle, with
+// atan2, so r* keeps full precision near pi/2 where the decision is made.
+double cap_cosine_at(const Quad &n, const Vec3 &c) {
+    double lo = 2.0;
+    for (const Vec3 &v : n) lo = std::min(lo, c.dot(v));
+    return lo;
 }
 
-void consider(const Quad &n, const Vec3 &c, Cap &best) {
-    const double r = cap_radius_at(n, c);
-    if (r < best.radius) {
-        best.radius = r;
+struct Best {
+    Vec3 centre;
+    double cosine = -INFINITY;
+};
+
+void consider(const Quad &n, const Vec3 &c, Best &best) {
+    const double cs = cap_cosine_at(n, c);
+    if (cs > best.cosine) {
+        best.cosine = cs;
         best.centre = c;
     }
 }
@@ -29,10 +37,8 @@ constexpr double kTinyDirection = 1e-14;
 }  // namespace
 
 Cap smallest_enclosing_cap(const Quad &n) {
-    Cap best;
-    best.centre = n[0];
-    best.radius = cap_radius_at(n, n[0]);
-    for (int i = 1; i < 4; ++i) consider(n, n[i], best);
+    Best best;
+    for (int i = 0; i < 4; ++i) consider(n, n[i], best);
     // If all normals are +-n_0, every centre orthogonal to n_0 is optimal
     // (r* = pi/2) and the pair/triple constructions below all degenerate.
     consider(n, any_orthogonal(n[0]), best);
@@ -56,7 +62,10 @@ Cap smallest_enclosing_cap(const Quad &n) {
             }
         }
     }
-    return best;
+    Cap cap;
+    cap.centre = best.centre;
+    for (const Vec3 &v : n) cap.radius = std::max(cap.radius, angle_between(cap.centre, v));
+    return cap;
 }
 
 SpanningTest spanning_test_unchecked(const Quad &n, double alpha) {

@@ -71,7 +71,7 @@ void expect_matches_reference(const Vec3 &n, double alpha, const std::array<Vec3
     const double ref = reference_beta(n, alpha, m);
     if (ref < 0) return;  // region without interior: nothing to compare
     ++compared;
-    EXPECT_NEAR(cone.half_angle, ref, 1e-9) << "alpha " << alpha;
+    EXPECT_NEAR(cone.half_angle, ref, 1e-10) << "alpha " << alpha;
     // The returned cone really is inside: its own slacks give beta.
     EXPECT_NEAR(inscribed_half_angle(n, alpha, m, cone.axis), cone.half_angle, 1e-15);
     EXPECT_NEAR(cone.axis.norm(), 1.0, 1e-14);

@@ -13,7 +13,7 @@ namespace {
 using Status = LpSolution::Status;
 
 TEST(Simplex, HandSolved) {
-    // max x + 2y  s.t. x + y + s1 = 4, x - y + s2 = 1 (wait: y <= 4 bound via s1).
+    // max x + 2y  s.t. x + y + s1 = 4, x - y + s2 = 1: optimum x = 0, y = 4.
     Eigen::MatrixXd A(2, 4);
     A << 1, 1, 1, 0, 1, -1, 0, 1;
     Eigen::VectorXd b(2), c(4);
