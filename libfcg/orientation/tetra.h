@@ -3,6 +3,8 @@
 // of the independent cones T_i, and for the quality factor V_e.
 #pragma once
 
+#include <algorithm>
+
 #include "orientation/sphere.h"
 
 namespace fcg::orientation {
