@@ -1,0 +1,219 @@
+// Clipping a B-rep by one half-space: 3-D Sutherland-Hodgman.
+//
+// Every decision is taken from one classification of the vertices (in: more
+// than eps inside, on: within eps, out: more than eps outside), so faces that
+// share an edge agree about it, and the crossing point of an edge is computed
+// once (from its inside end) and shared by both faces. The cut is closed by
+// the boundary edges the clipped faces leave unmatched, which is purely
+// topological and so cannot disagree with the faces.
+#include <algorithm>
+#include <map>
+#include <utility>
+
+#include "geometry/brep.h"
+
+namespace fcg::geometry::detail {
+
+Brep boxBrep(const Box &box) {
+    Brep r;
+    r.dim = 3;
+    for (int i = 0; i < 8; ++i)
+        r.verts.emplace_back(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
+                             i & 4 ? box.hi.z() : box.lo.z());
+    using V = Eigen::Vector3d;
+    // Loops counter-clockwise seen from outside.
+    r.faces = {
+        Face{{0, 4, 6, 2}, Plane{V(-1, 0, 0), -box.lo.x()}}, Face{{1, 3, 7, 5}, Plane{V(1, 0, 0), box.hi.x()}},
+        Face{{0, 1, 5, 4}, Plane{V(0, -1, 0), -box.lo.y()}}, Face{{2, 6, 7, 3}, Plane{V(0, 1, 0), box.hi.y()}},
+        Face{{0, 2, 3, 1}, Plane{V(0, 0, -1), -box.lo.z()}}, Face{{4, 5, 7, 6}, Plane{V(0, 0, 1), box.hi.z()}},
+    };
+    return r;
+}
+
+namespace {
+
+// Dimensions 0..2: the vertex list is the (cyclic) boundary; clip it as a
+// polygon and re-hull in the set's own plane.
+Brep clipFlat(const Brep &b, const Plane &pl, double eps) {
+    const size_t n = b.verts.size();
+    std::vector<double> d(n);
+    bool anyIn = false, anyOut = false;
+    for (size_t i = 0; i < n; ++i) {
+        d[i] = pl.distance(b.verts[i]);
+        anyIn |= d[i] < -eps;
+        anyOut |= d[i] > eps;
+    }
+    if (!anyOut) return b;
+    std::vector<Eigen::Vector3d> pts;
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = (i + 1) % n;
+        if (d[i] <= eps) pts.push_back(b.verts[i]);
+        if (!anyIn) continue;  // what is left is what lies on the plane
+        const bool inOut = d[i] < -eps && d[j] > eps, outIn = d[i] > eps && d[j] < -eps;
+        if (inOut || outIn) {
+            const size_t in = inOut ? i : j, out = inOut ? j : i;
+            const double t = d[in] / (d[in] - d[out]);
+            pts.push_back(b.verts[in] + t * (b.verts[out] - b.verts[in]));
+        }
+    }
+    const Eigen::Vector3d *normal = b.dim == 2 ? &b.faces.front().plane.normal : nullptr;
+    return flatBrep(pts, normal, eps);
+}
+
+// Closed loops from a set of directed edges in which every vertex has as many
+// edges in as out (the boundary of a union of closed loops, minus matched
+// pairs, has that property). Deterministic: starts and branches take the
+// smallest index.
+std::vector<std::vector<int>> chainLoops(std::multimap<int, int> out) {
+    std::vector<std::vector<int>> loops;
+    while (!out.empty()) {
+        const int start = out.begin()->first;
+        std::vector<int> loop{start};
+        int cur = start;
+        for (;;) {
+            auto it = out.find(cur);  // lowest target first (multimap keeps insertion order; see caller)
+            if (it == out.end()) break;  // not closed: only if the caller's edges were inconsistent
+            const int next = it->second;
+            out.erase(it);
+            if (next == start) break;
+            loop.push_back(next);
+            cur = next;
+        }
+        if (loop.size() >= 3) loops.push_back(std::move(loop));
+    }
+    return loops;
+}
+
+Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
+    const int n = static_cast<int>(b.verts.size());
+    std::vector<double> d(n);
+    std::vector<int> s(n);  // -1 in, 0 on, +1 out
+    bool anyIn = false, anyOut = false;
+    for (int i = 0; i < n; ++i) {
+        d[i] = pl.distance(b.verts[i]);
+        s[i] = d[i] < -eps ? -1 : (d[i] > eps ? 1 : 0);
+        anyIn |= s[i] < 0;
+        anyOut |= s[i] > 0;
+    }
+    if (!anyOut) return b;  // redundant (or supporting) plane
+    if (!anyIn) {
+        // Nothing more than eps inside: the result is the face, edge or
+        // vertex lying on the plane, or nothing.
+        std::vector<Eigen::Vector3d> on;
+        for (int i = 0; i < n; ++i)
+            if (s[i] == 0) on.push_back(b.verts[i]);
+        return flatBrep(on, &pl.normal, eps);
+    }
+
+    std::vector<Eigen::Vector3d> verts = b.verts;
+    std::vector<char> onPlane(n);
+    for (int i = 0; i < n; ++i) onPlane[i] = s[i] == 0;
+    std::map<std::pair<int, int>, int> crossings;
+    auto crossing = [&](int i, int j) {
+        const std::pair<int, int> key = std::minmax(i, j);
+        auto it = crossings.find(key);
+        if (it != crossings.end()) return it->second;
+        const int in = s[i] < 0 ? i : j, out = s[i] < 0 ? j : i;
+        // From the inside end: |X - v_in| >= |d_in| > eps, so a crossing is
+        // never a near-duplicate of the inside vertex.
+        const double t = d[in] / (d[in] - d[out]);
+        verts.push_back(b.verts[in] + t * (b.verts[out] - b.verts[in]));
+        onPlane.push_back(1);
+        const int id = static_cast<int>(verts.size()) - 1;
+        crossings.emplace(key, id);
+        return id;
+    };
+
+    std::vector<Face> faces;
+    for (const Face &f : b.faces) {
+        const size_t m = f.loop.size();
+        Face g;
+        g.plane = f.plane;
+        for (size_t k = 0; k < m; ++k) {
+            const int cur = f.loop[k], nxt = f.loop[(k + 1) % m];
+            if (s[cur] <= 0) g.loop.push_back(cur);
+            if ((s[cur] < 0 && s[nxt] > 0) || (s[cur] > 0 && s[nxt] < 0)) g.loop.push_back(crossing(cur, nxt));
+        }
+        if (!g.loop.empty()) faces.push_back(std::move(g));
+    }
+
+    // Merge near-duplicates. Only points on the cut plane can be new, and a
+    // crossing is farther than eps from every inside vertex, so only the
+    // on-plane vertices need comparing. The older (lower) index survives.
+    std::vector<int> rep(verts.size());
+    for (size_t i = 0; i < verts.size(); ++i) rep[i] = static_cast<int>(i);
+    std::vector<int> keep;
+    for (size_t i = 0; i < verts.size(); ++i) {
+        if (!onPlane[i]) continue;
+        for (int k : keep)
+            if ((verts[i] - verts[k]).norm() <= eps) {
+                rep[i] = k;
+                break;
+            }
+        if (rep[i] == static_cast<int>(i)) keep.push_back(static_cast<int>(i));
+    }
+
+    std::vector<Face> kept;
+    for (Face &f : faces) {
+        std::vector<int> loop;
+        for (int v : f.loop) {
+            const int r = rep[v];
+            if (loop.empty() || loop.back() != r) loop.push_back(r);
+        }
+        while (loop.size() > 1 && loop.back() == loop.front()) loop.pop_back();
+        if (loop.size() < 3) continue;  // collapsed to an edge or a point
+        // A face lying in the cut plane is replaced by the cap.
+        if (std::all_of(loop.begin(), loop.end(), [&](int v) { return onPlane[v] != 0; })) continue;
+        f.loop = std::move(loop);
+        kept.push_back(std::move(f));
+    }
+
+    // The cap: the kept faces' directed edges without a reverse partner, each
+    // reversed. They all lie on the cut plane (an edge loses its partner
+    // only where a face was cut or dropped there).
+    std::map<std::pair<int, int>, int> edges;
+    for (const Face &f : kept)
+        for (size_t k = 0; k < f.loop.size(); ++k) ++edges[{f.loop[k], f.loop[(k + 1) % f.loop.size()]}];
+    std::multimap<int, int> capOut;  // std::map order: ascending (from, to)
+    for (const auto &[e, count] : edges)
+        if (!edges.count({e.second, e.first}))
+            for (int c = 0; c < count; ++c) capOut.emplace(e.second, e.first);
+    // Usually one loop. None: the cut only removed slivers that merging
+    // collapsed. Several (rare, eps-level folds): each is a coplanar piece of
+    // the cap, and together they still close the surface.
+    for (auto &loop : chainLoops(std::move(capOut))) kept.push_back(Face{std::move(loop), pl});
+
+    // Compact: keep referenced vertices in their old order.
+    std::vector<int> newId(verts.size(), -1);
+    for (const Face &f : kept)
+        for (int v : f.loop) newId[v] = 0;
+    Brep r;
+    r.dim = 3;
+    for (size_t i = 0; i < verts.size(); ++i)
+        if (newId[i] == 0) {
+            newId[i] = static_cast<int>(r.verts.size());
+            r.verts.push_back(verts[i]);
+        }
+    for (Face &f : kept) {
+        for (int &v : f.loop) v = newId[v];
+        r.faces.push_back(std::move(f));
+    }
+    if (r.faces.size() >= 4 && r.verts.size() >= 4) return r;
+    // Merging collapsed the solid (a sliver whose cross-section shrank below
+    // eps, e.g. two faces of a needle folded onto each other). Merges move
+    // points by at most eps, so what is left is flat to within a few eps:
+    // take it as the flat hull of the remaining vertices in their best plane.
+    if (r.verts.empty()) return Brep{};
+    const AffineFrame fr = affineFrame(r.verts, eps);
+    return flatBrep(r.verts, fr.dim >= 2 ? &fr.n : nullptr, eps);
+}
+
+}  // namespace
+
+Brep clipBrep(const Brep &b, const Plane &pl, double eps) {
+    if (b.dim < 0) return b;
+    if (b.dim == 3) return clipSolid(b, pl, eps);
+    return clipFlat(b, pl, eps);
+}
+
+}  // namespace fcg::geometry::detail

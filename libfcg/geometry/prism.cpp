@@ -1,0 +1,112 @@
+#include "geometry/prism.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+#include "geometry/validate.h"
+
+namespace fcg::geometry {
+
+using Eigen::Vector3d;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
+    const double eps = tol.eps();
+    for (size_t i = 0; i < poly.points.size(); ++i) requireFinite(poly.points[i], "polygon point " + std::to_string(i));
+    Polygon3 r;
+    r.normal = unitDirection(poly.normal, "polygon normal");
+    for (const Vector3d &p : poly.points)
+        if (r.points.empty() || (p - r.points.back()).norm() > eps) r.points.push_back(p);
+    while (r.points.size() > 1 && (r.points.back() - r.points.front()).norm() <= eps) r.points.pop_back();
+    const size_t n = r.points.size();
+    if (n < 3)
+        fail(FCG_E_INVALID_ARGUMENT,
+             "geometry: polygon has fewer than 3 distinct points (" + std::to_string(n) + " after merging within eps)");
+
+    // Planarity about the mean offset along the given normal.
+    double off = 0.0;
+    for (const Vector3d &p : r.points) off += r.normal.dot(p);
+    off /= static_cast<double>(n);
+    for (size_t i = 0; i < n; ++i) {
+        const double dev = std::abs(r.normal.dot(r.points[i]) - off);
+        if (dev > tol.planarity())
+            fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is not planar: point " + std::to_string(i) + " is " +
+                                             std::to_string(dev) + " off its plane (planarity tolerance " +
+                                             std::to_string(tol.planarity()) + ")");
+    }
+
+    // Zero area (all points on a line, within eps) cannot bound a prism, and
+    // would fool the turning test below (back-and-forth adds up to 2 pi too).
+    double area2 = 0.0, diam = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        area2 += r.normal.dot((r.points[i] - r.points[0]).cross(r.points[(i + 1) % n] - r.points[0]));
+        diam = std::max(diam, (r.points[i] - r.points[0]).norm());
+    }
+    if (std::abs(area2) <= 2.0 * eps * diam)
+        fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is degenerate (its points lie on a line within eps)");
+
+    // Convex and counter-clockwise about the normal: the turning angles add up
+    // to one full turn (a pentagram turns left everywhere but winds twice;
+    // a clockwise loop adds up to minus one turn), and no turn goes right by
+    // more than eps.
+    double turning = 0.0;
+    std::vector<double> left(n);  // how far the next point lies left of the current edge
+    for (size_t i = 0; i < n; ++i) {
+        const Vector3d &a = r.points[(i + n - 1) % n], &b = r.points[i], &c = r.points[(i + 1) % n];
+        const Vector3d e1 = b - a, e2 = c - b;
+        const double z = r.normal.dot(e1.cross(e2));
+        left[i] = z / e1.norm();
+        turning += std::atan2(z, e1.dot(e2));
+    }
+    if (std::abs(turning + 2.0 * kPi) < 1e-6)
+        fail(FCG_E_INVALID_ARGUMENT,
+             "geometry: polygon is clockwise about its normal (reverse the loop or the normal)");
+    for (size_t i = 0; i < n; ++i)
+        if (left[i] < -eps)
+            fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is not convex (right turn at point " + std::to_string(i) +
+                                             ")");
+    if (std::abs(turning - 2.0 * kPi) > 1e-6)
+        fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is degenerate or winds more than once (total turning " +
+                                         std::to_string(turning) + " rad, expected 2 pi)");
+    return r;
+}
+
+std::vector<Plane> prismHalfspaces(const Polygon3 &polygon, const Vector3d &d, const Tolerance &tol) {
+    const Polygon3 p = validatePolygon(polygon, tol);
+    const Vector3d dir = unitDirection(d, "prism direction");
+    const double c = dir.dot(p.normal);
+    // |cos(angle to the normal)| = sin(angle to the plane).
+    if (std::abs(c) < std::sin(tol.angle()))
+        fail(FCG_E_INVALID_ARGUMENT, "geometry: prism direction is parallel to the polygon's plane (sin of angle " +
+                                         std::to_string(std::abs(c)) + " < " + std::to_string(std::sin(tol.angle())) +
+                                         ")");
+    // The slab plane of edge (a, b) has normal along (b - a) x d. For a
+    // planar counter-clockwise loop, sign(d . n) (e x d) points outward,
+    // since (e x d) . (e x n) = |e|^2 (d . n) when e . n = 0. Points may sit
+    // up to planarity() off the plane, so the sign is confirmed against the
+    // vertex mean, which a convex polygon holds strictly inside every edge.
+    const double sign = c > 0.0 ? 1.0 : -1.0;
+    Vector3d mean = Vector3d::Zero();
+    for (const Vector3d &q : p.points) mean += q;
+    mean /= static_cast<double>(p.points.size());
+    std::vector<Plane> h;
+    const size_t n = p.points.size();
+    for (size_t i = 0; i < n; ++i) {
+        const Vector3d &a = p.points[i], &b = p.points[(i + 1) % n];
+        Vector3d m = (sign * (b - a).cross(dir)).normalized();
+        if (m.dot(mean - a) > 0.0) m = -m;
+        h.push_back(Plane{m, m.dot(a)});
+    }
+    return h;
+}
+
+ConvexPolytope prism(const Polygon3 &polygon, const Vector3d &d, const Box &box, const Tolerance &tol) {
+    return ConvexPolytope::fromHalfspaces(prismHalfspaces(polygon, d, tol), box, tol);
+}
+
+}  // namespace fcg::geometry
