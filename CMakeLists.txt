@@ -6,6 +6,17 @@ project(libfcg VERSION 0.1.0 LANGUAGES C CXX
 # keep it equal to FCG_ABI_VERSION in include/fcg/version.h.
 set(FCG_ABI_VERSION 1)
 
+# The header's version must be the project's: one number, stated twice.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/include/fcg/version.h _fcg_version_h)
+string(REGEX MATCH "FCG_VERSION_STRING \"([0-9.]+)\"" _ ${_fcg_version_h})
+if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "include/fcg/version.h says ${CMAKE_MATCH_1}, CMakeLists.txt says ${PROJECT_VERSION}")
+endif()
+string(REGEX MATCH "FCG_ABI_VERSION ([0-9]+)" _ ${_fcg_version_h})
+if(NOT CMAKE_MATCH_1 STREQUAL FCG_ABI_VERSION)
+  message(FATAL_ERROR "include/fcg/version.h has ABI ${CMAKE_MATCH_1}, CMakeLists.txt has ${FCG_ABI_VERSION}")
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -13,7 +13,7 @@ run_suite() {  # name build-dir cmake-args...
     local name=$1 dir=$2
     shift 2
     echo "== $name: configure and build ($dir)"
-    cmake -S "$top" -B "$dir" -G Ninja "$@" >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; status=1; return; }
+    cmake -S "$top" -B "$dir" -G Ninja "$@" >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; status=1; return; }
     cmake --build "$dir" -j"$jobs" || { status=1; return; }
     echo "== $name: ctest"
     local log="$dir/ctest-summary.log"
@@ -37,6 +37,7 @@ run_suite "release" "$top/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
 # Sanitizers: any report aborts the process, so a test that triggers one fails.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$top/tests/sanitizer/lsan.supp:print_suppressions=0}
 run_suite "asan+ubsan" "$top/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFCG_SANITIZE=address,undefined
 
 echo

@@ -31,7 +31,14 @@ typedef struct fcg_load_options {
                                    this may form one face. Default 1e-3 rad */
     double coplanar_distance;   /* relative; largest distance of a vertex from
                                    its face's plane. Default 1e-6 */
+    uint32_t flags;             /* FCG_LOAD_* bits; default 0 */
 } fcg_load_options;
+
+/* fcg_load_options.flags */
+/* Load formats whose assimp importers have known memory-safety bugs on
+ * malformed files (LWS/LWO, MD2/MD3/MD5, MDL, HMP, SMD, IRR, OpenGEX, ASE,
+ * CSM, Blender, IFC, ...): only for files you trust. */
+#define FCG_LOAD_ALLOW_RISKY_FORMATS 1u
 
 /* Fill *opts with the defaults. struct_size is sizeof(*opts) as the caller
  * was compiled: older, smaller structs are filled only as far as they go. */

@@ -13,7 +13,12 @@ using fcg::capi::require;
 
 namespace {
 
-fcg::polyhedron::BuildOptions read_options(const fcg_load_options *in) {
+struct LoadSettings {
+    fcg::polyhedron::BuildOptions build;
+    fcg::mesh::ReadOptions read;
+};
+
+LoadSettings read_options(const fcg_load_options *in) {
     fcg_load_options o;
     fcg_load_options_init(&o, sizeof o);
     if (in) {
@@ -22,7 +27,10 @@ fcg::polyhedron::BuildOptions read_options(const fcg_load_options *in) {
         FCG_COPY_FIELD(o, in, weld_tolerance);
         FCG_COPY_FIELD(o, in, coplanar_angle_rad);
         FCG_COPY_FIELD(o, in, coplanar_distance);
+        FCG_COPY_FIELD(o, in, flags);
     }
+    if (o.flags & ~FCG_LOAD_ALLOW_RISKY_FORMATS)
+        fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_load_options.flags has unknown bits set");
     fcg::polyhedron::BuildOptions b;
     if (o.bodies == FCG_BODIES_LARGEST) b.bodies = fcg::mesh::BodiesPolicy::kKeepLargest;
     else if (o.bodies == FCG_BODIES_REJECT) b.bodies = fcg::mesh::BodiesPolicy::kReject;
@@ -31,7 +39,9 @@ fcg::polyhedron::BuildOptions read_options(const fcg_load_options *in) {
     b.weld_tolerance = o.weld_tolerance;
     b.coplanar_angle_rad = o.coplanar_angle_rad;
     b.coplanar_distance = o.coplanar_distance;
-    return b;
+    fcg::mesh::ReadOptions r;
+    r.allow_risky_formats = (o.flags & FCG_LOAD_ALLOW_RISKY_FORMATS) != 0;
+    return {b, r};
 }
 
 fcg_status build(fcg_object **out, const fcg::mesh::TriangleMesh &mesh, const fcg::polyhedron::BuildOptions &b) {
@@ -68,12 +78,13 @@ FCG_API fcg_status fcg_load_options_init(fcg_load_options *opts, size_t struct_s
         require(opts != nullptr, "fcg_load_options_init: opts is NULL");
         require(struct_size >= sizeof(uint32_t) && struct_size <= 0xFFFF,
                 "fcg_load_options_init: struct_size must be sizeof(fcg_load_options)");
-        fcg_load_options d;
+        fcg_load_options d{};
         d.struct_size = static_cast<uint32_t>(struct_size);
         d.bodies = FCG_BODIES_LARGEST;
         d.weld_tolerance = 1e-9;
         d.coplanar_angle_rad = 1e-3;
         d.coplanar_distance = 1e-6;
+        d.flags = 0;
         // An older caller gets the fields it knows; a newer one zeros beyond ours.
         std::memset(opts, 0, struct_size);
         std::memcpy(opts, &d, struct_size < sizeof d ? struct_size : sizeof d);
@@ -87,8 +98,8 @@ FCG_API fcg_status fcg_object_load_file(fcg_object **out, const char *path, cons
     return guarded(nullptr, [&] {
         require(out != nullptr, "fcg_object_load_file: out is NULL");
         require(path != nullptr, "fcg_object_load_file: path is NULL");
-        const auto b = read_options(opts);
-        return build(out, fcg::mesh::read_mesh_file(path), b);
+        const auto s = read_options(opts);
+        return build(out, fcg::mesh::read_mesh_file(path, s.read), s.build);
     });
 }
 
@@ -100,8 +111,8 @@ FCG_API fcg_status fcg_object_load_memory(fcg_object **out, const void *data, si
         require(data != nullptr || size == 0, "fcg_object_load_memory: data is NULL");
         require(!format_hint || std::strlen(format_hint) < 16,
                 "fcg_object_load_memory: format_hint must be a file extension such as \"stl\"");
-        const auto b = read_options(opts);
-        return build(out, fcg::mesh::read_mesh_memory(data, size, format_hint ? format_hint : ""), b);
+        const auto s = read_options(opts);
+        return build(out, fcg::mesh::read_mesh_memory(data, size, format_hint ? format_hint : "", s.read), s.build);
     });
 }
 
@@ -114,7 +125,7 @@ FCG_API fcg_status fcg_object_create(fcg_object **out, const double *vertices, s
         require(triangles != nullptr || num_triangles == 0, "fcg_object_create: triangles is NULL");
         require(num_vertices <= 0xFFFFFFFFull, "fcg_object_create: more than 2^32 vertices");
         require(num_triangles <= (size_t{1} << 31), "fcg_object_create: more than 2^31 triangles");
-        const auto b = read_options(opts);
+        const auto b = read_options(opts).build;
         fcg::mesh::TriangleMesh m;
         m.vertices.reserve(num_vertices);
         for (size_t i = 0; i < num_vertices; ++i)

@@ -2,17 +2,25 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/commonMetaData.h>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include "common/error.h"
+#include "common/text.h"
+#include "mesh/import_guard.h"
+#include "mesh/large_stack.h"
 
 namespace fcg::mesh {
 namespace {
@@ -24,9 +32,23 @@ namespace {
 constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                   aiProcess_SortByPType | aiProcess_ValidateDataStructure;
 
-void configure(Assimp::Importer &importer) {
-    // Keep the file's own axes: no up-axis rotation for COLLADA.
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+// For loads from memory: any other file the data names (a material, a
+// buffer, an animation) is refused rather than looked up in the process's
+// working directory.
+class NoFilesIOSystem : public Assimp::IOSystem {
+public:
+    bool Exists(const char *) const override { return false; }
+    char getOsSeparator() const override { return '/'; }
+    Assimp::IOStream *Open(const char *, const char *) override { return nullptr; }
+    void Close(Assimp::IOStream *stream) override { delete stream; }
+};
+
+void refuse_risky(const std::string &extension, const std::string &what, bool allow_risky) {
+    if (!allow_risky && is_risky_extension(extension))
+        fail(FCG_E_FORMAT, "cannot read " + what + ": the ." + extension +
+                               " importer of assimp 5.2.5 has known memory-safety bugs on malformed files, so "
+                               "libfcg disables it; convert the mesh to STL, OBJ, PLY, OFF or glTF, or set "
+                               "FCG_LOAD_ALLOW_RISKY_FORMATS if you trust the file");
 }
 
 struct Counts {
@@ -36,7 +58,7 @@ struct Counts {
 
 void append_node(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent,
                  TriangleMesh &out, Counts &counts, int depth) {
-    if (depth > 1000) fail(FCG_E_FORMAT, "the file's node hierarchy is deeper than 1000 levels");
+    if (depth > 100000) fail(FCG_E_FORMAT, "the file's node hierarchy is deeper than 100000 levels");
     const aiMatrix4x4 transform = parent * node.mTransformation;
     // A mirroring transform turns the winding over; undo that so outward stays outward.
     const bool mirrored = transform.Determinant() < 0;
@@ -67,10 +89,29 @@ void append_node(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &pa
         append_node(scene, *node.mChildren[c], transform, out, counts, depth + 1);
 }
 
+bool is_collada(const aiScene &scene) {
+    aiString format;
+    return scene.mMetaData && scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
+           std::string(format.C_Str()).find("Collada") != std::string::npos;
+}
+
 TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
     TriangleMesh out;
     Counts counts;
-    if (scene.mRootNode) append_node(scene, *scene.mRootNode, aiMatrix4x4(), out, counts, 0);
+    aiMatrix4x4 root_parent;
+    if (scene.mRootNode && is_collada(scene) && !scene.mRootNode->mTransformation.IsIdentity()) {
+        // assimp's COLLADA importer puts the file's <unit meter="..."> scale
+        // (and nothing else, with the up axis ignored) into the root node;
+        // undo it so coordinates stay in the file's own units.
+        const aiMatrix4x4 &r = scene.mRootNode->mTransformation;
+        const double unit = std::cbrt(std::abs(static_cast<double>(r.Determinant())));
+        root_parent = r;
+        root_parent.Inverse();
+        out.warnings.push_back("the COLLADA file declares a unit of " + fcg::number_text(unit, 6) +
+                               " m; coordinates are kept in the file's units (multiply by " +
+                               fcg::number_text(unit, 6) + " for metres)");
+    }
+    if (scene.mRootNode) append_node(scene, *scene.mRootNode, root_parent, out, counts, 0);
     if (out.triangles.empty()) {
         std::string msg = what + " holds no triangles";
         if (counts.points || counts.lines)
@@ -96,7 +137,7 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
 
 }  // namespace
 
-TriangleMesh read_mesh_file(const std::string &path) {
+TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options) {
     const std::string what = "'" + path + "'";
     struct stat st {};
     if (path.empty()) fail(FCG_E_IO, "no mesh file given (empty path)");
@@ -111,21 +152,45 @@ TriangleMesh read_mesh_file(const std::string &path) {
     }
     if (st.st_size == 0) fail(FCG_E_FORMAT, "cannot read " + what + ": the file is empty (0 bytes)");
 
-    Assimp::Importer importer;
-    configure(importer);
-    const aiScene *scene = importer.ReadFile(path, kImportFlags);
-    if (!scene) import_failed(importer, what);
-    return scene_to_mesh(*scene, what);
+    const std::string ext = file_extension(path);
+    refuse_risky(ext, what, options.allow_risky_formats);
+    {
+        char head[4096];
+        std::size_t n = 0;
+        if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
+            n = std::fread(head, 1, sizeof head, f);
+            std::fclose(f);
+        }
+        check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
+    }
+    TriangleMesh mesh;
+    run_with_large_stack([&] {
+        Assimp::Importer importer;
+        harden_importer(importer, options.allow_risky_formats);
+        const aiScene *scene = importer.ReadFile(path, kImportFlags);
+        if (!scene) import_failed(importer, what);
+        mesh = scene_to_mesh(*scene, what);
+    });
+    return mesh;
 }
 
-TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::string &format_hint) {
+TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::string &format_hint,
+                              const ReadOptions &options) {
     const std::string what = "the mesh buffer" + (format_hint.empty() ? std::string() : " (" + format_hint + ")");
     if (size == 0) fail(FCG_E_FORMAT, "cannot read " + what + ": it is empty (0 bytes)");
-    Assimp::Importer importer;
-    configure(importer);
-    const aiScene *scene = importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
-    if (!scene) import_failed(importer, what);
-    return scene_to_mesh(*scene, what);
+    const std::string ext = file_extension("x." + format_hint);
+    refuse_risky(ext, what, options.allow_risky_formats);
+    check_header_counts(ext, static_cast<const char *>(data), std::min<std::size_t>(size, 4096), size, what);
+    TriangleMesh mesh;
+    run_with_large_stack([&] {
+        Assimp::Importer importer;
+        harden_importer(importer, options.allow_risky_formats);
+        importer.SetIOHandler(new NoFilesIOSystem);  // the Importer owns it
+        const aiScene *scene = importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
+        if (!scene) import_failed(importer, what);
+        mesh = scene_to_mesh(*scene, what);
+    });
+    return mesh;
 }
 
 }  // namespace fcg::mesh

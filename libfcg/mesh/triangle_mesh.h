@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,6 +18,7 @@ using Triangle = std::array<uint32_t, 3>;
 struct TriangleMesh {
     std::vector<Eigen::Vector3d> vertices;
     std::vector<Triangle> triangles;
+    std::vector<std::string> warnings;  // what the reader noticed (units, ...)
 };
 
 }  // namespace fcg::mesh

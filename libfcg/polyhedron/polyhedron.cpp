@@ -59,7 +59,8 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
 
     const mesh::WeldResult welded = mesh::weld_vertices(input, options.weld_tolerance * diag);
     mesh::Surface surface = mesh::repair_surface(welded.mesh, diag, options.bodies, P.report.repair);
-    P.warnings = P.report.repair.warnings;
+    P.warnings = input.warnings;
+    P.warnings.insert(P.warnings.end(), P.report.repair.warnings.begin(), P.report.repair.warnings.end());
     P.volume = surface.volume;
     P.center_of_mass = surface.centroid;
     P.bounds_min = P.bounds_max = surface.mesh.vertices[0];

@@ -41,6 +41,8 @@ std::vector<Known> corpus() {
         // L: the 2x2 square minus its [1,2]x[1,2] corner, extruded from z=-1 to z=2.
         {"L-prism", [] { return fcg::shapes::prism(fcg::shapes::l_shape(), -1, 2); }, 20, 8, 9, 2 * 3 + 8 * 3,
          {2.5 / 3, 2.5 / 3, 0.5}, 2},
+        // A frame: caps with a square hole, inner faces facing the hole.
+        {"frame", [] { return fcg::shapes::frame(); }, 32, 10, 8, 2 * 8 + 12 + 4, {1.5, 1.5, 0.5}, 2},
         // Far from the origin, odd proportions.
         {"far box", [] { return fcg::shapes::box({3, 0.5, 7}, {1000, -2000, 3000}); }, 12, 6, 10.5,
          2 * (1.5 + 21 + 3.5), {1000, -2000, 3000}, 0},
@@ -208,6 +210,30 @@ TEST(KnownShapes, LPrismCapsAreNonConvexWithTwoPiecesEach) {
         }
     }
     EXPECT_EQ(caps, 2);
+    fcg_object_destroy(obj);
+}
+
+TEST(KnownShapes, FrameCapsHaveAHoleAndConvexPieces) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::frame());
+    ASSERT_NE(obj, nullptr);
+    size_t nf = 0;
+    fcg_object_face_count(&nf, obj);
+    ASSERT_EQ(nf, 10u);
+    for (size_t f = 0; f < nf; ++f) {
+        const auto d = fcg::test::face_data(obj, f);
+        if (std::abs(d.normal[2]) > 0.99) {
+            ASSERT_EQ(d.loops.size(), 2u);  // outer square and the hole
+            EXPECT_EQ(d.loops[0].size() / 3, 4u);
+            EXPECT_EQ(d.loops[1].size() / 3, 4u);
+            EXPECT_NEAR(d.area, 8.0, 1e-12);
+            // A square ring needs four convex pieces; Hertel–Mehlhorn may use a few more.
+            EXPECT_GE(d.pieces.size(), 4u);
+            EXPECT_LE(d.pieces.size(), 6u);
+        } else {
+            EXPECT_EQ(d.loops.size(), 1u);
+            EXPECT_EQ(d.pieces.size(), 1u);
+        }
+    }
     fcg_object_destroy(obj);
 }
 

@@ -20,7 +20,7 @@ struct Outcome {
 Outcome load_file(const std::string &path, const fcg_load_options *opts = nullptr) {
     fcg_object *obj = nullptr;
     const fcg_status st = fcg_object_load_file(&obj, path.c_str(), opts);
-    return {st, fcg_last_error(), obj};
+    return {st, st == FCG_OK ? "" : fcg_last_error(), obj};
 }
 
 Outcome create(const Mesh &m, const fcg_load_options *opts = nullptr) {
@@ -282,6 +282,29 @@ TEST(Validation, FlatClosedSurfaceHasNoVolume) {
     const auto r = create(m);
     EXPECT_EQ(r.status, FCG_E_DEGENERATE);
     EXPECT_CONTAINS(r.message, "no volume");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Validation, RiskyFormatsNeedTheFlag) {
+    const char *md5 = "/usr/share/assimp/models/MD5/SimpleCube.md5mesh";
+    ASSERT_NE(std::fopen(md5, "rb"), nullptr) << "assimp-testmodels must be installed (tools/setup.sh)";
+    const auto refused = load_file(md5);
+    EXPECT_EQ(refused.status, FCG_E_FORMAT);
+    EXPECT_CONTAINS(refused.message, "known memory-safety bugs");
+    EXPECT_CONTAINS(refused.message, "FCG_LOAD_ALLOW_RISKY_FORMATS");
+    fcg_load_options o;
+    fcg_load_options_init(&o, sizeof o);
+    o.flags = FCG_LOAD_ALLOW_RISKY_FORMATS;
+    const auto allowed = load_file(md5, &o);
+    // With the flag the MD5 importer runs (this file is a real cube).
+    EXPECT_EQ(allowed.status, FCG_OK) << allowed.message;
+    EXPECT_EQ(allowed.message.find("known memory-safety bugs"), std::string::npos);
+    fcg_object_destroy(allowed.obj);
+    o.flags = 0x80;
+    EXPECT_EQ(load_file(md5, &o).status, FCG_E_INVALID_ARGUMENT);
 }
 
 }  // namespace

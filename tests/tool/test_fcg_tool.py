@@ -172,3 +172,61 @@ def test_warnings_reach_the_json(tool, tmp_path):
     assert abs(doc["volume"] - 1 / 6) < 1e-7
     r = run(tool, "faces", str(tmp_path / "inv.obj"))
     assert "warning:" in r.stdout and "inside out" in r.stdout
+
+
+def test_collada_unit_is_reported_not_applied(tool, tmp_path):
+    p = tmp_path / "cm.dae"
+    cube_dae(p, unit_meter=0.01)
+    r = run(tool, "faces", "--json", str(p))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert abs(doc["volume"] - 1) < 1e-6  # the file's numbers, not metres
+    assert any("unit of 0.01 m" in w for w in doc["warnings"]), doc["warnings"]
+
+
+def deep_gltf(path, depth):
+    """A cube under a chain of `depth` nested nodes."""
+    v = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    idx = [i for a, b, c, d in quads for i in (a, b, c, a, c, d)]
+    blob = b"".join(struct.pack("<3f", *p) for p in v) + b"".join(struct.pack("<H", i) for i in idx)
+    nodes = [{"children": [i + 1]} for i in range(depth)] + [{"mesh": 0}]
+    doc = {
+        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": nodes,
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "buffers": [{"byteLength": len(blob),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 96},
+                        {"buffer": 0, "byteOffset": 96, "byteLength": 72}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3",
+                       "min": [0, 0, 0], "max": [1, 1, 1]},
+                      {"bufferView": 1, "componentType": 5123, "count": 36, "type": "SCALAR"}],
+    }
+    path.write_text(json.dumps(doc))
+
+
+def test_deeply_nested_nodes_do_not_crash(tool, tmp_path):
+    # 20,000 levels overflow an ordinary stack inside assimp; libfcg imports
+    # on a large stack, so this loads.
+    p = tmp_path / "deep.gltf"
+    deep_gltf(p, 20000)
+    r = run(tool, "faces", "--json", str(p))
+    assert r.returncode == 0, r.stderr[-500:]
+    assert json.loads(r.stdout)["faces"] == 6
+
+
+def test_header_count_bombs_are_refused_before_allocating(tool, tmp_path):
+    (tmp_path / "bomb.off").write_text("OFF\n200000000 1 0\n0 0 0\n")
+    r = run(tool, "faces", str(tmp_path / "bomb.off"))
+    assert r.returncode == 2 and "header claims 200000000 vertices" in r.stderr
+    (tmp_path / "bomb.ply").write_text("ply\nformat ascii 1.0\nelement vertex 200000000\nproperty float x\n"
+                                       "property float y\nproperty float z\nend_header\n0 0 0\n")
+    r = run(tool, "faces", str(tmp_path / "bomb.ply"))
+    assert r.returncode == 2 and "header claims 200000000 vertex" in r.stderr
+
+
+def test_risky_formats_are_refused_by_default(tool, tmp_path):
+    # A self-referencing LightWave scene overflows assimp 5.2.5's stack.
+    (tmp_path / "self.lws").write_text("LWSC\n3\n\nLoadObjectLayer 1 self.lws\n")
+    r = run(tool, "faces", str(tmp_path / "self.lws"))
+    assert r.returncode == 2 and "known memory-safety bugs" in r.stderr

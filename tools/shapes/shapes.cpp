@@ -174,6 +174,28 @@ Mesh prism(const std::vector<std::array<double, 2>> &poly, double z0, double z1)
 
 std::vector<std::array<double, 2>> l_shape() { return {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}; }
 
+Mesh frame() {
+    Mesh m;
+    const double o[4][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}}, in[4][2] = {{1, 1}, {2, 1}, {2, 2}, {1, 2}};
+    for (double z : {0.0, 1.0}) {
+        for (auto &p : o) m.vertices.push_back({p[0], p[1], z});
+        for (auto &p : in) m.vertices.push_back({p[0], p[1], z});
+    }
+    // Vertex ids: bottom outer 0-3, bottom inner 4-7, top outer 8-11, top inner 12-15.
+    for (uint32_t i = 0; i < 4; ++i) {
+        const uint32_t j = (i + 1) % 4;
+        m.triangles.push_back({8 + i, 8 + j, 12 + j});  // top ring, counter-clockwise from +z
+        m.triangles.push_back({8 + i, 12 + j, 12 + i});
+        m.triangles.push_back({i, 4 + j, j});            // bottom ring, seen from -z
+        m.triangles.push_back({i, 4 + i, 4 + j});
+        m.triangles.push_back({i, j, 8 + j});            // outer sides
+        m.triangles.push_back({i, 8 + j, 8 + i});
+        m.triangles.push_back({4 + i, 12 + j, 4 + j});   // inner sides, facing the hole
+        m.triangles.push_back({4 + i, 12 + i, 12 + j});
+    }
+    return m;
+}
+
 Mesh transformed(Mesh m, double scale, Point t) {
     for (auto &p : m.vertices)
         for (int k = 0; k < 3; ++k) p[k] = scale * p[k] + t[k];

@@ -31,6 +31,8 @@ Mesh box(Point size, Point center);
 // A right prism over a simple counter-clockwise polygon (x, y) from z0 to z1.
 Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double z1);
 std::vector<std::array<double, 2>> l_shape();  // L: 2x2 square minus a 1x1 corner
+// A square frame: [0,3]^2 minus [1,2]^2, from z=0 to z=1 (caps with a hole; genus 1).
+Mesh frame();
 
 // Apply x -> s * x + t.
 Mesh transformed(Mesh m, double scale, Point translate);

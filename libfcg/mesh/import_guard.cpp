@@ -1,0 +1,123 @@
+#include "mesh/import_guard.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+#include <assimp/BaseImporter.h>
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/importerdesc.h>
+
+#include "common/error.h"
+
+namespace fcg::mesh {
+namespace {
+
+// Extensions of the importers removed by default (see the header).
+const char *const kRisky[] = {"lws", "lwo", "lxo", "md5mesh", "md5anim", "md5camera", "mdl", "hmp", "md2", "md3",
+                              "smd", "vta", "irr", "irrmesh", "ogex", "ase", "ask", "csm", "blend", "ifc",
+                              "ifczip", "stp", "mdc", "pk3", "bsp"};
+
+std::string lower(std::string s) {
+    for (char &c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+std::string file_extension(const std::string &path) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    return lower(path.substr(dot + 1));
+}
+
+bool is_risky_extension(const std::string &extension) {
+    const std::string e = lower(extension);
+    return std::any_of(std::begin(kRisky), std::end(kRisky), [&](const char *r) { return e == r; });
+}
+
+std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky) {
+    // Keep the file's own axes: no up-axis rotation for COLLADA.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+    // Bone pyramids that assimp invents for skeletons are not geometry.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    // From memory, SMD's animation list re-reads the buffer once per line.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_SMD_LOAD_ANIMATION_LIST, false);
+    if (allow_risky) return 0;
+    std::vector<Assimp::BaseImporter *> remove;
+    for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+        const aiImporterDesc *d = importer.GetImporterInfo(i);
+        if (!d || !d->mFileExtensions) continue;
+        std::istringstream exts(d->mFileExtensions);
+        std::string e;
+        bool risky = false;
+        while (exts >> e) risky |= is_risky_extension(e);
+        if (risky) remove.push_back(importer.GetImporter(i));
+    }
+    std::size_t removed = 0;
+    for (Assimp::BaseImporter *imp : remove)
+        if (imp && importer.UnregisterLoader(imp) == aiReturn_SUCCESS) {
+            delete imp;  // the Importer no longer owns it
+            ++removed;
+        }
+    return removed;
+}
+
+void check_header_counts(const std::string &extension, const char *head, std::size_t head_size,
+                         std::size_t total_size, const std::string &what) {
+    const std::string text(head, head_size);
+    auto too_many = [&](unsigned long long claimed, unsigned long long min_bytes, const char *kind) {
+        if (claimed > 0 && claimed > total_size / std::max<unsigned long long>(min_bytes, 1))
+            fail(FCG_E_FORMAT, "cannot read " + what + ": its header claims " + std::to_string(claimed) + " " + kind +
+                                   " but the data holds only " + std::to_string(total_size) +
+                                   " bytes (a truncated or corrupt file)");
+    };
+    if (extension == "off") {
+        // "OFF" (maybe with prefixes such as "COFF"), then "nv nf ne".
+        std::istringstream in(text);
+        std::string magic;
+        unsigned long long nv = 0, nf = 0;
+        in >> magic;
+        while (in.peek() == '\n' || in.peek() == ' ' || in.peek() == '\r') in.get();
+        while (in.peek() == '#') {
+            std::string skip;
+            std::getline(in, skip);
+        }
+        if (in >> nv >> nf) {
+            too_many(nv, 6, "vertices");  // "0 0 0\n"
+            too_many(nf, 4, "faces");     // "3 0 1 2" shares no bytes with vertices
+        }
+        return;
+    }
+    if (extension == "ply") {
+        std::istringstream in(text);
+        std::string line;
+        unsigned long long claimed = 0;
+        std::string kind;
+        std::size_t props = 0;
+        auto close = [&] {
+            if (!kind.empty()) too_many(claimed, std::max<std::size_t>(props, 1), kind.c_str());
+        };
+        while (std::getline(in, line)) {
+            std::istringstream l(line);
+            std::string w;
+            l >> w;
+            if (w == "element") {
+                close();
+                l >> kind >> claimed;
+                props = 0;
+            } else if (w == "property") {
+                ++props;
+            } else if (w == "end_header") {
+                break;
+            }
+        }
+        close();
+    }
+}
+
+}  // namespace fcg::mesh
