@@ -17,7 +17,7 @@ endfunction()
 
 add_library(fcg_core INTERFACE)
 # Layers, lowest first. Each folder's CMakeLists.txt calls fcg_part().
-set(FCG_PARTS common geometry mesh polyhedron orientation verify)
+set(FCG_PARTS common geometry mesh polyhedron orientation verify pipeline)
 foreach(part ${FCG_PARTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

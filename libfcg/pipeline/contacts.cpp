@@ -1,0 +1,92 @@
+// Contact points (ALGORITHM.md section 4) of the three grasp types.
+#include <algorithm>
+
+#include "pipeline/internal.h"
+
+namespace fcg::pipeline::detail {
+
+Eigen::Vector3d line_plane(const Eigen::Vector3d &x, const Eigen::Vector3d &dir,
+                           const polyhedron::Face &face) {
+    // n_f lies inside the friction cone of the face (angle < 90 deg), so n . dir > 0.
+    const double t = (face.offset - face.normal.dot(x)) / face.normal.dot(dir);
+    return x + t * dir;
+}
+
+namespace {
+
+Grasp base(GraspType type, const Candidate &c, const std::array<const polyhedron::Face *, 4> &faces,
+           const std::array<Eigen::Vector3d, 4> &through) {
+    Grasp g;
+    g.type = type;
+    for (int i = 0; i < 4; ++i) {
+        g.contacts[i].normal = faces[i]->normal;
+        g.contacts[i].force_direction = c.n_f[i];
+        g.contacts[i].point = line_plane(through[i], c.n_f[i], *faces[i]);
+        g.beta[i] = c.beta[i];
+    }
+    g.quality = c.Q;
+    g.q1 = c.q1;
+    g.q2 = c.q2;
+    g.q3 = c.q3;
+    return g;
+}
+
+}  // namespace
+
+std::optional<Grasp> concurrent_grasp(const SetGeometry &s, const Candidate &c,
+                                      const std::array<const polyhedron::Face *, 4> &faces,
+                                      const Geometry &g) {
+    if (!s.DT) return std::nullopt;
+    const Eigen::Vector3d ct = s.DT->centroid();
+    const auto pi = s.DT->closestOnSegment(ct, g.com);
+    if (!pi) return std::nullopt;
+    return base(GraspType::kConcurrent, c, faces, {*pi, *pi, *pi, *pi});
+}
+
+std::optional<Grasp> flat_pencil_grasp(const SetGeometry &s, const Candidate &c,
+                                       const std::array<const polyhedron::Face *, 4> &faces,
+                                       const Geometry &g, Eigen::Vector3d &p1, Eigen::Vector3d &p2) {
+    if (s.pairing < 0 || !s.CD || !s.part_a || !s.part_b) return std::nullopt;
+    const auto pi = s.CD->closestOnSegment(s.CD->centroid(), g.com);
+    if (!pi) return std::nullopt;
+    // L_n through P_I along n_I crosses both parts (they share their projection along n_I).
+    const auto ia = s.part_a->intersectLine(*pi, s.n_I);
+    const auto ib = s.part_b->intersectLine(*pi, s.n_I);
+    if (!ia || !ib) return std::nullopt;
+    p1 = *pi + 0.5 * (ia->t0 + ia->t1) * s.n_I;
+    p2 = *pi + 0.5 * (ib->t0 + ib->t1) * s.n_I;
+    const auto &q = kPairings[s.pairing];
+    std::array<Eigen::Vector3d, 4> through;
+    through[q[0]] = through[q[1]] = p1;
+    through[q[2]] = through[q[3]] = p2;
+    return base(GraspType::kFlatPencil, c, faces, through);
+}
+
+double regulus_room(const SetGeometry &s, const Candidate &c, const Eigen::Vector3d &p1,
+                    const Eigen::Vector3d &p2) {
+    const auto &q = kPairings[c.pairing];
+    const Eigen::Vector3d u = c.n_f[q[0]].cross(c.n_f[q[1]]).normalized();
+    const Eigen::Vector3d w = c.n_f[q[2]].cross(c.n_f[q[3]]).normalized();
+    const auto s1 = s.pair[pair_index(q[0], q[1])]->intersectLine(p1, u);
+    const auto s2 = s.pair[pair_index(q[2], q[3])]->intersectLine(p2, w);
+    if (!s1 || !s2) return 0.0;
+    const double dm = std::min({s1->t1, -s1->t0, s2->t1, -s2->t0});
+    return std::max(dm, 0.0);
+}
+
+Grasp regulus_grasp(const Candidate &c, const std::array<const polyhedron::Face *, 4> &faces,
+                    const Eigen::Vector3d &p1, const Eigen::Vector3d &p2, double d) {
+    const auto &q = kPairings[c.pairing];
+    const Eigen::Vector3d u = c.n_f[q[0]].cross(c.n_f[q[1]]).normalized();
+    const Eigen::Vector3d w = c.n_f[q[2]].cross(c.n_f[q[3]]).normalized();
+    std::array<Eigen::Vector3d, 4> through;
+    through[q[0]] = p1 + d * u;
+    through[q[1]] = p1 - d * u;
+    through[q[2]] = p2 + d * w;
+    through[q[3]] = p2 - d * w;
+    Grasp g = base(GraspType::kRegulus, c, faces, through);
+    g.regulus_offset = d;
+    return g;
+}
+
+}  // namespace fcg::pipeline::detail

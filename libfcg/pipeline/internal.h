@@ -1,0 +1,151 @@
+// Internal building blocks of the grasp pipeline (not part of the contract in
+// planner.h). One job per source file:
+//   options.cpp       validation and defaults of PlanOptions
+//   shrunk_faces.cpp  convex pieces shrunk by the edge margin
+//   position.cpp      prisms D_i, pair intersections, pairings, D_T
+//   quality.cpp       C_D per pairing, and q1 q2 q3 over all valid sets
+//   contacts.cpp      contact points of concurrent / flat-pencil / regulus grasps
+//   check.cpp         verification of a constructed grasp
+//   planner.cpp       the search and the stats
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/polytope.h"
+#include "geometry/prism.h"
+#include "geometry/tolerance.h"
+#include "geometry/types.h"
+#include "orientation/orientation.h"
+#include "pipeline/planner.h"
+#include "polyhedron/polyhedron.h"
+
+namespace fcg::pipeline::detail {
+
+// ---- options.cpp
+struct Resolved {
+    double mu = 0;
+    unsigned types = kAllGraspTypes;
+    unsigned k = 1;
+    int cone_edges = 8;
+    double margin = 0;
+    Eigen::Vector3d com{0, 0, 0};
+    double torque_scale = 1;
+    double time_budget_s = 0;
+    uint64_t max_face_sets = 0;
+};
+// Throws fcg::Error(FCG_E_INVALID_ARGUMENT) naming the bad field.
+Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions &options);
+
+// ---- shrunk_faces.cpp
+// A face that can hold a finger: its convex pieces shrunk by the margin
+// (validated Polygon3, loop CCW about the OUTWARD normal), largest first.
+struct ShrunkFace {
+    uint32_t face = 0;
+    std::vector<geometry::Polygon3> pieces;
+    std::vector<double> areas;
+};
+// Pieces that vanish are dropped; faces left without a piece are not returned
+// (excluded counts them).
+std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
+                                     const geometry::Tolerance &tol, uint64_t &excluded);
+// One convex polygon (CCW about outward) shrunk by `margin` in its plane;
+// nullopt when nothing of area is left.
+std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
+                                                           const Eigen::Vector3d &outward, double margin,
+                                                           double eps);
+// Whether p (in the plane) lies inside the convex loop (CCW about outward), within tol.
+bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
+                    const Eigen::Vector3d &p, double tol);
+
+// ---- position.cpp / quality.cpp
+// The pairings {jk | rh} of the four fingers 0..3.
+constexpr std::array<std::array<int, 4>, 3> kPairings{{{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}}};
+
+struct Geometry {
+    geometry::Box box;
+    geometry::Tolerance tol;
+    Eigen::Vector3d com;
+};
+
+// Everything the position and quality stages build for one face set with a
+// chosen piece per face. Polytopes are optional only because they have no
+// default constructor.
+struct SetGeometry {
+    std::array<std::optional<geometry::ConvexPolytope>, 4> D;
+    std::array<std::optional<geometry::ConvexPolytope>, 6> pair;  // index pair_index(a, b)
+    std::optional<geometry::ConvexPolytope> DT;                  // when 3-D
+    bool concurrent = false;
+    int pairing = -1;            // best valid pairing (largest V_c), -1 none
+    std::array<bool, 3> pairing_valid{};
+    Eigen::Vector3d n_I{0, 0, 0};
+    // Quality region of the chosen pairing (or D_T for a concurrent-only set).
+    std::optional<geometry::ConvexPolytope> part_a, part_b, CD;
+    double V_c = 0, d_c = 0;
+};
+int pair_index(int a, int b);
+
+// Position stage: prisms, pair intersections, pairings (projection overlap),
+// D_T. Returns false (set invalid) when no pairing and no D_T.
+bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
+                       const orientation::Quad &n_f, const Geometry &g, SetGeometry &out,
+                       double &time_quality_s);
+
+// C_D of one pairing: part_a = D'∩D''∩D_j∩D_k, part_b = D'∩D''∩D_r∩D_h,
+// CD = conv(part_a ∪ part_b). False when a part is empty.
+bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexPolytope &prh,
+                    const Eigen::Vector3d &n_I, const Geometry &g,
+                    std::optional<geometry::ConvexPolytope> &part_a,
+                    std::optional<geometry::ConvexPolytope> &part_b,
+                    std::optional<geometry::ConvexPolytope> &cd);
+
+// A valid set as the search keeps it (scalars only; the geometry is rebuilt
+// for the sets that get contacts).
+struct Candidate {
+    std::array<uint32_t, 4> slots{};   // indices into the ShrunkFace list
+    std::array<int, 4> piece{};
+    orientation::Quad n_f;
+    std::array<double, 4> beta{};
+    double q3 = 0;
+    bool concurrent = false;
+    int pairing = -1;
+    double V_c = 0, d_c = 0;
+    double q1 = 0, q2 = 0, Q = 0;
+    uint64_t order = 0;  // lexicographic rank of the set (tie-break)
+};
+// q1, q2, Q from the maxima over all candidates; sorts best first (Q, then order).
+void score_and_rank(std::vector<Candidate> &candidates);
+
+// ---- contacts.cpp
+struct Built {
+    Grasp grasp;
+};
+// Contact points on the face planes: the line x + t n_f meets n . x = offset.
+Eigen::Vector3d line_plane(const Eigen::Vector3d &x, const Eigen::Vector3d &dir,
+                           const polyhedron::Face &face);
+std::optional<Grasp> concurrent_grasp(const SetGeometry &s, const Candidate &c,
+                                      const std::array<const polyhedron::Face *, 4> &faces,
+                                      const Geometry &g);
+// Flat-pencil contacts, plus the two meeting points (for the regulus).
+std::optional<Grasp> flat_pencil_grasp(const SetGeometry &s, const Candidate &c,
+                                       const std::array<const polyhedron::Face *, 4> &faces,
+                                       const Geometry &g, Eigen::Vector3d &p1, Eigen::Vector3d &p2);
+// Regulus with offset d (<= d_m).
+Grasp regulus_grasp(const Candidate &c, const std::array<const polyhedron::Face *, 4> &faces,
+                    const Eigen::Vector3d &p1, const Eigen::Vector3d &p2, double d);
+// d_m: the room around p1 along n_fj x n_fk inside D_j ∩ D_k, and around p2
+// along n_fr x n_fh inside D_r ∩ D_h.
+double regulus_room(const SetGeometry &s, const Candidate &c, const Eigen::Vector3d &p1,
+                    const Eigen::Vector3d &p2);
+
+// ---- check.cpp
+// Wrench-space test plus the geometric checks (on the plane, inside a shrunk
+// piece, four different faces). Fills epsilon and force_closure.
+bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
+                  const std::vector<ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
+                  const Resolved &opt, const geometry::Tolerance &tol);
+
+}  // namespace fcg::pipeline::detail

@@ -1,0 +1,49 @@
+// PlanOptions: validation and defaults.
+#include <cmath>
+#include <sstream>
+
+#include "common/error.h"
+#include "pipeline/internal.h"
+
+namespace fcg::pipeline::detail {
+
+namespace {
+[[noreturn]] void bad(const std::string &m) { fail(FCG_E_INVALID_ARGUMENT, "plan_grasps: " + m); }
+}  // namespace
+
+Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions &o) {
+    Resolved r;
+    if (!std::isfinite(o.mu) || o.mu < 0) {
+        std::ostringstream s;
+        s << "mu must be finite and >= 0 (got " << o.mu << ")";
+        bad(s.str());
+    }
+    if (o.grasp_types == 0 || (o.grasp_types & ~kAllGraspTypes) != 0)
+        bad("grasp_types must be a non-zero mask of concurrent (1), flat-pencil (2), regulus (4) (got " +
+            std::to_string(o.grasp_types) + ")");
+    if (o.max_face_sets_returned < 1) bad("max_face_sets_returned must be >= 1");
+    if (o.cone_edges < 3 || o.cone_edges > 64)
+        bad("cone_edges must be in 3..64 (got " + std::to_string(o.cone_edges) + ")");
+    if (!std::isfinite(o.edge_margin)) bad("edge_margin must be finite (< 0 selects the default)");
+    if (o.center_of_mass && !o.center_of_mass->allFinite()) bad("center_of_mass must be finite");
+    if (!std::isfinite(o.time_budget_s) || o.time_budget_s < 0)
+        bad("time_budget_s must be finite and >= 0 (0: no budget)");
+    if (!(object.length_scale > 0) || !std::isfinite(object.length_scale))
+        bad("object has no valid length scale");
+    if (object.faces.size() < 4) bad("object has fewer than four faces");
+
+    r.mu = o.mu;
+    r.types = o.grasp_types;
+    r.k = o.max_face_sets_returned;
+    r.cone_edges = o.cone_edges;
+    r.margin = o.edge_margin < 0 ? 0.02 * object.length_scale : o.edge_margin;
+    r.com = o.center_of_mass ? *o.center_of_mass : object.center_of_mass;
+    double ts = 0;
+    for (const auto &v : object.vertices) ts = std::max(ts, (v - r.com).norm());
+    r.torque_scale = ts > 0 ? ts : object.length_scale;
+    r.time_budget_s = o.time_budget_s;
+    r.max_face_sets = o.max_face_sets;
+    return r;
+}
+
+}  // namespace fcg::pipeline::detail

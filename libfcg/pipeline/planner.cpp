@@ -1,0 +1,225 @@
+// The search: every 4-subset of the faces that can hold a finger, in
+// lexicographic order, through orientation and position; the valid sets
+// ranked by Q; contacts for the best K sets; verification; stats.
+//
+// Faces with several shrunk convex pieces: D_i is not convex, so instead of
+// the union of prisms each combination of one piece per face is tried when
+// there are at most kMaxPieceCombos combinations (the combination with a
+// valid pairing, then concurrency, then the largest V_c wins); beyond that
+// only the largest piece of each face is used. Both are conservative (they
+// may miss sets the union would accept), never unsound: the contacts lie in
+// the chosen pieces.
+//
+// Single-threaded: options.threads is accepted and ignored, so results
+// trivially do not depend on it.
+#include <algorithm>
+#include <chrono>
+
+#include "pipeline/internal.h"
+#include "pipeline/planner.h"
+
+namespace fcg::pipeline {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr int kMaxPieceCombos = 16;
+constexpr int kRegulusHalvings = 12;
+
+uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
+
+// Better combination of pieces for one face set.
+bool better(const detail::SetGeometry &a, const detail::SetGeometry &b) {
+    if ((a.pairing >= 0) != (b.pairing >= 0)) return a.pairing >= 0;
+    if (a.concurrent != b.concurrent) return a.concurrent;
+    return a.V_c > b.V_c;
+}
+
+}  // namespace
+
+PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
+    const auto t_start = Clock::now();
+    const detail::Resolved opt = detail::resolve_options(object, options);
+    PlanResult result;
+    PlanStats &st = result.stats;
+    st.edge_margin = opt.margin;
+    st.torque_scale = opt.torque_scale;
+    st.center_of_mass = opt.com;
+
+    const geometry::Tolerance tol(object.length_scale);
+    const Eigen::Vector3d centre = 0.5 * (object.bounds_min + object.bounds_max);
+    const double half = 1.5 * object.length_scale + (opt.com - centre).cwiseAbs().maxCoeff();
+    const detail::Geometry g{geometry::Box::cube(centre, half), tol, opt.com};
+
+    const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
+    const uint32_t n = static_cast<uint32_t>(shrunk.size());
+    st.face_sets_total = choose4(n);
+
+    // ---- search
+    std::vector<detail::Candidate> candidates;
+    bool stopped = false;
+    uint64_t order = 0;
+    double t_orient = 0, t_pos = 0, t_qual = 0;
+    for (uint32_t a = 0; a < n && !stopped; ++a)
+        for (uint32_t b = a + 1; b < n && !stopped; ++b)
+            for (uint32_t c = b + 1; c < n && !stopped; ++c)
+                for (uint32_t d = c + 1; d < n; ++d, ++order) {
+                    if ((opt.max_face_sets && st.face_sets_examined >= opt.max_face_sets) ||
+                        (opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s)) {
+                        stopped = true;
+                        break;
+                    }
+                    ++st.face_sets_examined;
+                    const std::array<uint32_t, 4> slots{a, b, c, d};
+                    orientation::Quad normals;
+                    for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                    auto t0 = Clock::now();
+                    const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu);
+                    t_orient += since(t0);
+                    if (!o.accepted) continue;
+                    ++st.orientation_ok;
+
+                    t0 = Clock::now();
+                    double tq = 0;
+                    std::array<int, 4> counts;
+                    int combos = 1;
+                    for (int i = 0; i < 4; ++i) {
+                        counts[i] = static_cast<int>(shrunk[slots[i]].pieces.size());
+                        combos *= counts[i];
+                        if (combos > kMaxPieceCombos) break;
+                    }
+                    if (combos > kMaxPieceCombos) counts = {1, 1, 1, 1}, combos = 1;
+                    std::optional<detail::SetGeometry> best;
+                    std::array<int, 4> best_piece{};
+                    for (int k = 0; k < combos; ++k) {
+                        std::array<int, 4> piece;
+                        int rest = k;
+                        for (int i = 3; i >= 0; --i) piece[i] = rest % counts[i], rest /= counts[i];
+                        std::array<const geometry::Polygon3 *, 4> polys;
+                        for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
+                        detail::SetGeometry sg;
+                        if (!detail::evaluate_position(polys, o.n_f, g, sg, tq)) continue;
+                        if (!best || better(sg, *best)) best = std::move(sg), best_piece = piece;
+                    }
+                    t_pos += since(t0) - tq;
+                    t_qual += tq;
+                    if (!best) continue;
+                    ++st.position_ok;
+                    if (best->concurrent) ++st.concurrent_ok;
+                    detail::Candidate cand;
+                    cand.slots = slots;
+                    cand.piece = best_piece;
+                    cand.n_f = o.n_f;
+                    cand.beta = o.beta;
+                    cand.q3 = o.q3;
+                    cand.concurrent = best->concurrent;
+                    cand.pairing = best->pairing;
+                    cand.V_c = best->V_c;
+                    cand.d_c = best->d_c;
+                    cand.order = order;
+                    candidates.push_back(cand);
+                }
+    st.complete = !stopped;
+    {
+        const auto t0 = Clock::now();
+        detail::score_and_rank(candidates);
+        t_qual += since(t0);
+    }
+    st.time_orientation_s = t_orient;
+    st.time_position_s = t_pos;
+    st.time_quality_s = t_qual;
+
+    // ---- contacts and verification for the best K sets that yield a grasp
+    double t_cont = 0, t_ver = 0;
+    unsigned sets_done = 0;
+    bool any_type_available = false;
+    for (const auto &cand : candidates) {
+        if (sets_done >= opt.k) break;
+        const bool want_c = cand.concurrent && (opt.types & unsigned(GraspType::kConcurrent));
+        const bool want_f = cand.pairing >= 0 && (opt.types & unsigned(GraspType::kFlatPencil));
+        const bool want_r = cand.pairing >= 0 && (opt.types & unsigned(GraspType::kRegulus));
+        if (!want_c && !want_f && !want_r) continue;
+        any_type_available = true;
+        auto t0 = Clock::now();
+        std::array<const geometry::Polygon3 *, 4> polys;
+        std::array<const polyhedron::Face *, 4> faces;
+        std::array<uint32_t, 4> ids;
+        for (int i = 0; i < 4; ++i) {
+            polys[i] = &shrunk[cand.slots[i]].pieces[cand.piece[i]];
+            ids[i] = shrunk[cand.slots[i]].face;
+            faces[i] = &object.faces[ids[i]];
+        }
+        detail::SetGeometry sg;
+        double tq = 0;
+        const bool ok = detail::evaluate_position(polys, cand.n_f, g, sg, tq);
+        t_cont += since(t0);
+        if (!ok) continue;  // cannot happen: same input as in the search
+
+        unsigned produced = 0;
+        auto accept = [&](std::optional<Grasp> gr) {
+            if (!gr) return false;
+            for (int i = 0; i < 4; ++i) gr->contacts[i].face = ids[i];
+            gr->faces = ids;
+            const auto tv = Clock::now();
+            const bool pass = detail::verify_grasp(*gr, object, shrunk, cand.slots, opt, tol);
+            t_ver += since(tv);
+            if (pass) {
+                result.grasps.push_back(*gr);
+                ++produced;
+            }
+            return pass;
+        };
+        if (want_c) {
+            t0 = Clock::now();
+            auto gr = detail::concurrent_grasp(sg, cand, faces, g);
+            t_cont += since(t0);
+            if (!accept(gr)) ++st.verification_rejected;
+        }
+        if (want_f || want_r) {
+            t0 = Clock::now();
+            Eigen::Vector3d p1, p2;
+            auto gr = detail::flat_pencil_grasp(sg, cand, faces, g, p1, p2);
+            t_cont += since(t0);
+            if (want_f && !accept(gr)) ++st.verification_rejected;
+            if (want_r) {
+                bool done = false;
+                if (gr) {
+                    double d = 0.5 * detail::regulus_room(sg, cand, p1, p2);
+                    for (int h = 0; h < kRegulusHalvings && d > 1e-6 * object.length_scale && !done; ++h, d *= 0.5) {
+                        t0 = Clock::now();
+                        Grasp rg = detail::regulus_grasp(cand, faces, p1, p2, d);
+                        t_cont += since(t0);
+                        done = accept(rg);
+                    }
+                }
+                if (!done) ++st.verification_rejected;
+            }
+        }
+        if (produced) ++sets_done;
+    }
+    st.time_contacts_s = t_cont;
+    st.time_verification_s = t_ver;
+
+    std::stable_sort(result.grasps.begin(), result.grasps.end(), [](const Grasp &x, const Grasp &y) {
+        if (x.quality != y.quality) return x.quality > y.quality;
+        return unsigned(x.type) < unsigned(y.type);
+    });
+    if (result.grasps.empty()) {
+        if (n < 4)
+            st.no_grasp_reason = "fewer than four faces can hold a finger after the edge margin";
+        else if (st.orientation_ok == 0)
+            st.no_grasp_reason = "no face set passed orientation";
+        else if (st.position_ok == 0)
+            st.no_grasp_reason = "no face set passed position";
+        else if (!any_type_available)
+            st.no_grasp_reason = "no valid face set admits the requested grasp types";
+        else
+            st.no_grasp_reason = "every constructed grasp failed verification";
+    }
+    st.time_total_s = since(t_start);
+    return result;
+}
+
+}  // namespace fcg::pipeline

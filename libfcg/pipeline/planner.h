@@ -1,0 +1,80 @@
+// The grasp pipeline of Prado & Suárez (2005) over a polyhedron: orientation,
+// position, quality, contact points, verification. This header is the
+// contract between the pipeline (libfcg/pipeline/) and the C API
+// (libfcg/capi/grasp.cpp); see /work/shared/ALGORITHM.md for the method.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "polyhedron/polyhedron.h"
+
+namespace fcg::pipeline {
+
+enum class GraspType : unsigned { kConcurrent = 1, kFlatPencil = 2, kRegulus = 4 };
+constexpr unsigned kAllGraspTypes = 7;
+
+struct PlanOptions {
+    double mu = -1;                       // required: >= 0 and finite, else fcg::Error
+    unsigned grasp_types = kAllGraspTypes;  // mask of GraspType; 0 or unknown bits: fcg::Error
+    unsigned max_face_sets_returned = 1;  // grasps for the best K face sets (>= 1)
+    int cone_edges = 8;                   // verification cone edges, 3..64
+    double edge_margin = -1;              // absolute; < 0: 2% of the bounding-box diagonal
+    std::optional<Eigen::Vector3d> center_of_mass;  // default: the volume centroid
+    unsigned threads = 0;                 // 0: all cores; results identical for any count
+    double time_budget_s = 0;             // 0: none
+    uint64_t max_face_sets = 0;           // 0: no cap
+};
+
+struct Contact {
+    uint32_t face = 0;
+    Eigen::Vector3d point{0, 0, 0};
+    Eigen::Vector3d normal{0, 0, 0};           // unit, inward
+    Eigen::Vector3d force_direction{0, 0, 0};  // n_f
+};
+
+struct Grasp {
+    GraspType type = GraspType::kConcurrent;
+    std::array<uint32_t, 4> faces{};
+    std::array<Contact, 4> contacts;
+    std::array<double, 4> beta{};  // cone half-angles around n_f
+    double quality = 0, q1 = 0, q2 = 0, q3 = 0;
+    double epsilon = 0;            // Ferrari–Canny, torques / torque_scale
+    bool force_closure = false;    // always true for returned grasps
+    double regulus_offset = 0;     // d actually used (regulus only)
+};
+
+struct PlanStats {
+    bool complete = false;
+    uint64_t face_sets_total = 0;
+    uint64_t face_sets_examined = 0;
+    uint64_t orientation_ok = 0;
+    uint64_t position_ok = 0;
+    uint64_t concurrent_ok = 0;
+    uint64_t verification_rejected = 0;
+    double edge_margin = 0;
+    double torque_scale = 0;
+    Eigen::Vector3d center_of_mass{0, 0, 0};
+    double time_orientation_s = 0, time_position_s = 0, time_quality_s = 0;
+    double time_contacts_s = 0, time_verification_s = 0, time_total_s = 0;
+    std::string no_grasp_reason;  // when grasps is empty: "no face set passed orientation", ...
+    // Added: faces left without any convex piece after the edge margin
+    // (excluded from the search). When !complete, q1 and q2 (hence Q) are
+    // relative to the maxima over the sets examined, not over all sets.
+    uint64_t faces_excluded = 0;
+};
+
+struct PlanResult {
+    std::vector<Grasp> grasps;  // best first: by Q, then type (concurrent, flat-pencil, regulus)
+    PlanStats stats;
+};
+
+// Throws fcg::Error (FCG_E_INVALID_ARGUMENT) for bad options.
+PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options);
+
+}  // namespace fcg::pipeline

@@ -1,0 +1,90 @@
+// Position stage (ALGORITHM.md section 2): full prisms D_i of the shrunk
+// pieces along n_fi, their pair intersections, the pairings {jk | rh} whose
+// pair regions overlap along n_I, and D_T = D_1 ∩ D_2 ∩ D_3 ∩ D_4.
+//
+// "Non-empty" means three-dimensional here (a polytope of positive volume
+// wider than eps): sets whose regions only touch are rejected, so that the
+// contacts built from them have room inside the shrunk faces.
+#include <chrono>
+
+#include "geometry/projection.h"
+#include "pipeline/internal.h"
+
+namespace fcg::pipeline::detail {
+
+int pair_index(int a, int b) {
+    if (a > b) std::swap(a, b);
+    static constexpr int idx[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+    return idx[a][b];
+}
+
+namespace {
+// Below this |a x b| the two force directions are taken as parallel: their
+// force plane, hence n_I, is undefined, and the pairing is skipped.
+constexpr double kParallel = 1e-9;
+}  // namespace
+
+bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
+                       const orientation::Quad &n_f, const Geometry &g, SetGeometry &out,
+                       double &time_quality_s) {
+    out = SetGeometry{};
+    for (int i = 0; i < 4; ++i) out.D[i] = geometry::prism(*pieces[i], n_f[i], g.box, g.tol);
+    std::array<bool, 6> solid{};
+    for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b) {
+            const int p = pair_index(a, b);
+            out.pair[p] = geometry::intersect(*out.D[a], *out.D[b]);
+            solid[p] = out.pair[p]->dimension() == 3;
+        }
+    // Rule 1: every D_j meets some other D_k.
+    for (int a = 0; a < 4; ++a) {
+        bool any = false;
+        for (int b = 0; b < 4; ++b)
+            if (b != a && solid[pair_index(a, b)]) any = true;
+        if (!any) return false;
+    }
+    if (solid[0] && solid[5]) {
+        geometry::ConvexPolytope dt = geometry::intersect(*out.pair[0], *out.pair[5]);
+        if (dt.dimension() == 3) {
+            out.concurrent = true;
+            out.DT = std::move(dt);
+        }
+    }
+    for (int p = 0; p < 3; ++p) {
+        const auto &q = kPairings[p];
+        const int jk = pair_index(q[0], q[1]), rh = pair_index(q[2], q[3]);
+        if (!solid[jk] || !solid[rh]) continue;
+        const Eigen::Vector3d u = n_f[q[0]].cross(n_f[q[1]]), w = n_f[q[2]].cross(n_f[q[3]]);
+        if (u.norm() < kParallel || w.norm() < kParallel) continue;
+        Eigen::Vector3d nI = u.normalized().cross(w.normalized());
+        if (nI.norm() < kParallel) continue;  // the two force planes coincide
+        nI.normalize();
+        if (geometry::overlapAlong(*out.pair[jk], *out.pair[rh], nI) != geometry::Overlap::Overlapping)
+            continue;
+        const auto t0 = std::chrono::steady_clock::now();
+        std::optional<geometry::ConvexPolytope> a, b, cd;
+        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], nI, g, a, b, cd);
+        time_quality_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!ok) continue;
+        out.pairing_valid[p] = true;
+        const double vc = cd->volume();
+        if (out.pairing < 0 || vc > out.V_c) {
+            out.pairing = p;
+            out.n_I = nI;
+            out.part_a = std::move(a);
+            out.part_b = std::move(b);
+            out.V_c = vc;
+            out.d_c = (cd->centroid() - g.com).norm();
+            out.CD = std::move(cd);
+        }
+    }
+    if (out.pairing < 0 && out.concurrent) {
+        // Concurrent-only set (every pairing degenerate): D_T stands in for C_D.
+        out.CD = out.DT;
+        out.V_c = out.DT->volume();
+        out.d_c = (out.DT->centroid() - g.com).norm();
+    }
+    return out.pairing >= 0 || out.concurrent;
+}
+
+}  // namespace fcg::pipeline::detail

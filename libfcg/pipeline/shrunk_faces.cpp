@@ -1,0 +1,107 @@
+// Edge margin: every convex piece shrunk inward in its plane (each edge moved
+// inward by the margin), so that a contact inside it is at least the margin
+// away from every edge of the piece. Pieces that vanish are dropped.
+#include <algorithm>
+
+#include "common/error.h"
+#include "pipeline/internal.h"
+
+namespace fcg::pipeline::detail {
+
+namespace {
+
+// Keep {x : a . x >= b} of a convex loop (Sutherland-Hodgman).
+std::vector<Eigen::Vector3d> clip(const std::vector<Eigen::Vector3d> &poly, const Eigen::Vector3d &a,
+                                  double b) {
+    std::vector<Eigen::Vector3d> out;
+    const size_t n = poly.size();
+    for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d &p = poly[i], &q = poly[(i + 1) % n];
+        const double sp = a.dot(p) - b, sq = a.dot(q) - b;
+        if (sp >= 0) out.push_back(p);
+        if ((sp >= 0) != (sq >= 0)) {
+            const double t = sp / (sp - sq);
+            out.push_back(p + t * (q - p));
+        }
+    }
+    return out;
+}
+
+double loop_area(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward) {
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    for (size_t i = 0; i < loop.size(); ++i) s += loop[i].cross(loop[(i + 1) % loop.size()]);
+    return 0.5 * s.dot(outward);
+}
+
+}  // namespace
+
+std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
+                                                           const Eigen::Vector3d &outward, double margin,
+                                                           double eps) {
+    std::vector<Eigen::Vector3d> poly = loop;
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n && poly.size() >= 3; ++i) {
+        const Eigen::Vector3d e = loop[(i + 1) % n] - loop[i];
+        if (e.norm() <= eps) continue;
+        const Eigen::Vector3d in = outward.cross(e).normalized();  // left of e, in the plane
+        poly = clip(poly, in, in.dot(loop[i]) + margin);
+    }
+    // Merge near-duplicate consecutive points.
+    std::vector<Eigen::Vector3d> out;
+    for (const auto &p : poly)
+        if (out.empty() || (p - out.back()).norm() > eps) out.push_back(p);
+    while (out.size() > 1 && (out.front() - out.back()).norm() <= eps) out.pop_back();
+    if (out.size() < 3) return std::nullopt;
+    // Something of area must be left: wider than ~1000 eps.
+    if (loop_area(out, outward) <= 1e6 * eps * eps) return std::nullopt;
+    return out;
+}
+
+bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
+                    const Eigen::Vector3d &p, double tol) {
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d e = loop[(i + 1) % n] - loop[i];
+        if (e.norm() == 0) continue;
+        const Eigen::Vector3d in = outward.cross(e).normalized();
+        if (in.dot(p - loop[i]) < -tol) return false;
+    }
+    return true;
+}
+
+std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
+                                     const geometry::Tolerance &tol, uint64_t &excluded) {
+    std::vector<ShrunkFace> result;
+    excluded = 0;
+    for (uint32_t f = 0; f < object.faces.size(); ++f) {
+        const auto &face = object.faces[f];
+        const Eigen::Vector3d outward = -face.normal;
+        ShrunkFace sf;
+        sf.face = f;
+        std::vector<std::pair<double, geometry::Polygon3>> kept;
+        for (const auto &piece : face.pieces) {
+            auto s = shrink_polygon(piece, outward, margin, tol.eps());
+            if (!s) continue;
+            try {
+                geometry::Polygon3 poly = geometry::validatePolygon({*s, outward}, tol);
+                kept.emplace_back(loop_area(poly.points, outward), std::move(poly));
+            } catch (const fcg::Error &) {
+                // A sliver the geometry layer does not accept: it cannot hold a finger.
+            }
+        }
+        std::stable_sort(kept.begin(), kept.end(),
+                         [](const auto &a, const auto &b) { return a.first > b.first; });
+        for (auto &k : kept) {
+            sf.areas.push_back(k.first);
+            sf.pieces.push_back(std::move(k.second));
+        }
+        if (sf.pieces.empty()) {
+            ++excluded;
+            continue;
+        }
+        result.push_back(std::move(sf));
+    }
+    return result;
+}
+
+}  // namespace fcg::pipeline::detail

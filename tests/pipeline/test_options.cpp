@@ -1,0 +1,66 @@
+// Bad options are refused with fcg::Error (FCG_E_INVALID_ARGUMENT).
+#include <limits>
+
+#include "common/error.h"
+#include "helpers.h"
+
+using namespace fcg;
+
+namespace {
+void expect_bad(const pipeline::PlanOptions &o, const char *what) {
+    static const polyhedron::Polyhedron cube = test::to_polyhedron(shapes::cube(1.0));
+    try {
+        pipeline::plan_grasps(cube, o);
+        ADD_FAILURE() << "accepted bad " << what;
+    } catch (const fcg::Error &e) {
+        EXPECT_EQ(e.code(), FCG_E_INVALID_ARGUMENT) << what;
+        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+}
+}  // namespace
+
+TEST(PlanOptions, BadValuesThrow) {
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    pipeline::PlanOptions o;  // mu = -1 by default: required
+    expect_bad(o, "mu");
+    o.mu = nan; expect_bad(o, "mu");
+    o.mu = inf; expect_bad(o, "mu");
+    o = test::opts(0.25); o.grasp_types = 0; expect_bad(o, "grasp_types");
+    o = test::opts(0.25); o.grasp_types = 8; expect_bad(o, "grasp_types");
+    o = test::opts(0.25); o.cone_edges = 2; expect_bad(o, "cone_edges");
+    o = test::opts(0.25); o.cone_edges = 65; expect_bad(o, "cone_edges");
+    o = test::opts(0.25); o.max_face_sets_returned = 0; expect_bad(o, "max_face_sets_returned");
+    o = test::opts(0.25); o.edge_margin = nan; expect_bad(o, "edge_margin");
+    o = test::opts(0.25); o.center_of_mass = Eigen::Vector3d(0, nan, 0); expect_bad(o, "center_of_mass");
+    o = test::opts(0.25); o.time_budget_s = -1; expect_bad(o, "time_budget_s");
+    o = test::opts(0.25); o.time_budget_s = nan; expect_bad(o, "time_budget_s");
+}
+
+TEST(PlanOptions, DefaultsReported) {
+    const auto cube = test::to_polyhedron(shapes::cube(2.0));
+    const auto r = pipeline::plan_grasps(cube, test::opts(0.25));
+    EXPECT_NEAR(r.stats.edge_margin, 0.02 * cube.length_scale, 1e-15);
+    EXPECT_NEAR(r.stats.torque_scale, std::sqrt(3.0), 1e-12);  // half-diagonal of the 2-cube
+    EXPECT_TRUE(r.stats.center_of_mass.isApprox(cube.center_of_mass));
+    EXPECT_TRUE(r.stats.complete);
+}
+
+TEST(PlanOptions, HugeMarginExcludesEveryFace) {
+    const auto cube = test::to_polyhedron(shapes::cube(1.0));
+    auto o = test::opts(0.25);
+    o.edge_margin = 0.6;  // more than half the edge: nothing left of any face
+    const auto r = pipeline::plan_grasps(cube, o);
+    EXPECT_TRUE(r.grasps.empty());
+    EXPECT_EQ(r.stats.faces_excluded, 6u);
+    EXPECT_EQ(r.stats.face_sets_total, 0u);
+    EXPECT_FALSE(r.stats.no_grasp_reason.empty());
+}
+
+TEST(PlanOptions, MaxFaceSetsStopsEarly) {
+    const auto cube = test::to_polyhedron(shapes::cube(1.0));
+    auto o = test::opts(0.25);
+    o.max_face_sets = 3;
+    const auto r = pipeline::plan_grasps(cube, o);
+    EXPECT_FALSE(r.stats.complete);
+    EXPECT_EQ(r.stats.face_sets_examined, 3u);
+}
