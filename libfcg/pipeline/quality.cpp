@@ -13,12 +13,12 @@ bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexP
                     std::optional<geometry::ConvexPolytope> &part_a,
                     std::optional<geometry::ConvexPolytope> &part_b,
                     std::optional<geometry::ConvexPolytope> &cd) {
-    // D' ⊇ D_j ∩ D_k, so D' ∩ D'' ∩ D_j ∩ D_k = D'' ∩ (D_j ∩ D_k); likewise for the other pair.
-    const geometry::ConvexPolytope d1 = geometry::sweep(pjk, n_I, g.box);
-    const geometry::ConvexPolytope d2 = geometry::sweep(prh, n_I, g.box);
-    geometry::ConvexPolytope a = geometry::intersect(pjk, d2);
+    // D' ⊇ D_j ∩ D_k, so D' ∩ D'' ∩ D_j ∩ D_k = D'' ∩ (D_j ∩ D_k); likewise for
+    // the other pair. The sweeps are applied as half-spaces (no box clip).
+    (void)g;
+    geometry::ConvexPolytope a = pjk.clipped(geometry::sweepHalfspaces(prh, n_I));
     if (a.empty()) return false;
-    geometry::ConvexPolytope b = geometry::intersect(prh, d1);
+    geometry::ConvexPolytope b = prh.clipped(geometry::sweepHalfspaces(pjk, n_I));
     if (b.empty()) return false;
     cd = geometry::convexHull(a, b);
     if (cd->empty()) return false;
