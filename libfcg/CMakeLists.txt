@@ -30,7 +30,8 @@ add_library(fcg SHARED
   capi/capi_common.cpp
   capi/status.cpp
   capi/version.cpp
-  capi/object.cpp)
+  capi/object.cpp
+  capi/score.cpp)
 target_link_libraries(fcg PRIVATE fcg_core)
 target_include_directories(fcg PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

@@ -20,5 +20,6 @@
 #include "fcg/status.h"
 #include "fcg/version.h"
 #include "fcg/object.h"
+#include "fcg/score.h"
 
 #endif /* FCG_FCG_H */

@@ -87,7 +87,7 @@ inline bool has_field(uint32_t struct_size, std::size_t offset, std::size_t size
     do {                                                                                 \
         if (::fcg::capi::has_field((src)->struct_size, offsetof(std::remove_pointer_t<decltype(src)>, field), \
                                    sizeof((src)->field)))                                \
-            (dst).field = (src)->field;                                                  \
+            std::memcpy(&(dst).field, &(src)->field, sizeof((src)->field));            \
     } while (0)
 
 // Fill an output struct the caller sized: only as far as its struct_size goes.

@@ -1,0 +1,58 @@
+/* libfcg: scoring any four contacts in wrench space: force closure and the
+ * Ferrari–Canny epsilon. The same check every planned grasp passes. */
+#ifndef FCG_SCORE_H
+#define FCG_SCORE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "fcg/export.h"
+#include "fcg/object.h"
+#include "fcg/status.h"
+
+FCG_BEGIN_DECLS
+
+/* Options of the scoring functions. Fill with fcg_score_options_init(), then
+ * set mu (it has no default: _init sets NaN, and an unset mu is an error). */
+typedef struct fcg_score_options {
+    uint32_t struct_size;       /* sizeof(fcg_score_options), set by _init() */
+    uint32_t cone_edges;        /* edges of the inscribed friction cones; 3..64, default 8 */
+    double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
+    double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0) */
+    double torque_scale;        /* > 0: torques are divided by it (a length); default 1 */
+} fcg_score_options;
+
+FCG_API fcg_status fcg_score_options_init(fcg_score_options *opts, size_t struct_size);
+
+/* The verdict on four contacts; filled as far as the caller's struct_size goes. */
+typedef struct fcg_contact_score {
+    uint32_t struct_size;   /* set by the caller: sizeof(fcg_contact_score) */
+    uint32_t force_closure; /* 1 when the origin is inside the hull of the contact
+                               wrenches by more than 1e-9 (wrenches are
+                               dimensionless: forces of unit size, torques divided
+                               by torque_scale) */
+    double epsilon;         /* Ferrari–Canny epsilon: > 0 inside (the distance to
+                               the hull boundary), < 0 outside, 0 when the wrenches
+                               do not span R^6 */
+    double torque_scale;    /* the torque scale used */
+    double center_of_mass[3]; /* the point torques were taken about */
+} fcg_contact_score;
+
+/* Score four contacts given as points (4 x 3 doubles) and inward normals
+ * (4 x 3 doubles; normalised by the library, zero normals are refused). */
+FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double points[12],
+                                      const double normals[12], const fcg_score_options *opts);
+
+/* Score four points on obj: each point is snapped to the nearest point of its
+ * nearest face, whose inward normal it takes; a point farther than 1e-3 of the
+ * bounding-box diagonal from every face is refused (FCG_E_INVALID_ARGUMENT).
+ * Torques are about obj's centre of mass and divided by the largest distance
+ * from it to a vertex; opts->center_of_mass and torque_scale are not used.
+ * out_faces (may be NULL) receives the face id of each point. */
+FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t out_faces[4],
+                                                const fcg_object *obj, const double points[12],
+                                                const fcg_score_options *opts);
+
+FCG_END_DECLS
+
+#endif /* FCG_SCORE_H */

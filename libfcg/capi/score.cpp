@@ -1,0 +1,116 @@
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "capi/capi_common.h"
+#include "capi/object_handle.h"
+#include "fcg/score.h"
+#include "polyhedron/nearest_face.h"
+#include "verify/wrench_check.h"
+
+using fcg::capi::guarded;
+using fcg::capi::require;
+
+namespace {
+
+fcg::verify::WrenchOptions read_options(const fcg_score_options *in) {
+    require(in != nullptr, "fcg_score_options is NULL: fill one with fcg_score_options_init() and set mu");
+    fcg::capi::check_struct_size(in, "fcg_score_options");
+    fcg_score_options o;
+    fcg_score_options_init(&o, sizeof o);
+    FCG_COPY_FIELD(o, in, cone_edges);
+    FCG_COPY_FIELD(o, in, mu);
+    FCG_COPY_FIELD(o, in, center_of_mass);
+    FCG_COPY_FIELD(o, in, torque_scale);
+    if (std::isnan(o.mu)) fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_options.mu is not set (it has no default)");
+    fcg::verify::WrenchOptions w;
+    w.mu = o.mu;
+    w.cone_edges = o.cone_edges > 1000 ? 1000 : static_cast<int>(o.cone_edges);
+    w.center = Eigen::Vector3d(o.center_of_mass[0], o.center_of_mass[1], o.center_of_mass[2]);
+    w.torque_scale = o.torque_scale;
+    return w;
+}
+
+fcg_status score(fcg_contact_score *out, const std::vector<fcg::verify::Contact> &contacts,
+                 const fcg::verify::WrenchOptions &w) {
+    const fcg::verify::WrenchCheck check = fcg::verify::check_wrench_space(contacts, w);
+    fcg_contact_score full{};
+    full.struct_size = sizeof full;
+    full.force_closure = check.force_closure ? 1 : 0;
+    full.epsilon = check.epsilon;
+    full.torque_scale = w.torque_scale;
+    for (int k = 0; k < 3; ++k) full.center_of_mass[k] = w.center[k];
+    fcg::capi::copy_out(out, full);
+    return FCG_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+FCG_API fcg_status fcg_score_options_init(fcg_score_options *opts, size_t struct_size) {
+    return guarded(nullptr, [&] {
+        require(opts != nullptr, "fcg_score_options_init: opts is NULL");
+        require(struct_size >= sizeof(uint32_t) && struct_size <= 0xFFFF,
+                "fcg_score_options_init: struct_size must be sizeof(fcg_score_options)");
+        fcg_score_options d{};
+        d.struct_size = static_cast<uint32_t>(struct_size);
+        d.cone_edges = 8;
+        d.mu = std::numeric_limits<double>::quiet_NaN();
+        d.torque_scale = 1.0;
+        std::memset(opts, 0, struct_size);
+        std::memcpy(opts, &d, struct_size < sizeof d ? struct_size : sizeof d);
+        opts->struct_size = static_cast<uint32_t>(struct_size);
+        return FCG_OK;
+    });
+}
+
+FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double points[12], const double normals[12],
+                                      const fcg_score_options *opts) {
+    return guarded(nullptr, [&] {
+        require(out != nullptr, "fcg_score_contacts: out is NULL");
+        require(points != nullptr && normals != nullptr, "fcg_score_contacts: points or normals is NULL");
+        const auto w = read_options(opts);
+        std::vector<fcg::verify::Contact> contacts(4);
+        for (int i = 0; i < 4; ++i) {
+            contacts[i].point = Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+            const Eigen::Vector3d n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+            // Normalised here; a zero or non-finite normal is refused by the check.
+            contacts[i].normal = n.allFinite() && n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : n;
+        }
+        return score(out, contacts, w);
+    });
+}
+
+FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t out_faces[4], const fcg_object *obj,
+                                                const double points[12], const fcg_score_options *opts) {
+    return guarded(obj ? &obj->errors : nullptr, [&] {
+        require(out != nullptr, "fcg_score_contacts_on_object: out is NULL");
+        require(obj != nullptr, "fcg_score_contacts_on_object: obj is NULL");
+        require(points != nullptr, "fcg_score_contacts_on_object: points is NULL");
+        auto w = read_options(opts);
+        const auto &poly = obj->poly;
+        w.center = poly.center_of_mass;
+        w.torque_scale = fcg::polyhedron::largest_vertex_distance(poly, poly.center_of_mass);
+        const double max_snap = 1e-3 * poly.length_scale;
+        std::vector<fcg::verify::Contact> contacts(4);
+        for (int i = 0; i < 4; ++i) {
+            const Eigen::Vector3d p(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+            if (!p.allFinite()) fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is not finite");
+            const auto fp = fcg::polyhedron::nearest_face_point(poly, p);
+            if (fp.distance > max_snap)
+                fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is " + std::to_string(fp.distance) +
+                                                      " from the object's surface (nearest: face " +
+                                                      std::to_string(fp.face) + "); points must lie on a face, within " +
+                                                      std::to_string(max_snap));
+            contacts[i].point = fp.point;
+            contacts[i].normal = poly.faces[fp.face].normal;
+            if (out_faces) out_faces[i] = fp.face;
+        }
+        return score(out, contacts, w);
+    });
+}
+
+}  // extern "C"
