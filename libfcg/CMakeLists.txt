@@ -31,7 +31,8 @@ add_library(fcg SHARED
   capi/status.cpp
   capi/version.cpp
   capi/object.cpp
-  capi/score.cpp)
+  capi/score.cpp
+  capi/grasp.cpp)
 target_link_libraries(fcg PRIVATE fcg_core)
 target_include_directories(fcg PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

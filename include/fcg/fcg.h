@@ -21,5 +21,6 @@
 #include "fcg/version.h"
 #include "fcg/object.h"
 #include "fcg/score.h"
+#include "fcg/grasp.h"
 
 #endif /* FCG_FCG_H */

@@ -1,5 +1,5 @@
 // fcg-tool's subcommands. Each takes the arguments after its name and returns
-// the process exit code: 0 success, 2 bad usage or bad input.
+// the process exit code: 0 success, 2 bad usage or bad input, 3 no grasp.
 #pragma once
 
 #include <string>
@@ -9,8 +9,11 @@ namespace fcg::tool {
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
+constexpr int kExitNoGrasp = 3;  // not an error: the search found no force-closure grasp
 
 int faces_command(const std::vector<std::string> &args);
 void faces_usage();
+int grasp_command(const std::vector<std::string> &args);
+void grasp_usage();
 
 }  // namespace fcg::tool

@@ -1,0 +1,124 @@
+"""fcg-tool grasp: exit codes, JSON, and every returned grasp checked here
+independently: force closure from scipy's hull of wrenches built in numpy,
+contacts on their faces, four different faces."""
+import json
+import math
+
+import numpy as np
+from scipy.spatial import ConvexHull
+
+from conftest import run
+
+CUBE_OBJ = """v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1
+f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8
+"""
+# Regular tetrahedron at alternate cube corners (centroid at the origin).
+TETRA_OBJ = """v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1
+f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3
+"""
+
+
+def wrench_hull_margin(contacts, mu, com, scale, edges=16):
+    """Smallest facet distance of the origin inside the hull of the contact
+    wrenches (positive: force closure), with this test's own cone basis."""
+    w = []
+    for c in contacts:
+        p, n = np.array(c["point"]), np.array(c["normal"])
+        a = np.eye(3)[np.argmin(np.abs(n))]
+        u = np.cross(n, a)
+        u /= np.linalg.norm(u)
+        v = np.cross(n, u)
+        for k in range(edges):
+            t = 2 * math.pi * k / edges
+            e = n + mu * (math.cos(t) * u + math.sin(t) * v)
+            e /= np.linalg.norm(e)
+            w.append(np.concatenate([e, np.cross(p - com, e) / scale]))
+    hull = ConvexHull(np.array(w))
+    return float(np.min(-hull.equations[:, -1]))
+
+
+def faces_of(tool, mesh):
+    doc = json.loads(run(tool, "faces", "--json", mesh).stdout)
+    return {f["id"]: f for f in doc["face_table"]}
+
+
+def check_grasps(tool, mesh, doc):
+    faces = faces_of(tool, mesh)
+    com = np.array(doc["center_of_mass"])
+    assert doc["grasps"], "no grasp"
+    for g in doc["grasps"]:
+        assert g["force_closure"] is True and g["epsilon"] > 0
+        assert len(set(g["faces"])) == 4 and [c["face"] for c in g["contacts"]] == g["faces"]
+        for c in g["contacts"]:
+            f = faces[c["face"]]
+            n = np.array(f["normal"])
+            assert np.allclose(c["normal"], n, atol=1e-12)
+            # on the face's plane
+            assert abs(n.dot(np.array(c["point"]) - np.array(f["polygon"][0]))) < 1e-9
+            assert abs(np.linalg.norm(c["force_direction"]) - 1) < 1e-9
+        # A 16-edge cone on the same tangent axes (the library's documented
+        # rule, rebuilt here) contains the library's 8-edge one, so a grasp
+        # the library calls force closure must pass here too.
+        assert wrench_hull_margin(g["contacts"], doc["mu"], com, doc["torque_scale"]) > 0
+
+
+def test_cube_grasps_verified_independently(tool, tmp_path):
+    mesh = str(tmp_path / "cube.obj")
+    (tmp_path / "cube.obj").write_text(CUBE_OBJ)
+    r = run(tool, "grasp", mesh, "--mu", "0.25", "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    for key in ("fcg_version", "mesh", "mu", "faces", "center_of_mass", "torque_scale", "search", "grasps"):
+        assert key in doc
+    assert doc["faces"] == 6 and doc["mu"] == 0.25
+    assert abs(doc["torque_scale"] - math.sqrt(3) / 2) < 1e-12
+    s = doc["search"]
+    assert s["complete"] is True and s["face_sets"] == 15 and s["orientation_ok"] == 15
+    assert sorted(g["type"] for g in doc["grasps"]) == ["concurrent", "flat-pencil", "regulus"]
+    check_grasps(tool, mesh, doc)
+
+
+def test_frictionless_cube_has_no_grasp(tool, tmp_path):
+    (tmp_path / "cube.obj").write_text(CUBE_OBJ)
+    r = run(tool, "grasp", str(tmp_path / "cube.obj"), "--mu", "0")
+    assert r.returncode == 3
+    assert "no face set passed orientation" in r.stdout
+    r = run(tool, "grasp", str(tmp_path / "cube.obj"), "--mu", "0", "--json")
+    assert r.returncode == 3 and json.loads(r.stdout)["grasps"] == []
+    assert "no face set passed orientation" in r.stderr
+
+
+def test_tetrahedron_concurrent_grasp_at_face_centres(tool, tmp_path):
+    mesh = str(tmp_path / "tetra.obj")
+    (tmp_path / "tetra.obj").write_text(TETRA_OBJ)
+    r = run(tool, "grasp", mesh, "--json", "--types", "concurrent")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    check_grasps(tool, mesh, doc)
+    g = doc["grasps"][0]
+    assert g["type"] == "concurrent"
+    centres = {tuple(np.round(-np.array(c) / 3, 9)) for c in [(1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1)]}
+    for c in g["contacts"]:
+        assert min(np.linalg.norm(np.array(c["point"]) - np.array(x)) for x in centres) < 1e-6
+        # the line of action through the contact passes through the centroid
+        p, d = np.array(c["point"]), np.array(c["force_direction"])
+        assert np.linalg.norm(np.cross(-p, d)) < 1e-6
+
+
+def test_search_cap_reports_incomplete(tool):
+    r = run(tool, "grasp", "--max-face-sets", "50", "--json")
+    assert r.returncode in (0, 3)
+    s = json.loads(r.stdout)["search"]
+    assert s["complete"] is False and s["face_sets"] == 50 and s["face_sets_total"] == 14950
+
+
+def test_bad_grasp_arguments(tool, tmp_path):
+    (tmp_path / "cube.obj").write_text(CUBE_OBJ)
+    m = str(tmp_path / "cube.obj")
+    for args, text in ((["--mu", "-1"], "mu"), (["--mu", "abc"], "needs a number"), (["--mu", "nan"], "needs a number"),
+                       (["--types", "banana"], "unknown grasp type"), (["--top", "0"], ""), (["--mu"], "needs a value"),
+                       (["--frob"], "unknown option")):
+        r = run(tool, "grasp", m, *args)
+        assert r.returncode == 2, (args, r.returncode, r.stderr)
+        assert text in r.stderr
+    assert run(tool, "grasp", str(tmp_path / "missing.stl")).returncode == 2
