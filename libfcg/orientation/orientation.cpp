@@ -11,6 +11,13 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     const double alpha = friction_half_angle(mu);
     const Quad n = validated_normals(normals);
     OrientationResult r;
+    // Eigen leaves vectors uninitialised: give rejected sets defined zeros,
+    // so results are fully deterministic (and comparable) whatever the path.
+    for (int i = 0; i < 4; ++i) {
+        r.n_star[i].setZero();
+        r.n_f[i].setZero();
+        for (auto &plane : r.t_planes[i]) plane.setZero();
+    }
     r.alpha = alpha;
     const SpanningTest span = spanning_test_unchecked(n, alpha);
     r.r_star = span.r_star;
