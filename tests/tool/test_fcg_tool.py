@@ -79,16 +79,21 @@ def test_json_is_deterministic(tool):
     assert run(tool, "faces", "--json").stdout == run(tool, "faces", "--json").stdout
 
 
-def cube_gltf(path, translation, scale):
-    """A glTF 2 cube with its node transform; buffer as a data URI."""
+def cube_gltf(path, translation=None, scale=None, depth=0):
+    """A glTF 2 unit cube, buffer as a data URI, under one node with the given
+    transform, or under a chain of `depth` nested nodes."""
     v = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
     quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
     idx = [i for a, b, c, d in quads for i in (a, b, c, a, c, d)]
     blob = b"".join(struct.pack("<3f", *p) for p in v) + b"".join(struct.pack("<H", i) for i in idx)
+    leaf = {"mesh": 0}
+    if translation is not None:
+        leaf.update(translation=translation, scale=scale)
+    nodes = [{"children": [i + 1]} for i in range(depth)] + [leaf]
     doc = {
         "asset": {"version": "2.0"},
         "scene": 0, "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0, "translation": translation, "scale": scale}],
+        "nodes": nodes,
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
         "buffers": [{"byteLength": len(blob),
                      "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
@@ -184,32 +189,11 @@ def test_collada_unit_is_reported_not_applied(tool, tmp_path):
     assert any("unit of 0.01 m" in w for w in doc["warnings"]), doc["warnings"]
 
 
-def deep_gltf(path, depth):
-    """A cube under a chain of `depth` nested nodes."""
-    v = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
-    quads = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
-    idx = [i for a, b, c, d in quads for i in (a, b, c, a, c, d)]
-    blob = b"".join(struct.pack("<3f", *p) for p in v) + b"".join(struct.pack("<H", i) for i in idx)
-    nodes = [{"children": [i + 1]} for i in range(depth)] + [{"mesh": 0}]
-    doc = {
-        "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": nodes,
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
-        "buffers": [{"byteLength": len(blob),
-                     "uri": "data:application/octet-stream;base64," + base64.b64encode(blob).decode()}],
-        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 96},
-                        {"buffer": 0, "byteOffset": 96, "byteLength": 72}],
-        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 8, "type": "VEC3",
-                       "min": [0, 0, 0], "max": [1, 1, 1]},
-                      {"bufferView": 1, "componentType": 5123, "count": 36, "type": "SCALAR"}],
-    }
-    path.write_text(json.dumps(doc))
-
-
 def test_deeply_nested_nodes_do_not_crash(tool, tmp_path):
     # 20,000 levels overflow an ordinary stack inside assimp; libfcg imports
     # on a large stack, so this loads.
     p = tmp_path / "deep.gltf"
-    deep_gltf(p, 20000)
+    cube_gltf(p, depth=20000)
     r = run(tool, "faces", "--json", str(p))
     assert r.returncode == 0, r.stderr[-500:]
     assert json.loads(r.stdout)["faces"] == 6

@@ -62,17 +62,30 @@ std::vector<std::string> warnings(const fcg_object *obj) {
     return w;
 }
 
+// The object-level figures both outputs print.
+struct Summary {
+    fcg_mesh_report rep{};
+    double volume = 0, com[3] = {0, 0, 0}, lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    size_t nf = 0;
+};
+
+Summary summary(const fcg_object *obj) {
+    Summary m;
+    m.rep.struct_size = sizeof m.rep;
+    fcg_object_report(&m.rep, obj);
+    fcg_object_volume(&m.volume, obj);
+    fcg_object_center_of_mass(m.com, obj);
+    fcg_object_bounds(m.lo, m.hi, obj);
+    fcg_object_face_count(&m.nf, obj);
+    return m;
+}
+
 void print_json(const ObjectSource &src) {
     const fcg_object *obj = src.object;
-    fcg_mesh_report rep{};
-    rep.struct_size = sizeof rep;
-    fcg_object_report(&rep, obj);
-    double volume = 0, com[3], lo[3], hi[3];
-    fcg_object_volume(&volume, obj);
-    fcg_object_center_of_mass(com, obj);
-    fcg_object_bounds(lo, hi, obj);
-    size_t nf = 0;
-    fcg_object_face_count(&nf, obj);
+    const Summary m = summary(obj);
+    const auto &rep = m.rep;
+    const double volume = m.volume, *com = m.com, *lo = m.lo, *hi = m.hi;
+    const size_t nf = m.nf;
 
     JsonWriter j;
     j.begin_object();
@@ -126,15 +139,10 @@ void print_json(const ObjectSource &src) {
 
 void print_human(const ObjectSource &src) {
     const fcg_object *obj = src.object;
-    fcg_mesh_report rep{};
-    rep.struct_size = sizeof rep;
-    fcg_object_report(&rep, obj);
-    double volume = 0, com[3], lo[3], hi[3];
-    fcg_object_volume(&volume, obj);
-    fcg_object_center_of_mass(com, obj);
-    fcg_object_bounds(lo, hi, obj);
-    size_t nf = 0;
-    fcg_object_face_count(&nf, obj);
+    const Summary m = summary(obj);
+    const auto &rep = m.rep;
+    const double volume = m.volume, *com = m.com, *lo = m.lo, *hi = m.hi;
+    const size_t nf = m.nf;
     std::printf("mesh:           %s\n", src.name.c_str());
     std::printf("triangles:      %llu in, %llu used\n", static_cast<unsigned long long>(rep.input_triangles),
                 static_cast<unsigned long long>(rep.triangles));
