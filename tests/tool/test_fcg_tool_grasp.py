@@ -122,3 +122,49 @@ def test_bad_grasp_arguments(tool, tmp_path):
         assert r.returncode == 2, (args, r.returncode, r.stderr)
         assert text in r.stderr
     assert run(tool, "grasp", str(tmp_path / "missing.stl")).returncode == 2
+
+
+def test_check_scores_grasp_output_and_own_contacts(tool, tmp_path):
+    mesh = tmp_path / "cube.obj"
+    mesh.write_text(CUBE_OBJ)
+    r = run(tool, "grasp", str(mesh), "--json")
+    assert r.returncode == 0
+    (tmp_path / "g.json").write_text(r.stdout)
+    planned = json.loads(r.stdout)["grasps"]
+    r = run(tool, "check", str(mesh), str(tmp_path / "g.json"), "--json")
+    assert r.returncode == 0, r.stderr
+    checked = json.loads(r.stdout)["results"]
+    assert len(checked) == len(planned)
+    for p, c in zip(planned, checked):
+        assert c["force_closure"] is True and c["faces"] == p["faces"]
+        assert abs(c["epsilon"] - p["epsilon"]) < 1e-9
+    # Four contacts at the centres of four side faces at mid-height: force closure with friction only.
+    own = {"mu": 0.25, "contacts": [{"point": p} for p in ([0.5, 0, 0.5], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5])]}
+    (tmp_path / "own.json").write_text(json.dumps(own))
+    r = run(tool, "check", str(mesh), str(tmp_path / "own.json"))
+    assert r.returncode == 0 and "force closure" in r.stdout
+    r = run(tool, "check", str(mesh), str(tmp_path / "own.json"), "--mu", "0")
+    assert r.returncode == 3 and "NOT force closure" in r.stdout
+    # All four on one face: never force closure.
+    bad = [[0.2, 0.2, 0], [0.8, 0.2, 0], [0.8, 0.8, 0], [0.2, 0.8, 0]]
+    (tmp_path / "one.json").write_text(json.dumps(bad))
+    r = run(tool, "check", str(mesh), str(tmp_path / "one.json"), "--mu", "0.5")
+    assert r.returncode == 3
+
+
+def test_check_bad_input(tool, tmp_path):
+    mesh = tmp_path / "cube.obj"
+    mesh.write_text(CUBE_OBJ)
+    (tmp_path / "broken.json").write_text('{"mu": 0.25, "contacts": [')
+    r = run(tool, "check", str(mesh), str(tmp_path / "broken.json"))
+    assert r.returncode == 2 and "not valid JSON" in r.stderr
+    (tmp_path / "nomu.json").write_text(json.dumps([[0.5, 0, 0.5]] * 4))
+    r = run(tool, "check", str(mesh), str(tmp_path / "nomu.json"))
+    assert r.returncode == 2 and "friction coefficient" in r.stderr
+    (tmp_path / "three.json").write_text(json.dumps({"mu": 0.3, "contacts": [[0.5, 0, 0.5]] * 3}))
+    r = run(tool, "check", str(mesh), str(tmp_path / "three.json"))
+    assert r.returncode == 2 and "exactly four" in r.stderr
+    (tmp_path / "air.json").write_text(json.dumps({"mu": 0.3, "contacts": [[0.5, 0, 0.5]] * 3 + [[5, 5, 5]]}))
+    r = run(tool, "check", str(mesh), str(tmp_path / "air.json"))
+    assert r.returncode == 2 and "from the object's surface" in r.stderr
+    assert run(tool, "check", str(mesh), str(tmp_path / "missing.json")).returncode == 2

@@ -15,5 +15,7 @@ int faces_command(const std::vector<std::string> &args);
 void faces_usage();
 int grasp_command(const std::vector<std::string> &args);
 void grasp_usage();
+int check_command(const std::vector<std::string> &args);
+void check_usage();
 
 }  // namespace fcg::tool

@@ -1,0 +1,168 @@
+// fcg-tool check: score given contact sets on an object (force closure and
+// epsilon), e.g. the output of fcg-tool grasp --json, or a grasp of your own.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fcg/fcg.h>
+
+#include "commands.h"
+#include "json_reader.h"
+#include "json_writer.h"
+#include "object_source.h"
+
+namespace fcg::tool {
+namespace {
+
+bool read_point(const JsonValue &v, double out[3]) {
+    if (v.kind != JsonValue::Kind::kArray || v.array.size() != 3) return false;
+    for (int k = 0; k < 3; ++k) {
+        if (v.array[k].kind != JsonValue::Kind::kNumber) return false;
+        out[k] = v.array[k].number;
+    }
+    return true;
+}
+
+// Four contacts -> 12 doubles; accepts an array of contacts or an object with "contacts".
+bool read_contacts(const JsonValue &g, double points[12], std::string &error) {
+    const JsonValue *list = g.kind == JsonValue::Kind::kArray ? &g : g.find("contacts");
+    if (!list || list->kind != JsonValue::Kind::kArray || list->array.size() != 4) {
+        error = "a grasp needs \"contacts\": an array of exactly four contacts";
+        return false;
+    }
+    for (int c = 0; c < 4; ++c) {
+        const JsonValue &contact = list->array[c];
+        const JsonValue *p = contact.kind == JsonValue::Kind::kArray ? &contact : contact.find("point");
+        if (!p || !read_point(*p, points + 3 * c)) {
+            error = "contact " + std::to_string(c) + " needs \"point\": [x, y, z]";
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+void check_usage() {
+    std::puts("usage: fcg-tool check [MESH] CONTACTS.json [--mu M] [--json]\n"
+              "  Score contact sets on MESH (default: the built-in example): each point is snapped\n"
+              "  to its nearest face (whose inward normal it takes) and the four contacts are\n"
+              "  checked in wrench space (8-edge friction cones, torques about the centre of mass\n"
+              "  divided by the largest vertex distance). CONTACTS.json is the output of\n"
+              "  fcg-tool grasp --json, one grasp {\"contacts\": [{\"point\": [x, y, z]}, ...]}, or an\n"
+              "  array of four contacts. mu comes from --mu, else from the document's \"mu\".\n"
+              "  Exit codes: 0 every set is force closure, 3 some set is not, 2 bad input.");
+}
+
+int check_command(const std::vector<std::string> &args) {
+    std::vector<std::string> positional;
+    bool json = false;
+    double mu = NAN;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        if (a == "--json") json = true;
+        else if (a == "--help" || a == "-h") { check_usage(); return kExitOk; }
+        else if (a == "--mu") {
+            char *end = nullptr;
+            if (i + 1 >= args.size() || (mu = std::strtod(args[i + 1].c_str(), &end), *end != '\0') || !std::isfinite(mu)) {
+                std::fprintf(stderr, "fcg-tool check: --mu needs a number\n");
+                return kExitBadInput;
+            }
+            ++i;
+        } else if (!a.empty() && a[0] == '-') {
+            std::fprintf(stderr, "fcg-tool check: unknown option '%s' (see fcg-tool check --help)\n", a.c_str());
+            return kExitBadInput;
+        } else positional.push_back(a);
+    }
+    if (positional.empty() || positional.size() > 2) {
+        std::fprintf(stderr, "fcg-tool check: give [MESH] CONTACTS.json (see fcg-tool check --help)\n");
+        return kExitBadInput;
+    }
+    const std::string contacts_path = positional.back();
+    std::ifstream in(contacts_path, std::ios::binary);
+    if (!in) {
+        std::fprintf(stderr, "fcg-tool check: cannot open '%s'\n", contacts_path.c_str());
+        return kExitBadInput;
+    }
+    std::stringstream buf;
+    buf << in.rdbuf();
+    JsonValue doc;
+    std::string error;
+    if (!parse_json(buf.str(), doc, error)) {
+        std::fprintf(stderr, "fcg-tool check: %s: not valid JSON: %s\n", contacts_path.c_str(), error.c_str());
+        return kExitBadInput;
+    }
+    if (std::isnan(mu)) {
+        const JsonValue *m = doc.find("mu");
+        if (!m || m->kind != JsonValue::Kind::kNumber) {
+            std::fprintf(stderr, "fcg-tool check: no friction coefficient: pass --mu or put \"mu\" in the document\n");
+            return kExitBadInput;
+        }
+        mu = m->number;
+    }
+    std::vector<const JsonValue *> grasps;
+    if (const JsonValue *list = doc.find("grasps"); list && list->kind == JsonValue::Kind::kArray) {
+        for (const auto &g : list->array) grasps.push_back(&g);
+    } else {
+        grasps.push_back(&doc);
+    }
+    if (grasps.empty()) {
+        std::fprintf(stderr, "fcg-tool check: %s holds no grasp to check\n", contacts_path.c_str());
+        return kExitBadInput;
+    }
+
+    ObjectSource src;
+    if (!load_object(positional.size() == 2 ? positional[0] : "", src)) return kExitBadInput;
+    fcg_score_options o;
+    fcg_score_options_init(&o, sizeof o);
+    o.mu = mu;
+    JsonWriter j;
+    j.begin_object();
+    j.key("fcg_version").value(fcg_version_string());
+    j.key("mesh").value(src.name);
+    j.key("mu").value(mu);
+    j.key("results").begin_array();
+    bool all_fc = true;
+    int status = kExitOk;
+    for (size_t g = 0; g < grasps.size() && status == kExitOk; ++g) {
+        double points[12];
+        if (!read_contacts(*grasps[g], points, error)) {
+            std::fprintf(stderr, "fcg-tool check: grasp %zu: %s\n", g, error.c_str());
+            status = kExitBadInput;
+            break;
+        }
+        fcg_contact_score s{};
+        s.struct_size = sizeof s;
+        uint32_t faces[4];
+        if (fcg_score_contacts_on_object(&s, faces, src.object, points, &o) != FCG_OK) {
+            std::fprintf(stderr, "fcg-tool check: grasp %zu: %s\n", g, fcg_last_error());
+            status = kExitBadInput;
+            break;
+        }
+        all_fc = all_fc && s.force_closure;
+        if (json) {
+            j.begin_object();
+            j.key("faces").begin_array();
+            for (uint32_t f : faces) j.value(static_cast<uint64_t>(f));
+            j.end_array();
+            j.key("force_closure").value(s.force_closure != 0);
+            j.key("epsilon").value(s.epsilon);
+            j.key("torque_scale").value(s.torque_scale);
+            j.end_object();
+        } else {
+            std::printf("grasp %zu: faces %u %u %u %u: %s, epsilon %.6g\n", g, faces[0], faces[1], faces[2], faces[3],
+                        s.force_closure ? "force closure" : "NOT force closure", s.epsilon);
+        }
+    }
+    j.end_array();
+    j.end_object();
+    if (status == kExitOk && json) std::fputs(j.str().c_str(), stdout);
+    fcg_object_destroy(src.object);
+    if (status != kExitOk) return status;
+    return all_fc ? kExitOk : kExitNoGrasp;
+}
+
+}  // namespace fcg::tool
