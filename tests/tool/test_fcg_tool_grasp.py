@@ -168,3 +168,12 @@ def test_check_bad_input(tool, tmp_path):
     r = run(tool, "check", str(mesh), str(tmp_path / "air.json"))
     assert r.returncode == 2 and "from the object's surface" in r.stderr
     assert run(tool, "check", str(mesh), str(tmp_path / "missing.json")).returncode == 2
+
+
+def test_time_budget_stops_the_search(tool):
+    # The 26-face example needs seconds for all 14,950 sets; a 0.2 s budget
+    # must stop it early and say so (a functional check, not a timing test).
+    r = run(tool, "grasp", "--time-budget", "0.2", "--json")
+    assert r.returncode in (0, 3), r.stderr
+    s = json.loads(r.stdout)["search"]
+    assert s["complete"] is False and 0 < s["face_sets"] < s["face_sets_total"]
