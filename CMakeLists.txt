@@ -43,6 +43,7 @@ pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 
 add_subdirectory(libfcg)
 add_subdirectory(tools)
+add_subdirectory(bench)
 
 if(FCG_BUILD_TESTS)
   enable_testing()

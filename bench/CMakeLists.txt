@@ -1,0 +1,5 @@
+# fcg-bench: timing of fcg_plan_grasps over a corpus of generated solids.
+# Uses only the public C API (and the shape generators), as any user program
+# would. Not a CTest test: it prints figures, it does not pass or fail.
+add_executable(fcg-bench fcg_bench.cpp)
+target_link_libraries(fcg-bench PRIVATE fcg fcg_shapes)

@@ -1,0 +1,506 @@
+// fcg-bench: how long fcg_plan_grasps takes on a corpus of generated solids,
+// from 4 faces upward. Uses only the public C API (fcg/fcg.h) and the shape
+// generators of tools/shapes, as any user program would.
+//
+// Every object is planned R times (--repeat) and the medians are printed. The
+// search is O(F^4) in the face count F, so every run is capped by
+// --max-face-sets and --time-budget; the "done" column says whether the search
+// examined every face set. As a baseline the time of fcg_object_create (mesh ->
+// polyhedron) is measured too.
+#include <fcg/fcg.h>
+
+#include "shapes.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <unistd.h>
+
+namespace {
+
+using fcg::shapes::Mesh;
+using fcg::shapes::Point;
+using Clock = std::chrono::steady_clock;
+
+struct Options {
+    int repeat = 3;
+    uint64_t max_face_sets = 20000;
+    double time_budget_s = 5.0;
+    double mu = 0.25;
+    bool json = false;
+    bool quick = false;
+    bool first = true;   // measure the time to the first verified grasp
+    bool repeat_given = false;
+};
+
+struct Item {
+    std::string name;
+    Mesh mesh;
+};
+
+// Deterministic points on the unit sphere: std::mt19937's output is fixed by
+// the standard (the distributions are not), so the corpus is the same
+// everywhere.
+std::vector<Point> sphere_points(int n, uint32_t seed) {
+    std::mt19937 rng(seed);
+    const double pi = std::acos(-1.0);
+    std::vector<Point> pts;
+    pts.reserve(n);
+    for (int i = 0; i < n; ++i) {
+        const double u = rng() / 4294967296.0, v = rng() / 4294967296.0;
+        const double z = 2 * u - 1, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * pi * v;
+        pts.push_back({r * std::cos(phi), r * std::sin(phi), z});
+    }
+    return pts;
+}
+
+std::vector<std::array<double, 2>> regular_polygon(int n) {
+    const double pi = std::acos(-1.0);
+    std::vector<std::array<double, 2>> p;
+    for (int i = 0; i < n; ++i) p.push_back({std::cos(2 * pi * i / n), std::sin(2 * pi * i / n)});
+    return p;
+}
+
+std::vector<Item> corpus(bool quick) {
+    std::vector<Item> c;
+    c.push_back({"tetrahedron", fcg::shapes::tetrahedron(1)});
+    c.push_back({"cube", fcg::shapes::cube(1)});
+    c.push_back({"octahedron", fcg::shapes::octahedron(1)});
+    c.push_back({"prism-4", fcg::shapes::prism(regular_polygon(4), 0, 1)});  // 6 faces, not a cube
+    c.push_back({"dodecahedron", fcg::shapes::dodecahedron(1)});
+    c.push_back({"prism-10", fcg::shapes::prism(regular_polygon(10), 0, 1)});
+    c.push_back({"icosahedron", fcg::shapes::icosahedron(1)});
+    c.push_back({"rhombicuboctahedron", fcg::shapes::rhombicuboctahedron(1)});
+    if (quick) return c;
+    c.push_back({"prism-20", fcg::shapes::prism(regular_polygon(20), 0, 1)});
+    c.push_back({"prism-40", fcg::shapes::prism(regular_polygon(40), 0, 1)});
+    c.push_back({"prism-100", fcg::shapes::prism(regular_polygon(100), 0, 1)});
+    c.push_back({"sphere-hull-20", fcg::shapes::convex_hull(sphere_points(20, 20240601))});
+    c.push_back({"sphere-hull-50", fcg::shapes::convex_hull(sphere_points(50, 20240602))});
+    c.push_back({"sphere-hull-100", fcg::shapes::convex_hull(sphere_points(100, 20240603))});
+    return c;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+uint64_t choose4(uint64_t f) {
+    return f < 4 ? 0 : f * (f - 1) / 2 * (f - 2) / 3 * (f - 3) / 4;
+}
+
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Row {
+    std::string name;
+    std::string error;      // non-empty: the object could not be created / planned
+    uint64_t faces = 0, vertices = 0, triangles = 0;
+    uint64_t sets_total = 0;
+    int runs = 0;
+    int complete_runs = 0;  // runs that examined every face set
+    std::string stop;       // "complete", "cap", "time", "mixed"
+    double examined = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0,
+           verification_rejected = 0, grasps = 0;
+    double best_quality = NAN;
+    uint32_t best_type = 0;
+    double create_s = NAN, t_orientation = NAN, t_position = NAN, t_quality = NAN,
+           t_contacts = NAN, t_verification = NAN, t_total = NAN, t_wall = NAN;
+    double sets_per_s = NAN;
+    // Time to the first verified grasp: total time of the smallest run (face-set
+    // cap doubled 1, 2, 4, ...) that returned a grasp, and that cap.
+    std::string first_status;  // "found", "none" (no grasp within the caps), "skipped"
+    double first_s = NAN;
+    uint64_t first_cap = 0;
+};
+
+bool plan_once(const fcg_object *obj, const Options &o, uint64_t cap, fcg_plan_stats *st,
+               size_t *count, double *wall, fcg_grasp *best, std::string *err) {
+    fcg_plan_options po;
+    fcg_plan_options_init(&po, sizeof po);
+    po.mu = o.mu;
+    po.max_face_sets = cap;
+    po.time_budget_s = o.time_budget_s;
+    fcg_plan_result *res = nullptr;
+    const auto t0 = Clock::now();
+    const fcg_status s = fcg_plan_grasps(&res, obj, &po);
+    *wall = seconds_since(t0);
+    if (s != FCG_OK || !res) {
+        *err = std::string("fcg_plan_grasps: ") + fcg_status_string(s) + ": " + fcg_last_error();
+        return false;
+    }
+    std::memset(st, 0, sizeof *st);
+    st->struct_size = sizeof *st;
+    fcg_plan_result_stats(st, res);
+    *count = 0;
+    fcg_plan_result_grasp_count(count, res);
+    if (best) {
+        std::memset(best, 0, sizeof *best);
+        best->struct_size = sizeof *best;
+        if (*count > 0) fcg_plan_result_grasp(best, res, 0);
+    }
+    fcg_plan_result_destroy(res);
+    return true;
+}
+
+Row bench_one(const Item &it, const Options &o) {
+    Row r;
+    r.name = it.name;
+    r.vertices = it.mesh.vertices.size();
+    r.triangles = it.mesh.triangles.size();
+    std::vector<double> verts;
+    for (const auto &p : it.mesh.vertices) verts.insert(verts.end(), p.begin(), p.end());
+    std::vector<uint32_t> tris;
+    for (const auto &t : it.mesh.triangles) tris.insert(tris.end(), t.begin(), t.end());
+
+    // Baseline: mesh -> polyhedron, R times; keep the last object for planning.
+    fcg_object *obj = nullptr;
+    std::vector<double> create;
+    for (int k = 0; k < o.repeat; ++k) {
+        fcg_object_destroy(obj);
+        obj = nullptr;
+        const auto t0 = Clock::now();
+        const fcg_status s = fcg_object_create(&obj, verts.data(), it.mesh.vertices.size(),
+                                               tris.data(), it.mesh.triangles.size(), nullptr);
+        create.push_back(seconds_since(t0));
+        if (s != FCG_OK) {
+            r.error = std::string("fcg_object_create: ") + fcg_status_string(s) + ": " +
+                      fcg_last_error();
+            return r;
+        }
+    }
+    r.create_s = median(create);
+    size_t faces = 0;
+    fcg_object_face_count(&faces, obj);
+    r.faces = faces;
+    r.sets_total = choose4(faces);
+
+    std::vector<double> ex, oo, po, co, vr, gr, to, tp, tq, tc, tv, tt, tw, rate;
+    int at_cap = 0;
+    for (int k = 0; k < o.repeat; ++k) {
+        fcg_plan_stats st;
+        size_t count = 0;
+        double wall = 0;
+        fcg_grasp best;
+        if (!plan_once(obj, o, o.max_face_sets, &st, &count, &wall, k == 0 ? &best : nullptr,
+                       &r.error)) {
+            fcg_object_destroy(obj);
+            return r;
+        }
+        if (k == 0 && count > 0) {
+            r.best_quality = best.quality;
+            r.best_type = best.type;
+        }
+        ++r.runs;
+        if (st.complete) ++r.complete_runs;
+        else if (o.max_face_sets && st.face_sets_examined >= o.max_face_sets) ++at_cap;
+        ex.push_back(double(st.face_sets_examined));
+        oo.push_back(double(st.orientation_ok));
+        po.push_back(double(st.position_ok));
+        co.push_back(double(st.concurrent_ok));
+        vr.push_back(double(st.verification_rejected));
+        gr.push_back(double(count));
+        to.push_back(st.time_orientation_s);
+        tp.push_back(st.time_position_s);
+        tq.push_back(st.time_quality_s);
+        tc.push_back(st.time_contacts_s);
+        tv.push_back(st.time_verification_s);
+        tt.push_back(st.time_total_s);
+        tw.push_back(wall);
+        rate.push_back(st.time_total_s > 0 ? st.face_sets_examined / st.time_total_s : NAN);
+    }
+    r.examined = median(ex);
+    r.orientation_ok = median(oo);
+    r.position_ok = median(po);
+    r.concurrent_ok = median(co);
+    r.verification_rejected = median(vr);
+    r.grasps = median(gr);
+    r.t_orientation = median(to);
+    r.t_position = median(tp);
+    r.t_quality = median(tq);
+    r.t_contacts = median(tc);
+    r.t_verification = median(tv);
+    r.t_total = median(tt);
+    r.t_wall = median(tw);
+    r.sets_per_s = median(rate);
+    if (r.complete_runs == r.runs) r.stop = "complete";
+    else if (at_cap == r.runs) r.stop = "cap";
+    else if (r.complete_runs == 0 && at_cap == 0) r.stop = "time";
+    else r.stop = "mixed";
+
+    // Time to the first verified grasp (one measurement, not a median).
+    if (!o.first) {
+        r.first_status = "skipped";
+    } else if (r.grasps == 0) {
+        // The capped runs above found none; smaller caps will not either.
+        r.first_status = "none";
+    } else {
+        r.first_status = "none";
+        const uint64_t limit = o.max_face_sets ? o.max_face_sets : r.sets_total;
+        for (uint64_t cap = 1;; cap *= 2) {
+            const uint64_t c = std::min(cap, limit);
+            fcg_plan_stats st;
+            size_t count = 0;
+            double wall = 0;
+            std::string err;
+            if (!plan_once(obj, o, c, &st, &count, &wall, nullptr, &err)) break;
+            if (count > 0) {
+                r.first_status = "found";
+                r.first_s = st.time_total_s;
+                r.first_cap = c;
+                break;
+            }
+            // Stop when the search ended for another reason than this cap.
+            if (st.complete || st.face_sets_examined < c || c >= limit) break;
+        }
+    }
+    fcg_object_destroy(obj);
+    return r;
+}
+
+// ---- output -----------------------------------------------------------------
+
+std::string fmt(const char *f, double v) {
+    if (std::isnan(v)) return "-";
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+std::string ms(double s) { return fmt("%.3f", s * 1e3); }
+
+std::string type_name(uint32_t t) {
+    switch (t) {
+    case FCG_GRASP_CONCURRENT: return "concurrent";
+    case FCG_GRASP_FLAT_PENCIL: return "flat-pencil";
+    case FCG_GRASP_REGULUS: return "regulus";
+    default: return "";
+    }
+}
+
+std::string load_average() {
+    std::ifstream f("/proc/loadavg");
+    std::string a, b, c;
+    if (f >> a >> b >> c) return a + " " + b + " " + c;
+    return "";
+}
+
+unsigned core_count() {
+    const long n = sysconf(_SC_NPROCESSORS_ONLN);
+    if (n > 0) return unsigned(n);
+    return std::thread::hardware_concurrency();
+}
+
+void print_table(const std::vector<Row> &rows, const Options &o) {
+    std::printf("fcg-bench  libfcg %s  cores %u  load %s\n", fcg_version_string(), core_count(),
+                load_average().c_str());
+    std::printf("mu %g  repeat %d (medians)  max-face-sets %llu  time-budget %g s per run\n\n",
+                o.mu, o.repeat, (unsigned long long)o.max_face_sets, o.time_budget_s);
+    std::printf("%-20s %4s %11s %8s %-8s %8s %7s %6s %9s %9s %9s %9s %9s %9s %10s %10s %9s %10s\n",
+                "object", "F", "C(F,4)", "examined", "stop", "orient", "valid", "grasps",
+                "create", "orient", "position", "quality", "contacts", "verify", "total",
+                "sets/s", "first", "first@sets");
+    std::printf("%-20s %4s %11s %8s %-8s %8s %7s %6s %9s %9s %9s %9s %9s %9s %10s %10s %9s %10s\n",
+                "", "", "", "", "", "ok", "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "",
+                "ms", "");
+    for (const Row &r : rows) {
+        if (!r.error.empty()) {
+            std::printf("%-20s %4llu  ERROR %s\n", r.name.c_str(), (unsigned long long)r.faces,
+                        r.error.c_str());
+            continue;
+        }
+        std::string first = r.first_status == "found" ? ms(r.first_s) : r.first_status;
+        std::string first_at = r.first_status == "found" ? std::to_string(r.first_cap) : "-";
+        std::printf("%-20s %4llu %11llu %8.0f %-8s %8.0f %7.0f %6.0f %9s %9s %9s %9s %9s %9s "
+                    "%10s %10s %9s %10s\n",
+                    r.name.c_str(), (unsigned long long)r.faces, (unsigned long long)r.sets_total,
+                    r.examined, r.stop.c_str(), r.orientation_ok, r.position_ok, r.grasps,
+                    ms(r.create_s).c_str(), ms(r.t_orientation).c_str(),
+                    ms(r.t_position).c_str(), ms(r.t_quality).c_str(),
+                    ms(r.t_contacts).c_str(), ms(r.t_verification).c_str(),
+                    ms(r.t_total).c_str(), fmt("%.0f", r.sets_per_s).c_str(), first.c_str(),
+                    first_at.c_str());
+    }
+    std::printf("\nstop: complete = every face set examined; cap = stopped at --max-face-sets;"
+                " time = stopped by --time-budget.\n"
+                "orient ok / valid = face sets passing the orientation / position test"
+                " (plan stats orientation_ok / position_ok).\n"
+                "first = total plan time of the smallest run whose face-set cap (1, 2, 4, ...)"
+                " returned a grasp, measured once; first@sets = that cap (the first grasp lies"
+                " in (cap/2, cap]).\n");
+
+    std::printf("\nscaling (face sets per second vs face count)\n");
+    std::printf("%-20s %4s %10s %10s %12s %12s %10s\n", "object", "F", "sets/s", "us/set",
+                "valid frac", "ms/valid", "wall ms");
+    std::vector<const Row *> sorted;
+    for (const Row &r : rows)
+        if (r.error.empty()) sorted.push_back(&r);
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const Row *a, const Row *b) { return a->faces < b->faces; });
+    for (const Row *r : sorted) {
+        const double us = r->examined > 0 ? r->t_total / r->examined * 1e6 : NAN;
+        const double frac = r->examined > 0 ? r->position_ok / r->examined : NAN;
+        const double per_valid = r->position_ok > 0 ? r->t_total / r->position_ok * 1e3 : NAN;
+        std::printf("%-20s %4llu %10s %10s %12s %12s %10s\n", r->name.c_str(),
+                    (unsigned long long)r->faces, fmt("%.0f", r->sets_per_s).c_str(),
+                    fmt("%.2f", us).c_str(), fmt("%.4f", frac).c_str(),
+                    fmt("%.3f", per_valid).c_str(), ms(r->t_wall).c_str());
+    }
+}
+
+std::string jnum(double v) {
+    if (!std::isfinite(v)) return "null";
+    char b[64];
+    std::snprintf(b, sizeof b, "%.9g", v);
+    return b;
+}
+
+std::string jstr(const std::string &s) {
+    std::string o = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') { o += '\\'; o += char(c); }
+        else if (c < 0x20) { char b[8]; std::snprintf(b, sizeof b, "\\u%04x", c); o += b; }
+        else o += char(c);
+    }
+    return o + "\"";
+}
+
+void print_json(const std::vector<Row> &rows, const Options &o) {
+    std::printf("{\n  \"program\": \"fcg-bench\",\n  \"libfcg_version\": %s,\n",
+                jstr(fcg_version_string()).c_str());
+    std::printf("  \"cores\": %u,\n  \"load_average\": %s,\n", core_count(),
+                jstr(load_average()).c_str());
+    std::printf("  \"options\": {\"mu\": %s, \"repeat\": %d, \"max_face_sets\": %llu, "
+                "\"time_budget_s\": %s, \"quick\": %s},\n",
+                jnum(o.mu).c_str(), o.repeat, (unsigned long long)o.max_face_sets,
+                jnum(o.time_budget_s).c_str(), o.quick ? "true" : "false");
+    std::printf("  \"statistic\": \"median\",\n  \"objects\": [");
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const Row &r = rows[i];
+        std::printf("%s\n    {\"name\": %s, ", i ? "," : "", jstr(r.name).c_str());
+        if (!r.error.empty()) {
+            std::printf("\"error\": %s}", jstr(r.error).c_str());
+            continue;
+        }
+        std::printf("\"faces\": %llu, \"mesh_vertices\": %llu, \"mesh_triangles\": %llu, "
+                    "\"face_sets_total\": %llu, \"runs\": %d, \"complete\": %s, \"stop\": %s,\n"
+                    "     \"face_sets_examined\": %s, \"orientation_ok\": %s, "
+                    "\"position_ok\": %s, \"concurrent_ok\": %s, \"verification_rejected\": %s, "
+                    "\"grasps\": %s, \"best_quality\": %s, \"best_type\": %s,\n"
+                    "     \"time_create_s\": %s, \"time_orientation_s\": %s, "
+                    "\"time_position_s\": %s, \"time_quality_s\": %s, \"time_contacts_s\": %s, "
+                    "\"time_verification_s\": %s, \"time_total_s\": %s, \"time_wall_s\": %s, "
+                    "\"face_sets_per_s\": %s,\n"
+                    "     \"first_grasp\": {\"status\": %s, \"time_s\": %s, \"face_set_cap\": %s}}",
+                    (unsigned long long)r.faces, (unsigned long long)r.vertices,
+                    (unsigned long long)r.triangles, (unsigned long long)r.sets_total, r.runs,
+                    r.complete_runs == r.runs ? "true" : "false", jstr(r.stop).c_str(),
+                    jnum(r.examined).c_str(), jnum(r.orientation_ok).c_str(),
+                    jnum(r.position_ok).c_str(), jnum(r.concurrent_ok).c_str(),
+                    jnum(r.verification_rejected).c_str(), jnum(r.grasps).c_str(),
+                    jnum(r.best_quality).c_str(),
+                    r.best_type ? jstr(type_name(r.best_type)).c_str() : "null",
+                    jnum(r.create_s).c_str(), jnum(r.t_orientation).c_str(),
+                    jnum(r.t_position).c_str(), jnum(r.t_quality).c_str(),
+                    jnum(r.t_contacts).c_str(), jnum(r.t_verification).c_str(),
+                    jnum(r.t_total).c_str(), jnum(r.t_wall).c_str(),
+                    jnum(r.sets_per_s).c_str(), jstr(r.first_status).c_str(),
+                    jnum(r.first_s).c_str(),
+                    r.first_status == "found" ? std::to_string(r.first_cap).c_str() : "null");
+    }
+    std::printf("\n  ]\n}\n");
+}
+
+void usage(FILE *f) {
+    std::fprintf(f,
+                 "usage: fcg-bench [--repeat R] [--max-face-sets N] [--time-budget S] [--mu M]\n"
+                 "                 [--json] [--quick] [--no-first]\n"
+                 "  --repeat R         runs per object, medians reported (default 3; 1 with --quick)\n"
+                 "  --max-face-sets N  cap on face sets examined per run, 0 = none (default 20000)\n"
+                 "  --time-budget S    time budget per run in seconds, 0 = none (default 5)\n"
+                 "  --mu M             friction coefficient (default 0.25)\n"
+                 "  --json             one JSON document instead of the table\n"
+                 "  --quick            only objects up to 26 faces, 1 repeat (smoke run)\n"
+                 "  --no-first         do not measure the time to the first grasp\n");
+}
+
+bool parse_args(int argc, char **argv, Options &o) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&](const char *&v) {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "fcg-bench: %s needs a value\n", a.c_str());
+                return false;
+            }
+            v = argv[++i];
+            return true;
+        };
+        const char *v = nullptr;
+        char *end = nullptr;
+        if (a == "--json") o.json = true;
+        else if (a == "--quick") o.quick = true;
+        else if (a == "--no-first") o.first = false;
+        else if (a == "-h" || a == "--help") { usage(stdout); std::exit(0); }
+        else if (a == "--repeat") {
+            if (!value(v)) return false;
+            const long n = std::strtol(v, &end, 10);
+            if (*end || n < 1 || n > 1000) { std::fprintf(stderr, "fcg-bench: bad --repeat %s\n", v); return false; }
+            o.repeat = int(n);
+            o.repeat_given = true;
+        } else if (a == "--max-face-sets") {
+            if (!value(v)) return false;
+            if (*v == '-') { std::fprintf(stderr, "fcg-bench: bad --max-face-sets %s\n", v); return false; }
+            const unsigned long long n = std::strtoull(v, &end, 10);
+            if (*end || !*v) { std::fprintf(stderr, "fcg-bench: bad --max-face-sets %s\n", v); return false; }
+            o.max_face_sets = n;
+        } else if (a == "--time-budget") {
+            if (!value(v)) return false;
+            const double s = std::strtod(v, &end);
+            if (*end || !*v || !(s >= 0) || !std::isfinite(s)) { std::fprintf(stderr, "fcg-bench: bad --time-budget %s\n", v); return false; }
+            o.time_budget_s = s;
+        } else if (a == "--mu") {
+            if (!value(v)) return false;
+            const double m = std::strtod(v, &end);
+            if (*end || !*v || !(m >= 0) || !std::isfinite(m)) { std::fprintf(stderr, "fcg-bench: bad --mu %s\n", v); return false; }
+            o.mu = m;
+        } else {
+            std::fprintf(stderr, "fcg-bench: unknown argument %s\n", a.c_str());
+            usage(stderr);
+            return false;
+        }
+    }
+    if (o.quick && !o.repeat_given) o.repeat = 1;
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    Options o;
+    if (!parse_args(argc, argv, o)) return 2;
+    const std::vector<Item> items = corpus(o.quick);
+    std::vector<Row> rows;
+    bool failed = false;
+    for (const Item &it : items) {
+        if (!o.json) std::fprintf(stderr, "fcg-bench: %s ...\n", it.name.c_str());
+        rows.push_back(bench_one(it, o));
+        failed |= !rows.back().error.empty();
+    }
+    if (o.json) print_json(rows, o);
+    else print_table(rows, o);
+    return failed ? 1 : 0;
+}
