@@ -37,6 +37,7 @@ struct Options {
     uint64_t max_face_sets = 20000;
     double time_budget_s = 5.0;
     double mu = 0.25;
+    uint32_t threads = 0;  // fcg_plan_options.threads; 0: all cores
     bool json = false;
     bool quick = false;
     bool first = true;   // measure the time to the first verified grasp
@@ -111,6 +112,8 @@ struct Row {
     std::string error;      // non-empty: the object could not be created / planned
     uint64_t faces = 0, vertices = 0, triangles = 0;
     uint64_t sets_total = 0;
+    uint64_t faces_excluded = 0;   // too small for a finger inside the edge margin
+    uint64_t sets_searched_total = 0;  // plan stats face_sets_total: C(F - excluded, 4)
     int runs = 0;
     int complete_runs = 0;  // runs that examined every face set
     std::string stop;       // "complete", "cap", "time", "mixed"
@@ -135,6 +138,7 @@ bool plan_once(const fcg_object *obj, const Options &o, uint64_t cap, fcg_plan_s
     po.mu = o.mu;
     po.max_face_sets = cap;
     po.time_budget_s = o.time_budget_s;
+    po.threads = o.threads;
     fcg_plan_result *res = nullptr;
     const auto t0 = Clock::now();
     const fcg_status s = fcg_plan_grasps(&res, obj, &po);
@@ -200,6 +204,10 @@ Row bench_one(const Item &it, const Options &o) {
                        &r.error)) {
             fcg_object_destroy(obj);
             return r;
+        }
+        if (k == 0) {
+            r.faces_excluded = st.faces_excluded;
+            r.sets_searched_total = st.face_sets_total;
         }
         if (k == 0 && count > 0) {
             r.best_quality = best.quality;
@@ -308,14 +316,16 @@ unsigned core_count() {
 void print_table(const std::vector<Row> &rows, const Options &o) {
     std::printf("fcg-bench  libfcg %s  cores %u  load %s\n", fcg_version_string(), core_count(),
                 load_average().c_str());
-    std::printf("mu %g  repeat %d (medians)  max-face-sets %llu  time-budget %g s per run\n\n",
-                o.mu, o.repeat, (unsigned long long)o.max_face_sets, o.time_budget_s);
-    std::printf("%-20s %4s %11s %8s %-8s %8s %7s %6s %9s %9s %9s %9s %9s %9s %10s %10s %9s %10s\n",
-                "object", "F", "C(F,4)", "examined", "stop", "orient", "valid", "grasps",
+    std::printf("mu %g  repeat %d (medians)  max-face-sets %llu  time-budget %g s per run  "
+                "threads %u%s\n\n",
+                o.mu, o.repeat, (unsigned long long)o.max_face_sets, o.time_budget_s, o.threads,
+                o.threads ? "" : " (all cores)");
+    std::printf("%-20s %4s %4s %11s %8s %-8s %8s %7s %6s %9s %9s %9s %9s %9s %9s %10s %10s %9s %10s\n",
+                "object", "F", "excl", "C(F,4)", "examined", "stop", "orient", "valid", "grasps",
                 "create", "orient", "position", "quality", "contacts", "verify", "total",
                 "sets/s", "first", "first@sets");
-    std::printf("%-20s %4s %11s %8s %-8s %8s %7s %6s %9s %9s %9s %9s %9s %9s %10s %10s %9s %10s\n",
-                "", "", "", "", "", "ok", "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "",
+    std::printf("%-20s %4s %4s %11s %8s %-8s %8s %7s %6s %9s %9s %9s %9s %9s %9s %10s %10s %9s %10s\n",
+                "", "", "", "", "", "", "ok", "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "",
                 "ms", "");
     for (const Row &r : rows) {
         if (!r.error.empty()) {
@@ -325,9 +335,10 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
         }
         std::string first = r.first_status == "found" ? ms(r.first_s) : r.first_status;
         std::string first_at = r.first_status == "found" ? std::to_string(r.first_cap) : "-";
-        std::printf("%-20s %4llu %11llu %8.0f %-8s %8.0f %7.0f %6.0f %9s %9s %9s %9s %9s %9s "
+        std::printf("%-20s %4llu %4llu %11llu %8.0f %-8s %8.0f %7.0f %6.0f %9s %9s %9s %9s %9s %9s "
                     "%10s %10s %9s %10s\n",
-                    r.name.c_str(), (unsigned long long)r.faces, (unsigned long long)r.sets_total,
+                    r.name.c_str(), (unsigned long long)r.faces,
+                    (unsigned long long)r.faces_excluded, (unsigned long long)r.sets_total,
                     r.examined, r.stop.c_str(), r.orientation_ok, r.position_ok, r.grasps,
                     ms(r.create_s).c_str(), ms(r.t_orientation).c_str(),
                     ms(r.t_position).c_str(), ms(r.t_quality).c_str(),
@@ -337,6 +348,11 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
     }
     std::printf("\nstop: complete = every face set examined; cap = stopped at --max-face-sets;"
                 " time = stopped by --time-budget.\n"
+                "excl = faces too small to hold a finger inside the edge margin (plan stats"
+                " faces_excluded); the search runs over C(F - excl, 4) sets, so complete may"
+                " come with examined < C(F,4).\n"
+                "Stage times are as fcg_plan_stats reports them: with several worker threads"
+                " they may be summed over the threads (CPU time) while total is wall time.\n"
                 "orient ok / valid = face sets passing the orientation / position test"
                 " (plan stats orientation_ok / position_ok).\n"
                 "first = total plan time of the smallest run whose face-set cap (1, 2, 4, ...)"
@@ -385,9 +401,9 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
     std::printf("  \"cores\": %u,\n  \"load_average\": %s,\n", core_count(),
                 jstr(load_average()).c_str());
     std::printf("  \"options\": {\"mu\": %s, \"repeat\": %d, \"max_face_sets\": %llu, "
-                "\"time_budget_s\": %s, \"quick\": %s},\n",
+                "\"time_budget_s\": %s, \"threads\": %u, \"quick\": %s},\n",
                 jnum(o.mu).c_str(), o.repeat, (unsigned long long)o.max_face_sets,
-                jnum(o.time_budget_s).c_str(), o.quick ? "true" : "false");
+                jnum(o.time_budget_s).c_str(), o.threads, o.quick ? "true" : "false");
     std::printf("  \"statistic\": \"median\",\n  \"objects\": [");
     for (size_t i = 0; i < rows.size(); ++i) {
         const Row &r = rows[i];
@@ -397,7 +413,7 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
             continue;
         }
         std::printf("\"faces\": %llu, \"mesh_vertices\": %llu, \"mesh_triangles\": %llu, "
-                    "\"face_sets_total\": %llu, \"runs\": %d, \"complete\": %s, \"stop\": %s,\n"
+                    "\"faces_excluded\": %llu, \"face_sets_total\": %llu, \"face_sets_searchable\": %llu, \"runs\": %d, \"complete\": %s, \"stop\": %s,\n"
                     "     \"face_sets_examined\": %s, \"orientation_ok\": %s, "
                     "\"position_ok\": %s, \"concurrent_ok\": %s, \"verification_rejected\": %s, "
                     "\"grasps\": %s, \"best_quality\": %s, \"best_type\": %s,\n"
@@ -407,7 +423,9 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
                     "\"face_sets_per_s\": %s,\n"
                     "     \"first_grasp\": {\"status\": %s, \"time_s\": %s, \"face_set_cap\": %s}}",
                     (unsigned long long)r.faces, (unsigned long long)r.vertices,
-                    (unsigned long long)r.triangles, (unsigned long long)r.sets_total, r.runs,
+                    (unsigned long long)r.triangles, (unsigned long long)r.faces_excluded,
+                    (unsigned long long)r.sets_total, (unsigned long long)r.sets_searched_total,
+                    r.runs,
                     r.complete_runs == r.runs ? "true" : "false", jstr(r.stop).c_str(),
                     jnum(r.examined).c_str(), jnum(r.orientation_ok).c_str(),
                     jnum(r.position_ok).c_str(), jnum(r.concurrent_ok).c_str(),
@@ -428,11 +446,12 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
 void usage(FILE *f) {
     std::fprintf(f,
                  "usage: fcg-bench [--repeat R] [--max-face-sets N] [--time-budget S] [--mu M]\n"
-                 "                 [--json] [--quick] [--no-first]\n"
+                 "                 [--threads T] [--json] [--quick] [--no-first]\n"
                  "  --repeat R         runs per object, medians reported (default 3; 1 with --quick)\n"
                  "  --max-face-sets N  cap on face sets examined per run, 0 = none (default 20000)\n"
                  "  --time-budget S    time budget per run in seconds, 0 = none (default 5)\n"
                  "  --mu M             friction coefficient (default 0.25)\n"
+                 "  --threads T        fcg_plan_options.threads, 0 = all cores (default 0)\n"
                  "  --json             one JSON document instead of the table\n"
                  "  --quick            only objects up to 26 faces, 1 repeat (smoke run)\n"
                  "  --no-first         do not measure the time to the first grasp\n");
@@ -472,6 +491,11 @@ bool parse_args(int argc, char **argv, Options &o) {
             const double s = std::strtod(v, &end);
             if (*end || !*v || !(s >= 0) || !std::isfinite(s)) { std::fprintf(stderr, "fcg-bench: bad --time-budget %s\n", v); return false; }
             o.time_budget_s = s;
+        } else if (a == "--threads") {
+            if (!value(v)) return false;
+            const long n = std::strtol(v, &end, 10);
+            if (*end || !*v || n < 0 || n > 1024) { std::fprintf(stderr, "fcg-bench: bad --threads %s\n", v); return false; }
+            o.threads = uint32_t(n);
         } else if (a == "--mu") {
             if (!value(v)) return false;
             const double m = std::strtod(v, &end);
