@@ -33,7 +33,7 @@ typedef struct fcg_plan_options {
                                   diagonal */
     uint32_t has_center_of_mass; /* 1: use center_of_mass below instead of the volume centroid */
     uint32_t threads;          /* worker threads; 0: all cores. Results do not depend on
-                                  it (this release plans on one thread) */
+                                  it (a time budget aside) */
     double center_of_mass[3];
     double time_budget_s;      /* stop the search after this long; 0: no limit */
     uint64_t max_face_sets;    /* stop after examining this many face sets; 0: no limit */
@@ -66,7 +66,7 @@ typedef struct fcg_plan_stats {
     double edge_margin;           /* the margin used (absolute length) */
     double torque_scale;          /* largest distance from the centre of mass to a vertex */
     double center_of_mass[3];     /* the one used */
-    double time_orientation_s;
+    double time_orientation_s;    /* stage times: CPU seconds summed over the workers */
     double time_position_s;
     double time_quality_s;
     double time_contacts_s;

@@ -10,10 +10,13 @@
 // may miss sets the union would accept), never unsound: the contacts lie in
 // the chosen pieces.
 //
-// Single-threaded: options.threads is accepted and ignored, so results
-// trivially do not depend on it.
+// Threads: the face sets are shared out by their lexicographic number and
+// the candidates merged back in that order, so any thread count gives the
+// same grasps (a time budget aside).
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <thread>
 
 #include "pipeline/internal.h"
 #include "pipeline/planner.h"
@@ -57,70 +60,118 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
     st.face_sets_total = choose4(n);
 
-    // ---- search
+    // ---- search, on `threads` workers: worker w takes the face sets whose
+    // lexicographic number is w modulo the worker count; candidates are
+    // merged back in that order, so the result does not depend on the count
+    // (only a time budget, by its nature, can make it differ).
+    const uint64_t limit = opt.max_face_sets ? std::min(opt.max_face_sets, st.face_sets_total) : st.face_sets_total;
+    unsigned workers = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+    workers = static_cast<unsigned>(std::min<uint64_t>(workers, std::max<uint64_t>(limit / 64, 1)));
+    struct Local {
+        std::vector<detail::Candidate> candidates;
+        uint64_t examined = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0;
+        double t_orient = 0, t_pos = 0, t_qual = 0;
+        bool stopped = false;
+        std::exception_ptr error;
+    };
+    std::vector<Local> locals(workers);
+    auto work = [&](unsigned w) {
+        Local &L = locals[w];
+        try {
+            uint64_t order = 0;
+            for (uint32_t a = 0; a < n && !L.stopped; ++a)
+                for (uint32_t b = a + 1; b < n && !L.stopped; ++b)
+                    for (uint32_t c = b + 1; c < n && !L.stopped; ++c)
+                        for (uint32_t d = c + 1; d < n; ++d, ++order) {
+                            if (order >= limit) {
+                                L.stopped = limit < st.face_sets_total;
+                                goto done;
+                            }
+                            if (order % workers != w) continue;
+                            if (opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) {
+                                L.stopped = true;
+                                break;
+                            }
+                            ++L.examined;
+                            const std::array<uint32_t, 4> slots{a, b, c, d};
+                            orientation::Quad normals;
+                            for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                            auto t0 = Clock::now();
+                            const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu);
+                            L.t_orient += since(t0);
+                            if (!o.accepted) continue;
+                            ++L.orientation_ok;
+
+                            t0 = Clock::now();
+                            double tq = 0;
+                            std::array<int, 4> counts;
+                            int combos = 1;
+                            for (int i = 0; i < 4; ++i) {
+                                counts[i] = static_cast<int>(shrunk[slots[i]].pieces.size());
+                                combos *= counts[i];
+                                if (combos > kMaxPieceCombos) break;
+                            }
+                            if (combos > kMaxPieceCombos) counts = {1, 1, 1, 1}, combos = 1;
+                            std::optional<detail::SetGeometry> best;
+                            std::array<int, 4> best_piece{};
+                            for (int k = 0; k < combos; ++k) {
+                                std::array<int, 4> piece;
+                                int rest = k;
+                                for (int i = 3; i >= 0; --i) piece[i] = rest % counts[i], rest /= counts[i];
+                                std::array<const geometry::Polygon3 *, 4> polys;
+                                for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
+                                detail::SetGeometry sg;
+                                if (!detail::evaluate_position(polys, o.n_f, g, sg, tq)) continue;
+                                if (!best || better(sg, *best)) best = std::move(sg), best_piece = piece;
+                            }
+                            L.t_pos += since(t0) - tq;
+                            L.t_qual += tq;
+                            if (!best) continue;
+                            ++L.position_ok;
+                            if (best->concurrent) ++L.concurrent_ok;
+                            detail::Candidate cand;
+                            cand.slots = slots;
+                            cand.piece = best_piece;
+                            cand.n_f = o.n_f;
+                            cand.beta = o.beta;
+                            cand.q3 = o.q3;
+                            cand.concurrent = best->concurrent;
+                            cand.pairing = best->pairing;
+                            cand.V_c = best->V_c;
+                            cand.d_c = best->d_c;
+                            cand.order = order;
+                            L.candidates.push_back(cand);
+                        }
+        done:;
+        } catch (...) {
+            L.error = std::current_exception();
+        }
+    };
+    if (workers == 1) {
+        work(0);
+    } else {
+        std::vector<std::thread> pool;
+        for (unsigned w = 0; w < workers; ++w) pool.emplace_back(work, w);
+        for (auto &t : pool) t.join();
+    }
     std::vector<detail::Candidate> candidates;
     bool stopped = false;
-    uint64_t order = 0;
     double t_orient = 0, t_pos = 0, t_qual = 0;
-    for (uint32_t a = 0; a < n && !stopped; ++a)
-        for (uint32_t b = a + 1; b < n && !stopped; ++b)
-            for (uint32_t c = b + 1; c < n && !stopped; ++c)
-                for (uint32_t d = c + 1; d < n; ++d, ++order) {
-                    if ((opt.max_face_sets && st.face_sets_examined >= opt.max_face_sets) ||
-                        (opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s)) {
-                        stopped = true;
-                        break;
-                    }
-                    ++st.face_sets_examined;
-                    const std::array<uint32_t, 4> slots{a, b, c, d};
-                    orientation::Quad normals;
-                    for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
-                    auto t0 = Clock::now();
-                    const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu);
-                    t_orient += since(t0);
-                    if (!o.accepted) continue;
-                    ++st.orientation_ok;
-
-                    t0 = Clock::now();
-                    double tq = 0;
-                    std::array<int, 4> counts;
-                    int combos = 1;
-                    for (int i = 0; i < 4; ++i) {
-                        counts[i] = static_cast<int>(shrunk[slots[i]].pieces.size());
-                        combos *= counts[i];
-                        if (combos > kMaxPieceCombos) break;
-                    }
-                    if (combos > kMaxPieceCombos) counts = {1, 1, 1, 1}, combos = 1;
-                    std::optional<detail::SetGeometry> best;
-                    std::array<int, 4> best_piece{};
-                    for (int k = 0; k < combos; ++k) {
-                        std::array<int, 4> piece;
-                        int rest = k;
-                        for (int i = 3; i >= 0; --i) piece[i] = rest % counts[i], rest /= counts[i];
-                        std::array<const geometry::Polygon3 *, 4> polys;
-                        for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
-                        detail::SetGeometry sg;
-                        if (!detail::evaluate_position(polys, o.n_f, g, sg, tq)) continue;
-                        if (!best || better(sg, *best)) best = std::move(sg), best_piece = piece;
-                    }
-                    t_pos += since(t0) - tq;
-                    t_qual += tq;
-                    if (!best) continue;
-                    ++st.position_ok;
-                    if (best->concurrent) ++st.concurrent_ok;
-                    detail::Candidate cand;
-                    cand.slots = slots;
-                    cand.piece = best_piece;
-                    cand.n_f = o.n_f;
-                    cand.beta = o.beta;
-                    cand.q3 = o.q3;
-                    cand.concurrent = best->concurrent;
-                    cand.pairing = best->pairing;
-                    cand.V_c = best->V_c;
-                    cand.d_c = best->d_c;
-                    cand.order = order;
-                    candidates.push_back(cand);
-                }
+    for (Local &L : locals) {
+        if (L.error) std::rethrow_exception(L.error);
+        candidates.insert(candidates.end(), L.candidates.begin(), L.candidates.end());
+        st.face_sets_examined += L.examined;
+        st.orientation_ok += L.orientation_ok;
+        st.position_ok += L.position_ok;
+        st.concurrent_ok += L.concurrent_ok;
+        // Stage times are summed over workers (CPU time, not wall time).
+        t_orient += L.t_orient;
+        t_pos += L.t_pos;
+        t_qual += L.t_qual;
+        stopped = stopped || L.stopped;
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const detail::Candidate &x, const detail::Candidate &y) { return x.order < y.order; });
     st.complete = !stopped;
     {
         const auto t0 = Clock::now();

@@ -48,7 +48,9 @@ void run(const Named &s, bool must_find) {
                 (unsigned long long)r.stats.concurrent_ok, (unsigned long long)r.stats.verification_rejected,
                 r.grasps.size(), r.stats.time_total_s, r.grasps.empty() ? " reason: " : "",
                 r.stats.no_grasp_reason.c_str());
-    if (must_find) EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
+    if (must_find) {
+        EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
+    }
     for (const auto &g : r.grasps) test::expect_valid_grasp(obj, g, r.stats.edge_margin);
 }
 
