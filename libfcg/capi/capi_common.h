@@ -90,6 +90,19 @@ inline bool has_field(uint32_t struct_size, std::size_t offset, std::size_t size
             std::memcpy(&(dst).field, &(src)->field, sizeof((src)->field));            \
     } while (0)
 
+// The body of every fcg_..._options_init(): write `defaults` into the
+// caller's struct as far as the caller's size goes, zero whatever lies
+// beyond what this library knows, and record the caller's size.
+template <class Options>
+void init_options(Options *opts, std::size_t struct_size, Options defaults, const char *fn) {
+    if (!opts) fail(FCG_E_INVALID_ARGUMENT, std::string(fn) + ": opts is NULL");
+    if (struct_size < sizeof(uint32_t) || struct_size > 0xFFFF)
+        fail(FCG_E_INVALID_ARGUMENT, std::string(fn) + ": struct_size must be sizeof the options struct");
+    std::memset(opts, 0, struct_size);
+    std::memcpy(opts, &defaults, struct_size < sizeof defaults ? struct_size : sizeof defaults);
+    opts->struct_size = static_cast<uint32_t>(struct_size);
+}
+
 // Fill an output struct the caller sized: only as far as its struct_size goes.
 template <class Out>
 void copy_out(Out *out, const Out &full) {

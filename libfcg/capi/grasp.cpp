@@ -61,19 +61,13 @@ extern "C" {
 
 FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_size) {
     return guarded(nullptr, [&] {
-        require(opts != nullptr, "fcg_plan_options_init: opts is NULL");
-        require(struct_size >= sizeof(uint32_t) && struct_size <= 0xFFFF,
-                "fcg_plan_options_init: struct_size must be sizeof(fcg_plan_options)");
         fcg_plan_options d{};
-        d.struct_size = static_cast<uint32_t>(struct_size);
         d.grasp_types = FCG_GRASP_ALL;
-        d.mu = std::numeric_limits<double>::quiet_NaN();
+        d.mu = std::numeric_limits<double>::quiet_NaN();  // required: no default
         d.max_face_sets_returned = 1;
         d.cone_edges = 8;
         d.edge_margin = -1;
-        std::memset(opts, 0, struct_size);
-        std::memcpy(opts, &d, struct_size < sizeof d ? struct_size : sizeof d);
-        opts->struct_size = static_cast<uint32_t>(struct_size);
+        fcg::capi::init_options(opts, struct_size, d, "fcg_plan_options_init");
         return FCG_OK;
     });
 }

@@ -75,20 +75,13 @@ extern "C" {
 
 FCG_API fcg_status fcg_load_options_init(fcg_load_options *opts, size_t struct_size) {
     return guarded(nullptr, [&] {
-        require(opts != nullptr, "fcg_load_options_init: opts is NULL");
-        require(struct_size >= sizeof(uint32_t) && struct_size <= 0xFFFF,
-                "fcg_load_options_init: struct_size must be sizeof(fcg_load_options)");
         fcg_load_options d{};
-        d.struct_size = static_cast<uint32_t>(struct_size);
         d.bodies = FCG_BODIES_LARGEST;
         d.weld_tolerance = 1e-9;
         d.coplanar_angle_rad = 1e-3;
         d.coplanar_distance = 1e-6;
         d.flags = 0;
-        // An older caller gets the fields it knows; a newer one zeros beyond ours.
-        std::memset(opts, 0, struct_size);
-        std::memcpy(opts, &d, struct_size < sizeof d ? struct_size : sizeof d);
-        opts->struct_size = static_cast<uint32_t>(struct_size);
+        fcg::capi::init_options(opts, struct_size, d, "fcg_load_options_init");
         return FCG_OK;
     });
 }
