@@ -25,6 +25,9 @@ Brep boxBrep(const Box &box);
 
 // brep ∩ {plane.distance(x) <= 0}; plane must have a unit normal.
 Brep clipBrep(const Brep &brep, const Plane &plane, double eps);
+// The same in place; a plane that leaves every vertex within eps inside
+// (clipBrep would return a copy of `brep`) costs no copy.
+void clipBrepInPlace(Brep &brep, const Plane &plane, double eps);
 
 // The convex hull of points known to be flat (affine dimension <= 2 within
 // eps) as a B-rep of dimension -1 (no points) .. 2. With `normal` (unit) the

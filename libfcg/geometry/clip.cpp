@@ -7,7 +7,8 @@
 // the boundary edges the clipped faces leave unmatched, which is purely
 // topological and so cannot disagree with the faces.
 #include <algorithm>
-#include <map>
+#include <limits>
+#include <string>
 #include <utility>
 
 #include "geometry/brep.h"
@@ -62,19 +63,30 @@ Brep clipFlat(const Brep &b, const Plane &pl, double eps) {
 
 // Closed loops from a set of directed edges in which every vertex has as many
 // edges in as out (the boundary of a union of closed loops, minus matched
-// pairs, has that property). Deterministic: starts and branches take the
-// smallest index.
-std::vector<std::vector<int>> chainLoops(std::multimap<int, int> out) {
+// pairs, has that property). `out` must be sorted ascending by (from, to).
+// Deterministic: starts and branches take the smallest index.
+std::vector<std::vector<int>> chainLoops(const std::vector<std::pair<int, int>> &out) {
     std::vector<std::vector<int>> loops;
-    while (!out.empty()) {
-        const int start = out.begin()->first;
+    std::vector<char> used(out.size(), 0);
+    size_t left = out.size(), first = 0;
+    // The first unused edge leaving `v` (the smallest target), or npos.
+    auto next_from = [&](int v) {
+        auto it = std::lower_bound(out.begin(), out.end(), std::make_pair(v, std::numeric_limits<int>::min()));
+        for (size_t k = static_cast<size_t>(it - out.begin()); k < out.size() && out[k].first == v; ++k)
+            if (!used[k]) return k;
+        return std::string::npos;
+    };
+    while (left > 0) {
+        while (used[first]) ++first;
+        const int start = out[first].first;
         std::vector<int> loop{start};
         int cur = start;
         for (;;) {
-            auto it = out.find(cur);  // lowest target first (multimap keeps insertion order; see caller)
-            if (it == out.end()) break;  // not closed: only if the caller's edges were inconsistent
-            const int next = it->second;
-            out.erase(it);
+            const size_t k = next_from(cur);
+            if (k == std::string::npos) break;  // not closed: only if the caller's edges were inconsistent
+            used[k] = 1;
+            --left;
+            const int next = out[k].second;
             if (next == start) break;
             loop.push_back(next);
             cur = next;
@@ -108,11 +120,12 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     std::vector<Eigen::Vector3d> verts = b.verts;
     std::vector<char> onPlane(n);
     for (int i = 0; i < n; ++i) onPlane[i] = s[i] == 0;
-    std::map<std::pair<int, int>, int> crossings;
+    // Each crossed edge is met by its two faces: a short list beats a map.
+    std::vector<std::pair<std::pair<int, int>, int>> crossings;
     auto crossing = [&](int i, int j) {
         const std::pair<int, int> key = std::minmax(i, j);
-        auto it = crossings.find(key);
-        if (it != crossings.end()) return it->second;
+        for (const auto &c : crossings)
+            if (c.first == key) return c.second;
         const int in = s[i] < 0 ? i : j, out = s[i] < 0 ? j : i;
         // From the inside end: |X - v_in| >= |d_in| > eps, so a crossing is
         // never a near-duplicate of the inside vertex.
@@ -120,7 +133,7 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
         verts.push_back(b.verts[in] + t * (b.verts[out] - b.verts[in]));
         onPlane.push_back(1);
         const int id = static_cast<int>(verts.size()) - 1;
-        crossings.emplace(key, id);
+        crossings.emplace_back(key, id);
         return id;
     };
 
@@ -171,17 +184,19 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     // The cap: the kept faces' directed edges without a reverse partner, each
     // reversed. They all lie on the cut plane (an edge loses its partner
     // only where a face was cut or dropped there).
-    std::map<std::pair<int, int>, int> edges;
+    std::vector<std::pair<int, int>> edges;  // sorted directed edges, repeats kept
     for (const Face &f : kept)
-        for (size_t k = 0; k < f.loop.size(); ++k) ++edges[{f.loop[k], f.loop[(k + 1) % f.loop.size()]}];
-    std::multimap<int, int> capOut;  // std::map order: ascending (from, to)
-    for (const auto &[e, count] : edges)
-        if (!edges.count({e.second, e.first}))
-            for (int c = 0; c < count; ++c) capOut.emplace(e.second, e.first);
+        for (size_t k = 0; k < f.loop.size(); ++k) edges.emplace_back(f.loop[k], f.loop[(k + 1) % f.loop.size()]);
+    std::sort(edges.begin(), edges.end());
+    std::vector<std::pair<int, int>> capOut;
+    for (const auto &e : edges)
+        if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first)))
+            capOut.emplace_back(e.second, e.first);
+    std::sort(capOut.begin(), capOut.end());
     // Usually one loop. None: the cut only removed slivers that merging
     // collapsed. Several (rare, eps-level folds): each is a coplanar piece of
     // the cap, and together they still close the surface.
-    for (auto &loop : chainLoops(std::move(capOut))) kept.push_back(Face{std::move(loop), pl});
+    for (auto &loop : chainLoops(capOut)) kept.push_back(Face{std::move(loop), pl});
 
     // Compact: keep referenced vertices in their old order.
     std::vector<int> newId(verts.size(), -1);
@@ -209,6 +224,13 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
 }
 
 }  // namespace
+
+void clipBrepInPlace(Brep &b, const Plane &pl, double eps) {
+    if (b.dim < 0) return;
+    if (std::all_of(b.verts.begin(), b.verts.end(), [&](const Eigen::Vector3d &v) { return pl.distance(v) <= eps; }))
+        return;  // clipBrep would return b unchanged
+    b = clipBrep(b, pl, eps);
+}
 
 Brep clipBrep(const Brep &b, const Plane &pl, double eps) {
     if (b.dim < 0) return b;

@@ -148,7 +148,7 @@ ConvexPolytope ConvexPolytope::fromHalfspaces(const std::vector<Plane> &planes, 
     detail::Brep b = detail::boxBrep(box);
     for (const Plane &p : unit) {
         if (b.dim < 0) break;
-        b = detail::clipBrep(b, p, tol.eps());
+        detail::clipBrepInPlace(b, p, tol.eps());
     }
     return detail::makePolytope(std::move(b), tol);
 }
@@ -162,7 +162,7 @@ ConvexPolytope ConvexPolytope::clipped(const std::vector<Plane> &planes) const {
     detail::Brep b{dim_, verts_, faces_};
     for (const Plane &p : unit) {
         if (b.dim < 0) break;
-        b = detail::clipBrep(b, p, tol_.eps());
+        detail::clipBrepInPlace(b, p, tol_.eps());
     }
     return detail::makePolytope(std::move(b), tol_);
 }
@@ -228,7 +228,7 @@ ConvexPolytope intersect(const ConvexPolytope &a, const ConvexPolytope &b) {
     detail::Brep r{a.dimension(), a.vertices(), a.faces()};
     for (const Plane &p : b.halfspaces()) {
         if (r.dim < 0) break;
-        r = detail::clipBrep(r, p, tol.eps());
+        detail::clipBrepInPlace(r, p, tol.eps());
     }
     return detail::makePolytope(std::move(r), tol);
 }

@@ -79,8 +79,7 @@ struct SetGeometry {
     std::array<std::optional<geometry::ConvexPolytope>, 6> pair;  // index pair_index(a, b)
     std::optional<geometry::ConvexPolytope> DT;                  // when 3-D
     bool concurrent = false;
-    int pairing = -1;            // best valid pairing (largest V_c), -1 none
-    std::array<bool, 3> pairing_valid{};
+    int pairing = -1;            // best valid pairing (largest V_c, ties: lowest index), -1 none
     Eigen::Vector3d n_I{0, 0, 0};
     // Quality region of the chosen pairing (or D_T for a concurrent-only set).
     std::optional<geometry::ConvexPolytope> part_a, part_b, CD;

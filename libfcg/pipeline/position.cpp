@@ -5,7 +5,9 @@
 // "Non-empty" means three-dimensional here (a polytope of positive volume
 // wider than eps): sets whose regions only touch are rejected, so that the
 // contacts built from them have room inside the shrunk faces.
+#include <algorithm>
 #include <chrono>
+#include <limits>
 
 #include "geometry/projection.h"
 #include "pipeline/internal.h"
@@ -50,6 +52,19 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
             out.DT = std::move(dt);
         }
     }
+    // Pairings whose regions overlap along n_I, each with an upper bound on
+    // its V_c: C_D lies in the sweep of the overlap P of the two projections,
+    // between the lowest and highest point of the pair regions along n_I.
+    // The best pairing is the one with the largest V_c (ties: the lowest
+    // index), so a pairing whose bound is below the best V_c found so far
+    // cannot win and its C_D (the costly part) is not built.
+    struct Option {
+        int p;
+        Eigen::Vector3d nI;
+        double v_bound;
+    };
+    std::vector<Option> options;
+    const double eps = g.tol.eps();
     for (int p = 0; p < 3; ++p) {
         const auto &q = kPairings[p];
         const int jk = pair_index(q[0], q[1]), rh = pair_index(q[2], q[3]);
@@ -59,18 +74,39 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         Eigen::Vector3d nI = u.normalized().cross(w.normalized());
         if (nI.norm() < kParallel) continue;  // the two force planes coincide
         nI.normalize();
-        if (geometry::overlapAlong(*out.pair[jk], *out.pair[rh], nI) != geometry::Overlap::Overlapping)
-            continue;
+        const geometry::Projection pa = geometry::project(*out.pair[jk], nI);
+        const geometry::Projection pb = geometry::project(*out.pair[rh], nI);
+        if (geometry::overlap(pa.polygon, pb.polygon, g.tol) != geometry::Overlap::Overlapping) continue;
+        const geometry::ConvexPolygon2 shadow = geometry::intersection(pa.polygon, pb.polygon, g.tol);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const auto *pr : {&*out.pair[jk], &*out.pair[rh]})
+            for (const Eigen::Vector3d &v : pr->vertices()) {
+                lo = std::min(lo, nI.dot(v));
+                hi = std::max(hi, nI.dot(v));
+            }
+        // Generous allowance for points the clipper leaves up to eps outside.
+        const auto &sv = shadow.vertices();
+        double perimeter = 0;
+        for (size_t i = 0; i < sv.size(); ++i) perimeter += (sv[(i + 1) % sv.size()] - sv[i]).norm();
+        const double bound =
+            (1 + 1e-6) * (shadow.area() + 8 * eps * perimeter + 256 * eps * eps) * (hi - lo + 8 * eps);
+        options.push_back({p, nI, bound});
+    }
+    std::stable_sort(options.begin(), options.end(),
+                     [](const Option &a, const Option &b) { return a.v_bound > b.v_bound; });
+    for (const Option &o : options) {
+        if (out.pairing >= 0 && o.v_bound < out.V_c) break;  // sorted: no later one can win either
+        const auto &q = kPairings[o.p];
+        const int jk = pair_index(q[0], q[1]), rh = pair_index(q[2], q[3]);
         const auto t0 = std::chrono::steady_clock::now();
         std::optional<geometry::ConvexPolytope> a, b, cd;
-        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], nI, g, a, b, cd);
+        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], o.nI, g, a, b, cd);
         time_quality_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!ok) continue;
-        out.pairing_valid[p] = true;
         const double vc = cd->volume();
-        if (out.pairing < 0 || vc > out.V_c) {
-            out.pairing = p;
-            out.n_I = nI;
+        if (out.pairing < 0 || vc > out.V_c || (vc == out.V_c && o.p < out.pairing)) {
+            out.pairing = o.p;
+            out.n_I = o.nI;
             out.part_a = std::move(a);
             out.part_b = std::move(b);
             out.V_c = vc;

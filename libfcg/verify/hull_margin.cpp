@@ -38,13 +38,16 @@ public:
 
     bool stream_ok() const { return err_ != nullptr; }
 
-    int run(int dim, int count, double *coords) {
-        // "Qx" (exact pre-merges) is qhull's default from 5-D up anyway;
-        // naming it keeps the behaviour the same in every dimension. No
-        // joggle (QJ): it would move the facets and so the margin. No output
-        // file: we read the facet list directly.
-        char command[] = "qhull Qx";
-        return qh_new_qhull(&qh_, dim, count, coords, False, command, nullptr, err_);
+    // `merge` false: "Q0", no facet merging, about 3x faster in 6-D; qhull
+    // then stops with a precision error (never a wrong hull) on input it
+    // cannot handle without merging, and the caller runs again with merging.
+    // "Qx" (exact pre-merges) is qhull's default from 5-D up anyway; naming
+    // it keeps the behaviour the same in every dimension. No joggle (QJ): it
+    // would move the facets and so the margin. No output file: we read the
+    // facet list directly.
+    int run(int dim, int count, double *coords, bool merge) {
+        char merged[] = "qhull Qx", unmerged[] = "qhull Q0";
+        return qh_new_qhull(&qh_, dim, count, coords, False, merge ? merged : unmerged, nullptr, err_);
     }
 
     qhT *qh() { return &qh_; }
@@ -94,7 +97,20 @@ HullMargin origin_margin(const Eigen::MatrixXd &points, double flat_tolerance) {
         out.detail = "could not open qhull's error stream";
         return out;
     }
-    const int code = run->run(dim, count, coords.data());
+    int code = run->run(dim, count, coords.data(), false);
+    if (code != qh_ERRnone) {
+        // Precision trouble without merging (or singular input): start over
+        // with merging, which also gives the definitive error codes below.
+        coords.assign(points.data(), points.data() + points.size());
+        run = std::make_unique<QhullRun>();
+        if (!run->stream_ok()) {
+            out.status = HullMargin::Status::failed;
+            out.detail = "could not open qhull's error stream";
+            return out;
+        }
+        code = run->run(dim, count, coords.data(), true);
+        out.merged = true;
+    }
     if (code == qh_ERRsingular || code == qh_ERRinput) {
         // Flat to qhull's precision though not to ours.
         out.status = HullMargin::Status::flat;

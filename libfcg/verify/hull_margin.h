@@ -22,7 +22,10 @@ struct HullMargin {
     // sign is right but |margin| is only a lower bound on the distance to the
     // hull. 0 unless status == ok.
     double margin = 0.0;
-    int facets = 0;       // hull facets (qhull's merged facets, not triangulated)
+    int facets = 0;       // hull facets (simplices, or qhull's merged facets when `merged`)
+    // qhull first runs without facet merging (Q0, fast); only when that stops
+    // with a precision error does it run again with merging (Qx).
+    bool merged = false;
     std::string detail;   // why, when status != ok
 };
 

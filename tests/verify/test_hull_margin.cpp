@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "verify/hull_margin.h"
 
@@ -29,8 +30,31 @@ TEST(VerifyHullMargin, BoxAroundOriginInEveryDimension) {
         const HullMargin h = origin_margin(box(d, -0.5, 2.0), 1e-9);
         ASSERT_EQ(h.status, HullMargin::Status::ok) << h.detail;
         EXPECT_NEAR(h.margin, 0.5, 1e-12) << "d = " << d;
-        EXPECT_EQ(h.facets, 2 * d);  // qhull merges the coplanar simplices
+        // Exactly coplanar corners need no merging: the facets are simplices.
+        EXPECT_FALSE(h.merged) << "d = " << d;
+        EXPECT_GE(h.facets, 2 * d);
     }
+}
+
+// Corners jittered by 1e-15: too close to coplanar for qhull without merging
+// (Q0 stops with a precision error), so the margin comes from the merged
+// rerun, and agrees with the unjittered box.
+TEST(VerifyHullMargin, NearlyCoplanarFallsBackToMerging) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int merged = 0;
+    for (int t = 0; t < 20; ++t) {
+        Eigen::MatrixXd p = box(6, -0.5, 2.0);
+        for (Eigen::Index k = 0; k < p.size(); ++k) p.data()[k] += 1e-15 * u(rng);
+        const HullMargin h = origin_margin(p, 1e-9);
+        ASSERT_EQ(h.status, HullMargin::Status::ok) << h.detail;
+        EXPECT_NEAR(h.margin, 0.5, 1e-12);
+        if (h.merged) {
+            ++merged;
+            EXPECT_EQ(h.facets, 12);  // merged: one facet per box side
+        }
+    }
+    EXPECT_GT(merged, 3);  // the fallback path is the one exercised here
 }
 
 TEST(VerifyHullMargin, CrossPolytopeIn6D) {
