@@ -13,5 +13,6 @@ fcg_part(geometry
     prism.cpp
     projection.cpp
     hull.cpp
+    hull_measure.cpp
   DEPS fcg_common
   PRIVATE_DEPS Qhull::qhull_r)

@@ -88,18 +88,28 @@ struct SetGeometry {
 int pair_index(int a, int b);
 
 // Position stage: prisms, pair intersections, pairings (projection overlap),
-// D_T. Returns false (set invalid) when no pairing and no D_T.
+// D_T. Returns false (set invalid) when no pairing and no D_T. With
+// keep_regions false (the search) only pairing, concurrent, V_c and d_c are
+// filled, not part_a, part_b and CD. The contacts stage asks for them, with
+// the pairing the search chose (`only_pairing`, -1 for none), since its
+// volumes may differ from the search's in the last bits and so break a tie
+// between pairings the other way.
 bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
                        const orientation::Quad &n_f, const Geometry &g, SetGeometry &out,
-                       double &time_quality_s);
+                       double &time_quality_s, bool keep_regions,
+                       std::optional<int> only_pairing = std::nullopt);
 
 // C_D of one pairing: part_a = D'∩D''∩D_j∩D_k, part_b = D'∩D''∩D_r∩D_h,
-// CD = conv(part_a ∪ part_b). False when a part is empty.
+// C_D = conv(part_a ∪ part_b), its volume and centroid. False when a part
+// is empty. With keep_regions the three polytopes are returned too;
+// without, C_D is only measured (geometry::hullMeasure, Qhull as fallback).
+struct QualityRegion {
+    std::optional<geometry::ConvexPolytope> part_a, part_b, cd;
+    double volume = 0;
+    Eigen::Vector3d centroid{0, 0, 0};
+};
 bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexPolytope &prh,
-                    const Eigen::Vector3d &n_I, const Geometry &g,
-                    std::optional<geometry::ConvexPolytope> &part_a,
-                    std::optional<geometry::ConvexPolytope> &part_b,
-                    std::optional<geometry::ConvexPolytope> &cd);
+                    const Eigen::Vector3d &n_I, const Geometry &g, bool keep_regions, QualityRegion &out);
 
 // A valid set as the search keeps it (scalars only; the geometry is rebuilt
 // for the sets that get contacts).

@@ -6,9 +6,9 @@
 // the union of prisms each combination of one piece per face is tried when
 // there are at most kMaxPieceCombos combinations (the combination with a
 // valid pairing, then concurrency, then the largest V_c wins); beyond that
-// only the largest piece of each face is used. Both are conservative (they
-// may miss sets the union would accept), never unsound: the contacts lie in
-// the chosen pieces.
+// only the largest pieces of each face, as many as the cap allows
+// (piece_counts). Both are conservative (they may miss sets the union would
+// accept), never unsound: the contacts lie in the chosen pieces.
 //
 // Threads: the face sets are shared out by their lexicographic number and
 // the candidates merged back in that order, so any thread count gives the
@@ -30,6 +30,27 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 constexpr int kMaxPieceCombos = 16;
 constexpr int kRegulusHalvings = 12;
+
+// How many pieces of each face (the largest first) to combine: all of them
+// when there are at most kMaxPieceCombos combinations, otherwise one more
+// piece at a time, round robin over the faces, while the product stays
+// within the cap.
+std::array<int, 4> piece_counts(const std::vector<detail::ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots) {
+    std::array<int, 4> counts{1, 1, 1, 1};
+    int product = 1;
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (int i = 0; i < 4; ++i) {
+            const int have = static_cast<int>(shrunk[slots[i]].pieces.size());
+            if (counts[i] < have && product / counts[i] * (counts[i] + 1) <= kMaxPieceCombos) {
+                product = product / counts[i] * (counts[i] + 1);
+                ++counts[i];
+                grew = true;
+            }
+        }
+    }
+    return counts;
+}
 
 uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
 
@@ -104,14 +125,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
 
                             t0 = Clock::now();
                             double tq = 0;
-                            std::array<int, 4> counts;
-                            int combos = 1;
-                            for (int i = 0; i < 4; ++i) {
-                                counts[i] = static_cast<int>(shrunk[slots[i]].pieces.size());
-                                combos *= counts[i];
-                                if (combos > kMaxPieceCombos) break;
-                            }
-                            if (combos > kMaxPieceCombos) counts = {1, 1, 1, 1}, combos = 1;
+                            const std::array<int, 4> counts = piece_counts(shrunk, slots);
+                            const int combos = counts[0] * counts[1] * counts[2] * counts[3];
                             std::optional<detail::SetGeometry> best;
                             std::array<int, 4> best_piece{};
                             for (int k = 0; k < combos; ++k) {
@@ -121,7 +136,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 std::array<const geometry::Polygon3 *, 4> polys;
                                 for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
                                 detail::SetGeometry sg;
-                                if (!detail::evaluate_position(polys, o.n_f, g, sg, tq)) continue;
+                                if (!detail::evaluate_position(polys, o.n_f, g, sg, tq, false)) continue;
                                 if (!best || better(sg, *best)) best = std::move(sg), best_piece = piece;
                             }
                             L.t_pos += since(t0) - tq;
@@ -204,9 +219,11 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         }
         detail::SetGeometry sg;
         double tq = 0;
-        const bool ok = detail::evaluate_position(polys, cand.n_f, g, sg, tq);
+        const bool ok = detail::evaluate_position(polys, cand.n_f, g, sg, tq, true, cand.pairing);
         t_cont += since(t0);
-        if (!ok) continue;  // cannot happen: same input as in the search
+        // Same input as in the search; only Qhull failing where the search's
+        // hull measure did not could make the pairing vanish here.
+        if (!ok || sg.pairing != cand.pairing) continue;
 
         unsigned produced = 0;
         auto accept = [&](std::optional<Grasp> gr) {

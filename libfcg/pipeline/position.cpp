@@ -28,7 +28,7 @@ constexpr double kParallel = 1e-9;
 
 bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
                        const orientation::Quad &n_f, const Geometry &g, SetGeometry &out,
-                       double &time_quality_s) {
+                       double &time_quality_s, bool keep_regions, std::optional<int> only_pairing) {
     out = SetGeometry{};
     for (int i = 0; i < 4; ++i) out.D[i] = geometry::prism(*pieces[i], n_f[i], g.box, g.tol);
     std::array<bool, 6> solid{};
@@ -66,6 +66,7 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
     std::vector<Option> options;
     const double eps = g.tol.eps();
     for (int p = 0; p < 3; ++p) {
+        if (only_pairing && *only_pairing != p) continue;
         const auto &q = kPairings[p];
         const int jk = pair_index(q[0], q[1]), rh = pair_index(q[2], q[3]);
         if (!solid[jk] || !solid[rh]) continue;
@@ -99,19 +100,19 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         const auto &q = kPairings[o.p];
         const int jk = pair_index(q[0], q[1]), rh = pair_index(q[2], q[3]);
         const auto t0 = std::chrono::steady_clock::now();
-        std::optional<geometry::ConvexPolytope> a, b, cd;
-        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], o.nI, g, a, b, cd);
+        QualityRegion q_r;
+        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], o.nI, g, keep_regions, q_r);
         time_quality_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!ok) continue;
-        const double vc = cd->volume();
+        const double vc = q_r.volume;
         if (out.pairing < 0 || vc > out.V_c || (vc == out.V_c && o.p < out.pairing)) {
             out.pairing = o.p;
             out.n_I = o.nI;
-            out.part_a = std::move(a);
-            out.part_b = std::move(b);
+            out.part_a = std::move(q_r.part_a);
+            out.part_b = std::move(q_r.part_b);
             out.V_c = vc;
-            out.d_c = (cd->centroid() - g.com).norm();
-            out.CD = std::move(cd);
+            out.d_c = (q_r.centroid - g.com).norm();
+            out.CD = std::move(q_r.cd);
         }
     }
     if (out.pairing < 0 && out.concurrent) {

@@ -3,16 +3,14 @@
 #include <algorithm>
 
 #include "geometry/hull.h"
+#include "geometry/hull_measure.h"
 #include "geometry/projection.h"
 #include "pipeline/internal.h"
 
 namespace fcg::pipeline::detail {
 
 bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexPolytope &prh,
-                    const Eigen::Vector3d &n_I, const Geometry &g,
-                    std::optional<geometry::ConvexPolytope> &part_a,
-                    std::optional<geometry::ConvexPolytope> &part_b,
-                    std::optional<geometry::ConvexPolytope> &cd) {
+                    const Eigen::Vector3d &n_I, const Geometry &g, bool keep_regions, QualityRegion &out) {
     // D' ⊇ D_j ∩ D_k, so D' ∩ D'' ∩ D_j ∩ D_k = D'' ∩ (D_j ∩ D_k); likewise for
     // the other pair. The sweeps are applied as half-spaces (no box clip).
     (void)g;
@@ -20,10 +18,24 @@ bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexP
     if (a.empty()) return false;
     geometry::ConvexPolytope b = prh.clipped(geometry::sweepHalfspaces(pjk, n_I));
     if (b.empty()) return false;
-    cd = geometry::convexHull(a, b);
-    if (cd->empty()) return false;
-    part_a = std::move(a);
-    part_b = std::move(b);
+    if (!keep_regions) {
+        std::vector<Eigen::Vector3d> pts = a.vertices();
+        pts.insert(pts.end(), b.vertices().begin(), b.vertices().end());
+        if (const auto m = geometry::hullMeasure(pts, g.tol.eps())) {
+            out.volume = m->volume;
+            out.centroid = m->centroid;
+            return true;
+        }
+    }
+    geometry::ConvexPolytope cd = geometry::convexHull(a, b);
+    if (cd.empty()) return false;
+    out.volume = cd.volume();
+    out.centroid = cd.centroid();
+    if (keep_regions) {
+        out.part_a = std::move(a);
+        out.part_b = std::move(b);
+        out.cd = std::move(cd);
+    }
     return true;
 }
 

@@ -63,3 +63,13 @@ TEST(Corpus, ConvexSolidsHaveVerifiedGrasps) {
 TEST(Corpus, LPrismGraspsVerified) { run({"l_prism", shapes::prism(shapes::l_shape(), 0, 1)}, false); }
 
 TEST(Corpus, FrameGraspsVerified) { run({"frame", shapes::frame()}, false); }
+
+// T, U and star prisms: non-convex side walls and caps made of several
+// convex pieces. Each of these has opposite parallel walls (or, for the
+// star, five pairs of walls facing each other across the notches), so a
+// grasp exists at mu = 0.25; every returned one is verified independently.
+TEST(Corpus, TPrismGraspsVerified) { run({"t_prism", shapes::prism(shapes::t_shape(), 0, 1)}, true); }
+
+TEST(Corpus, UPrismGraspsVerified) { run({"u_prism", shapes::prism(shapes::u_shape(), 0, 1)}, true); }
+
+TEST(Corpus, StarPrismGraspsVerified) { run({"star_prism", shapes::prism(shapes::star(5, 2.0, 0.8), 0, 0.6)}, true); }

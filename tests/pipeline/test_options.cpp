@@ -64,3 +64,17 @@ TEST(PlanOptions, MaxFaceSetsStopsEarly) {
     EXPECT_FALSE(r.stats.complete);
     EXPECT_EQ(r.stats.face_sets_examined, 3u);
 }
+
+// Frictionless contacts: the regular tetrahedron's normals span R^3 without
+// friction, so its one face set passes orientation and position, but four
+// frictionless contacts give four wrenches, which cannot span R^6: every
+// constructed grasp fails verification and none is returned.
+TEST(PlanOptions, FrictionlessGraspsAllFailVerification) {
+    const auto tetra = test::to_polyhedron(shapes::tetrahedron(1.0));
+    const auto r = pipeline::plan_grasps(tetra, test::opts(0.0));
+    EXPECT_EQ(r.stats.orientation_ok, 1u);
+    EXPECT_EQ(r.stats.position_ok, 1u);
+    EXPECT_TRUE(r.grasps.empty());
+    EXPECT_GE(r.stats.verification_rejected, 1u);
+    EXPECT_EQ(r.stats.no_grasp_reason, "every constructed grasp failed verification");
+}

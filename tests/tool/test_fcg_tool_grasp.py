@@ -88,6 +88,18 @@ def test_frictionless_cube_has_no_grasp(tool, tmp_path):
     assert "no face set passed orientation" in r.stderr
 
 
+def test_frictionless_tetrahedron_grasp_fails_verification(tool, tmp_path):
+    # Its normals span R^3 without friction, so the set passes orientation
+    # and position, but four frictionless contacts never hold an object.
+    (tmp_path / "tetra.obj").write_text(TETRA_OBJ)
+    r = run(tool, "grasp", str(tmp_path / "tetra.obj"), "--mu", "0", "--json")
+    assert r.returncode == 3
+    doc = json.loads(r.stdout)
+    assert doc["grasps"] == [] and doc["search"]["valid"] == 1
+    assert doc["search"]["verification_rejected"] >= 1
+    assert "every constructed grasp failed verification" in r.stderr
+
+
 def test_tetrahedron_concurrent_grasp_at_face_centres(tool, tmp_path):
     mesh = str(tmp_path / "tetra.obj")
     (tmp_path / "tetra.obj").write_text(TETRA_OBJ)

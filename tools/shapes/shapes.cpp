@@ -174,6 +174,24 @@ Mesh prism(const std::vector<std::array<double, 2>> &poly, double z0, double z1)
 
 std::vector<std::array<double, 2>> l_shape() { return {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}; }
 
+std::vector<std::array<double, 2>> t_shape() {
+    return {{1, 0}, {2, 0}, {2, 2}, {3, 2}, {3, 3}, {0, 3}, {0, 2}, {1, 2}};
+}
+
+std::vector<std::array<double, 2>> u_shape() {
+    return {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+}
+
+std::vector<std::array<double, 2>> star(int points, double r_out, double r_in) {
+    std::vector<std::array<double, 2>> p;
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < 2 * points; ++i) {
+        const double r = i % 2 ? r_in : r_out, a = pi / 2 + i * pi / points;
+        p.push_back({r * std::cos(a), r * std::sin(a)});
+    }
+    return p;
+}
+
 Mesh frame() {
     Mesh m;
     const double o[4][2] = {{0, 0}, {3, 0}, {3, 3}, {0, 3}}, in[4][2] = {{1, 1}, {2, 1}, {2, 2}, {1, 2}};
