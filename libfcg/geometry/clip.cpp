@@ -96,10 +96,29 @@ std::vector<std::vector<int>> chainLoops(const std::vector<std::pair<int, int>> 
     return loops;
 }
 
+// Per-thread working arrays of clipSolid: the search clips thousands of
+// times per second, and allocating these each time cost as much as the
+// clipping itself.
+struct ClipScratch {
+    std::vector<double> d;
+    std::vector<int> s, rep, keep, newId;
+    std::vector<char> onPlane;
+    std::vector<std::pair<std::pair<int, int>, int>> crossings;
+    std::vector<std::pair<int, int>> edges, capOut;
+};
+
+ClipScratch &scratch() {
+    static thread_local ClipScratch w;
+    return w;
+}
+
 Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
+    ClipScratch &w = scratch();
     const int n = static_cast<int>(b.verts.size());
-    std::vector<double> d(n);
-    std::vector<int> s(n);  // -1 in, 0 on, +1 out
+    std::vector<double> &d = w.d;
+    std::vector<int> &s = w.s;  // -1 in, 0 on, +1 out
+    d.resize(n);
+    s.resize(n);
     bool anyIn = false, anyOut = false;
     for (int i = 0; i < n; ++i) {
         d[i] = pl.distance(b.verts[i]);
@@ -117,11 +136,15 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
         return flatBrep(on, &pl.normal, eps);
     }
 
-    std::vector<Eigen::Vector3d> verts = b.verts;
-    std::vector<char> onPlane(n);
+    std::vector<Eigen::Vector3d> verts;
+    verts.reserve(n + 16);
+    verts = b.verts;
+    std::vector<char> &onPlane = w.onPlane;
+    onPlane.resize(n);
     for (int i = 0; i < n; ++i) onPlane[i] = s[i] == 0;
     // Each crossed edge is met by its two faces: a short list beats a map.
-    std::vector<std::pair<std::pair<int, int>, int>> crossings;
+    auto &crossings = w.crossings;
+    crossings.clear();
     auto crossing = [&](int i, int j) {
         const std::pair<int, int> key = std::minmax(i, j);
         for (const auto &c : crossings)
@@ -138,10 +161,12 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     };
 
     std::vector<Face> faces;
+    faces.reserve(b.faces.size() + 1);
     for (const Face &f : b.faces) {
         const size_t m = f.loop.size();
         Face g;
         g.plane = f.plane;
+        g.loop.reserve(m + 1);
         for (size_t k = 0; k < m; ++k) {
             const int cur = f.loop[k], nxt = f.loop[(k + 1) % m];
             if (s[cur] <= 0) g.loop.push_back(cur);
@@ -153,9 +178,10 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     // Merge near-duplicates. Only points on the cut plane can be new, and a
     // crossing is farther than eps from every inside vertex, so only the
     // on-plane vertices need comparing. The older (lower) index survives.
-    std::vector<int> rep(verts.size());
+    std::vector<int> &rep = w.rep, &keep = w.keep;
+    rep.resize(verts.size());
+    keep.clear();
     for (size_t i = 0; i < verts.size(); ++i) rep[i] = static_cast<int>(i);
-    std::vector<int> keep;
     for (size_t i = 0; i < verts.size(); ++i) {
         if (!onPlane[i]) continue;
         for (int k : keep)
@@ -166,29 +192,34 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
         if (rep[i] == static_cast<int>(i)) keep.push_back(static_cast<int>(i));
     }
 
-    std::vector<Face> kept;
-    for (Face &f : faces) {
-        std::vector<int> loop;
-        for (int v : f.loop) {
-            const int r = rep[v];
-            if (loop.empty() || loop.back() != r) loop.push_back(r);
+    // Remap the loops in place (a loop only shrinks), dropping collapsed faces.
+    size_t kept = 0;
+    for (size_t fi = 0; fi < faces.size(); ++fi) {
+        std::vector<int> &loop = faces[fi].loop;
+        size_t len = 0;
+        for (size_t k = 0; k < loop.size(); ++k) {
+            const int r = rep[loop[k]];
+            if (len == 0 || loop[len - 1] != r) loop[len++] = r;
         }
+        loop.resize(len);
         while (loop.size() > 1 && loop.back() == loop.front()) loop.pop_back();
         if (loop.size() < 3) continue;  // collapsed to an edge or a point
         // A face lying in the cut plane is replaced by the cap.
         if (std::all_of(loop.begin(), loop.end(), [&](int v) { return onPlane[v] != 0; })) continue;
-        f.loop = std::move(loop);
-        kept.push_back(std::move(f));
+        if (kept != fi) faces[kept] = std::move(faces[fi]);
+        ++kept;
     }
+    faces.resize(kept);
 
     // The cap: the kept faces' directed edges without a reverse partner, each
     // reversed. They all lie on the cut plane (an edge loses its partner
     // only where a face was cut or dropped there).
-    std::vector<std::pair<int, int>> edges;  // sorted directed edges, repeats kept
-    for (const Face &f : kept)
+    auto &edges = w.edges, &capOut = w.capOut;  // sorted directed edges, repeats kept
+    edges.clear();
+    capOut.clear();
+    for (const Face &f : faces)
         for (size_t k = 0; k < f.loop.size(); ++k) edges.emplace_back(f.loop[k], f.loop[(k + 1) % f.loop.size()]);
     std::sort(edges.begin(), edges.end());
-    std::vector<std::pair<int, int>> capOut;
     for (const auto &e : edges)
         if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first)))
             capOut.emplace_back(e.second, e.first);
@@ -196,23 +227,24 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     // Usually one loop. None: the cut only removed slivers that merging
     // collapsed. Several (rare, eps-level folds): each is a coplanar piece of
     // the cap, and together they still close the surface.
-    for (auto &loop : chainLoops(capOut)) kept.push_back(Face{std::move(loop), pl});
+    for (auto &loop : chainLoops(capOut)) faces.push_back(Face{std::move(loop), pl});
 
     // Compact: keep referenced vertices in their old order.
-    std::vector<int> newId(verts.size(), -1);
-    for (const Face &f : kept)
+    std::vector<int> &newId = w.newId;
+    newId.assign(verts.size(), -1);
+    for (const Face &f : faces)
         for (int v : f.loop) newId[v] = 0;
     Brep r;
     r.dim = 3;
+    r.verts.reserve(verts.size());
     for (size_t i = 0; i < verts.size(); ++i)
         if (newId[i] == 0) {
             newId[i] = static_cast<int>(r.verts.size());
             r.verts.push_back(verts[i]);
         }
-    for (Face &f : kept) {
+    for (Face &f : faces)
         for (int &v : f.loop) v = newId[v];
-        r.faces.push_back(std::move(f));
-    }
+    r.faces = std::move(faces);
     if (r.faces.size() >= 4 && r.verts.size() >= 4) return r;
     // Merging collapsed the solid (a sliver whose cross-section shrank below
     // eps, e.g. two faces of a needle folded onto each other). Merges move
