@@ -27,6 +27,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FCG_BUILD_TESTS "Build the test suite" ON)
+option(FCG_BUILD_STATIC "Also build and install libfcg.a (fcg-static.pc, fcg::fcg_static)" ON)
 set(FCG_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 add_compile_options(-Wall -Wextra)
@@ -39,11 +40,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 
 add_subdirectory(libfcg)
 add_subdirectory(tools)
 add_subdirectory(bench)
+include(cmake/FcgInstall.cmake)
 
 if(FCG_BUILD_TESTS)
   enable_testing()

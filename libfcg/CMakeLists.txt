@@ -26,13 +26,14 @@ foreach(part ${FCG_PARTS})
 endforeach()
 
 # libfcg.so: the C ABI. Only fcg_* symbols leave it (libfcg.map).
-add_library(fcg SHARED
+set(FCG_CAPI_SOURCES
   capi/capi_common.cpp
   capi/status.cpp
   capi/version.cpp
   capi/object.cpp
   capi/score.cpp
   capi/grasp.cpp)
+add_library(fcg SHARED ${FCG_CAPI_SOURCES})
 target_link_libraries(fcg PRIVATE fcg_core)
 target_include_directories(fcg PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
@@ -46,3 +47,28 @@ set_target_properties(fcg PROPERTIES
 target_link_options(fcg PRIVATE
   -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libfcg.map
   -Wl,--no-undefined)
+
+# libfcg.a (FCG_BUILD_STATIC): the same C API and the whole core in one
+# archive, so a static consumer needs only the third-party libraries (listed
+# in fcg-static.pc and on fcg::fcg_static). It reuses the layers' objects.
+if(FCG_BUILD_STATIC)
+  set(_fcg_core_objects)
+  foreach(part ${FCG_PARTS})
+    if(TARGET fcg_${part})
+      list(APPEND _fcg_core_objects $<TARGET_OBJECTS:fcg_${part}>)
+    endif()
+  endforeach()
+  add_library(fcg_static STATIC ${FCG_CAPI_SOURCES} ${_fcg_core_objects})
+  target_include_directories(fcg_static
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${FCG_CORE_DIR} $<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(fcg_static PUBLIC FCG_STATIC)
+  # stdc++: a C program links libfcg.a with the C linker, which does not add it.
+  target_link_libraries(fcg_static INTERFACE assimp::assimp Qhull::qhull_r Threads::Threads stdc++ m)
+  set_target_properties(fcg_static PROPERTIES
+    OUTPUT_NAME fcg
+    EXPORT_NAME fcg_static
+    POSITION_INDEPENDENT_CODE ON
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+endif()

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Installs the build into a fresh temporary prefix and uses it as a user would,
+# from outside the source tree: checks the installed layout, runs the installed
+# fcg-tool, and builds and runs consumer/plan_cube.c four ways: plain
+# `cc $(pkg-config --cflags --libs fcg)`, `pkg-config fcg-static`, and a CMake
+# project with find_package(fcg) linking fcg::fcg and fcg::fcg_static. Also
+# checks that find_package(fcg 1.0) refuses this 0.x release (same-major rule).
+#
+# usage: install_consumers.sh BUILD_DIR SOURCE_DIR CC GENERATOR ABI VERSION
+#        "SANITIZE_FLAGS" HAVE_STATIC(0|1) HAVE_FCGD(0|1)
+set -euo pipefail
+build=$1 src=$2 cc=$3 generator=$4 abi=$5 version=$6 san=$7 have_static=$8 have_fcgd=$9
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+prefix=$tmp/prefix
+fail() { echo "install_consumers: FAIL: $*" >&2; exit 1; }
+ok() { echo "install_consumers: ok: $*"; }
+loads_installed_lib() {  # program: true when it resolves libfcg.so.<abi> to the prefix's
+  local got
+  got=$(ldd "$1" | awk -v lib="libfcg.so.$abi" '$1 == lib {print $3}')
+  [ -n "$got" ] && [ "$(realpath "$got")" = "$(realpath "$L/libfcg.so.$abi")" ]
+}
+
+cmake --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/install.log"; fail "cmake --install"; }
+libdir=
+for d in lib lib64 lib/*-linux-gnu; do
+  if [ -e "$prefix/$d/libfcg.so" ]; then libdir=$d; break; fi
+done
+[ -n "$libdir" ] || fail "no libfcg.so under $prefix"
+L=$prefix/$libdir
+
+# Layout: every public header, the library with its SONAME and symlinks.
+for h in "$src"/include/fcg/*.h; do
+  cmp -s "$h" "$prefix/include/fcg/$(basename "$h")" || fail "header $(basename "$h") not installed as is"
+done
+src_h=("$src"/include/fcg/*.h)
+inst_h=("$prefix"/include/fcg/*)
+[ "${#inst_h[@]}" -eq "${#src_h[@]}" ] || fail "extra files in include/fcg"
+[ "$(readlink "$L/libfcg.so")" = "libfcg.so.$abi" ] || fail "libfcg.so -> $(readlink "$L/libfcg.so")"
+[ "$(readlink "$L/libfcg.so.$abi")" = "libfcg.so.$abi.0.0" ] || fail "libfcg.so.$abi -> $(readlink "$L/libfcg.so.$abi")"
+readelf -d "$L/libfcg.so.$abi.0.0" | grep -q "SONAME.*\[libfcg.so.$abi\]" || fail "SONAME is not libfcg.so.$abi"
+if readelf -d "$L/libfcg.so.$abi.0.0" | grep -qE 'RPATH|RUNPATH'; then fail "installed libfcg.so keeps a build-tree RPATH"; fi
+[ -f "$L/cmake/fcg/fcgConfig.cmake" ] && [ -f "$L/cmake/fcg/fcgConfigVersion.cmake" ] || fail "CMake package missing"
+ok "headers, libfcg.so.$abi.0.0 (SONAME libfcg.so.$abi, symlinks), CMake package under $libdir"
+shopt -s nullglob
+src_lcm=("$src"/lcmtypes/*.lcm)
+for f in "${src_lcm[@]}"; do
+  cmp -s "$f" "$prefix/share/fcg/lcmtypes/$(basename "$f")" || fail "$(basename "$f") not installed"
+done
+nlcm=${#src_lcm[@]}
+ok "$nlcm .lcm files installed"
+
+# The installed programs run and load the installed library, not the build's.
+for prog in fcg-tool $([ "$have_fcgd" = 1 ] && echo fcgd); do
+  [ -x "$prefix/bin/$prog" ] || fail "bin/$prog not installed"
+  loads_installed_lib "$prefix/bin/$prog" || { ldd "$prefix/bin/$prog"; fail "$prog does not load $L/libfcg.so.$abi"; }
+done
+"$prefix/bin/fcg-tool" --version | grep -q "libfcg $version, ABI $abi" || fail "fcg-tool --version"
+"$prefix/bin/fcg-tool" faces --json >"$tmp/faces.json" || fail "installed fcg-tool faces"
+grep -q '"face_table"' "$tmp/faces.json" || fail "fcg-tool faces printed no face table"
+ok "installed fcg-tool runs against $L/libfcg.so.$abi$([ "$have_fcgd" = 1 ] && echo ', fcgd installed')"
+
+consumer=$src/tests/install/consumer
+# The sanitizer build's library needs instrumented consumers (empty otherwise).
+export PKG_CONFIG_PATH=$L/pkgconfig
+[ "$(pkg-config --modversion fcg)" = "$version" ] || fail "pkg-config --modversion fcg"
+# shellcheck disable=SC2046,SC2086
+"$cc" -std=c99 -pedantic -Werror -Wall -Wextra $san "$consumer/plan_cube.c" -o "$tmp/pc_shared" \
+  $(pkg-config --cflags --libs fcg) -lm || fail "cc with pkg-config fcg"
+LD_LIBRARY_PATH=$L "$tmp/pc_shared" || fail "pkg-config consumer (shared)"
+ldd "$tmp/pc_shared" | grep -q "libfcg.so.$abi => not found" || fail "pc_shared should need LD_LIBRARY_PATH (no hidden rpath)"
+ok "cc \$(pkg-config --cflags --libs fcg): built, planned, checked"
+
+cmake_consumer() {  # dir, extra cmake args...
+  local dir=$1; shift
+  cmake -S "$consumer" -B "$dir" -G "$generator" -DCMAKE_C_COMPILER="$cc" \
+        -DCMAKE_C_FLAGS="$san" -DCMAKE_EXE_LINKER_FLAGS="$san" -DCMAKE_PREFIX_PATH="$prefix" "$@"
+}
+cmake_consumer "$tmp/cm_shared" >"$tmp/cm.log" 2>&1 && cmake --build "$tmp/cm_shared" >>"$tmp/cm.log" 2>&1 \
+  || { cat "$tmp/cm.log"; fail "find_package consumer (fcg::fcg) does not build"; }
+"$tmp/cm_shared/plan_cube" || fail "find_package consumer (fcg::fcg)"
+loads_installed_lib "$tmp/cm_shared/plan_cube" || fail "fcg::fcg consumer does not load the installed library"
+ok "find_package(fcg 0.1) + fcg::fcg: built, planned, checked"
+
+if cmake_consumer "$tmp/cm_major" -DFCG_WANT_VERSION=1.0 >"$tmp/major.log" 2>&1; then
+  fail "find_package(fcg 1.0) accepted release $version"
+fi
+grep -q "not accepted" "$tmp/major.log" || { cat "$tmp/major.log"; fail "find_package(fcg 1.0) failed for another reason"; }
+ok "find_package(fcg 1.0) refuses $version (another major)"
+
+if [ "$have_static" = 1 ]; then
+  # shellcheck disable=SC2046,SC2086
+  "$cc" -std=c99 -pedantic -Werror -Wall -Wextra $san "$consumer/plan_cube.c" -o "$tmp/pc_static" \
+    $(pkg-config --cflags --libs fcg-static) -lm || fail "cc with pkg-config fcg-static"
+  cmake_consumer "$tmp/cm_static" -DFCG_CONSUMER_STATIC=ON >"$tmp/cms.log" 2>&1 && cmake --build "$tmp/cm_static" >>"$tmp/cms.log" 2>&1 \
+    || { cat "$tmp/cms.log"; fail "find_package consumer (fcg::fcg_static) does not build"; }
+  for exe in "$tmp/pc_static" "$tmp/cm_static/plan_cube"; do
+    if readelf -d "$exe" | grep -q 'NEEDED.*libfcg'; then fail "$exe links libfcg.so, not libfcg.a"; fi
+    "$exe" >"$tmp/static.out" || { cat "$tmp/static.out"; fail "static consumer $exe"; }
+    grep -q "compiled with FCG_STATIC" "$tmp/static.out" || fail "$exe was not compiled with FCG_STATIC"
+    tail -n 1 "$tmp/static.out"
+  done
+  ok "static: pkg-config fcg-static and fcg::fcg_static: built without libfcg.so, planned, checked"
+fi
+echo "install_consumers: all checks passed"
