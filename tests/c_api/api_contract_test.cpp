@@ -176,6 +176,132 @@ TEST(ApiContract, LargerOptionsStructNeedsZeroTail) {
     EXPECT_EQ(obj, nullptr);
 }
 
+// Old callers of the planning and scoring API: an older program's options
+// struct ends earlier (here: before the fields added last), and the bytes after
+// it belong to that program, not to libfcg: they are filled with 0xFF, which
+// read as options would be garbage (a NaN time budget, a huge face-set cap).
+std::vector<fcg_grasp> plan_all(const fcg_object *obj, const fcg_plan_options *o) {
+    std::vector<fcg_grasp> out;
+    fcg_plan_result *r = nullptr;
+    if (fcg_plan_grasps(&r, obj, o) != FCG_OK) return out;
+    size_t n = 0;
+    fcg_plan_result_grasp_count(&n, r);
+    for (size_t i = 0; i < n; ++i) {
+        fcg_grasp g;
+        std::memset(&g, 0, sizeof g);
+        g.struct_size = sizeof g;
+        fcg_plan_result_grasp(&g, r, i);
+        out.push_back(g);
+    }
+    fcg_plan_result_destroy(r);
+    return out;
+}
+
+TEST(ApiContract, OlderPlanOptionsGetDefaultsForTheRest) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
+    ASSERT_NE(obj, nullptr);
+    fcg_plan_options full;
+    ASSERT_EQ(fcg_plan_options_init(&full, sizeof full), FCG_OK);
+    full.mu = 0.3;
+    const auto want = plan_all(obj, &full);
+    ASSERT_FALSE(want.empty());
+
+    const size_t old_size = offsetof(fcg_plan_options, time_budget_s);
+    alignas(fcg_plan_options) unsigned char buf[sizeof(fcg_plan_options)];
+    std::memset(buf, 0xFF, sizeof buf);
+    auto *old = reinterpret_cast<fcg_plan_options *>(buf);
+    ASSERT_EQ(fcg_plan_options_init(old, old_size), FCG_OK);
+    EXPECT_EQ(old->struct_size, old_size);
+    EXPECT_EQ(buf[old_size], 0xFF);  // init wrote nothing past the caller's size
+    old->mu = 0.3;
+    const auto got = plan_all(obj, old);
+    ASSERT_EQ(got.size(), want.size()) << fcg_last_error();
+    for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(std::memcmp(&got[i], &want[i], sizeof got[i]), 0) << i;
+    fcg_object_destroy(obj);
+}
+
+TEST(ApiContract, NewerPlanOptionsNeedZeroTail) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
+    struct Newer {
+        fcg_plan_options known;
+        uint64_t future_field;
+    } o;
+    std::memset(&o, 0xAB, sizeof o);
+    ASSERT_EQ(fcg_plan_options_init(&o.known, sizeof o), FCG_OK);
+    EXPECT_EQ(o.future_field, 0u);
+    o.known.mu = 0.3;
+    EXPECT_FALSE(plan_all(obj, &o.known).empty()) << fcg_last_error();
+    o.future_field = 1;
+    fcg_plan_result *r = nullptr;
+    EXPECT_EQ(fcg_plan_grasps(&r, obj, &o.known), FCG_E_STRUCT_VERSION);
+    EXPECT_EQ(r, nullptr);
+    EXPECT_CONTAINS(fcg_last_error(), "newer libfcg");
+    fcg_object_destroy(obj);
+}
+
+TEST(ApiContract, OlderAndNewerScoreOptions) {
+    const double pts[12] = {0, 0, 0.5, 0, 0, -0.5, 0.5, 0, 0, -0.5, 0.1, 0};
+    const double nrm[12] = {0, 0, -1, 0, 0, 1, -1, 0, 0, 1, 0, 0};
+    fcg_score_options full;
+    fcg_score_options_init(&full, sizeof full);
+    full.mu = 0.5;
+    fcg_contact_score want{}, got{};
+    want.struct_size = got.struct_size = sizeof want;
+    ASSERT_EQ(fcg_score_contacts(&want, pts, nrm, &full), FCG_OK) << fcg_last_error();
+
+    // An older caller without torque_scale: the default (1) is used.
+    const size_t old_size = offsetof(fcg_score_options, torque_scale);
+    alignas(fcg_score_options) unsigned char buf[sizeof(fcg_score_options)];
+    std::memset(buf, 0xFF, sizeof buf);
+    auto *old = reinterpret_cast<fcg_score_options *>(buf);
+    ASSERT_EQ(fcg_score_options_init(old, old_size), FCG_OK);
+    old->mu = 0.5;
+    ASSERT_EQ(fcg_score_contacts(&got, pts, nrm, old), FCG_OK) << fcg_last_error();
+    EXPECT_EQ(got.torque_scale, 1.0);
+    EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0);
+
+    struct Newer {
+        fcg_score_options known;
+        double future_field;
+    } n;
+    ASSERT_EQ(fcg_score_options_init(&n.known, sizeof n), FCG_OK);
+    n.known.mu = 0.5;
+    n.future_field = 2.0;
+    EXPECT_EQ(fcg_score_contacts(&got, pts, nrm, &n.known), FCG_E_STRUCT_VERSION);
+    EXPECT_CONTAINS(fcg_last_error(), "newer libfcg");
+}
+
+TEST(ApiContract, OlderOutputStructsAreFilledOnlyAsFarAsTheyGo) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
+    fcg_plan_options o;
+    fcg_plan_options_init(&o, sizeof o);
+    o.mu = 0.3;
+    fcg_plan_result *r = nullptr;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
+    fcg_grasp full;
+    std::memset(&full, 0, sizeof full);
+    full.struct_size = sizeof full;
+    ASSERT_EQ(fcg_plan_result_grasp(&full, r, 0), FCG_OK);
+    // A caller from before epsilon and regulus_offset existed.
+    alignas(fcg_grasp) unsigned char gbuf[sizeof(fcg_grasp)];
+    std::memset(gbuf, 0xCD, sizeof gbuf);
+    const size_t gsize = offsetof(fcg_grasp, epsilon);
+    reinterpret_cast<fcg_grasp *>(gbuf)->struct_size = static_cast<uint32_t>(gsize);
+    ASSERT_EQ(fcg_plan_result_grasp(reinterpret_cast<fcg_grasp *>(gbuf), r, 0), FCG_OK);
+    EXPECT_EQ(std::memcmp(gbuf + 4, reinterpret_cast<const unsigned char *>(&full) + 4, gsize - 4), 0);
+    for (size_t i = gsize; i < sizeof gbuf; ++i) ASSERT_EQ(gbuf[i], 0xCD) << "byte " << i << " written";
+    // A caller from before faces_excluded was appended to the statistics.
+    alignas(fcg_plan_stats) unsigned char sbuf[sizeof(fcg_plan_stats)];
+    std::memset(sbuf, 0xCD, sizeof sbuf);
+    const size_t ssize = offsetof(fcg_plan_stats, faces_excluded);
+    reinterpret_cast<fcg_plan_stats *>(sbuf)->struct_size = static_cast<uint32_t>(ssize);
+    ASSERT_EQ(fcg_plan_result_stats(reinterpret_cast<fcg_plan_stats *>(sbuf), r), FCG_OK);
+    EXPECT_EQ(reinterpret_cast<fcg_plan_stats *>(sbuf)->face_sets_total, 15u);
+    for (size_t i = ssize; i < sizeof sbuf; ++i) ASSERT_EQ(sbuf[i], 0xCD) << "byte " << i << " written";
+    fcg_plan_result_destroy(r);
+    fcg_object_destroy(obj);
+}
+
 TEST(ApiContract, ZeroStructSizeAndBadOptionValues) {
     fcg_load_options o;
     std::memset(&o, 0, sizeof o);
