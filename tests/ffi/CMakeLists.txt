@@ -5,30 +5,32 @@ add_executable(reference_dump reference_dump.c)
 target_link_libraries(reference_dump PRIVATE fcg)
 
 # Sanitizer builds: the instrumented libfcg.so is loaded into uninstrumented
-# programs (python, the Rust binary), so the sanitizer runtimes are preloaded;
+# programs (python, the Rust binary), so the sanitizer runtimes are preloaded
+# (FCG_FFI_PRELOAD, into those programs only, not into cmake or cargo);
 # python's own allocations at exit are not libfcg's, so leak checking is off
 # for the Python test only. Errors inside libfcg are still caught.
-set(_ffi_env "")
-if(FCG_SANITIZE)
-  set(_preload "")
-  foreach(_rt asan ubsan tsan)
-    if(FCG_SANITIZE MATCHES "address" AND _rt STREQUAL "asan" OR FCG_SANITIZE MATCHES "undefined" AND _rt STREQUAL "ubsan")
-      execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=lib${_rt}.so OUTPUT_VARIABLE _p OUTPUT_STRIP_TRAILING_WHITESPACE)
-      list(APPEND _preload ${_p})
-    endif()
-  endforeach()
-  string(REPLACE ";" ":" _preload "${_preload}")
-  set(_ffi_env "LD_PRELOAD=${_preload}")
-endif()
+set(_preload "")
+foreach(_san_rt address:asan undefined:ubsan)
+  string(REPLACE ":" ";" _san_rt ${_san_rt})
+  list(GET _san_rt 0 _san)
+  list(GET _san_rt 1 _rt)
+  if(FCG_SANITIZE MATCHES ${_san})
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=lib${_rt}.so
+                    OUTPUT_VARIABLE _p OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _preload ${_p})
+  endif()
+endforeach()
+string(REPLACE ";" ":" _preload "${_preload}")
 
 add_test(NAME ffi.python_ctypes
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/with_install.sh ${PROJECT_BINARY_DIR}
+                 sh -c "LD_PRELOAD=\"\$FCG_FFI_PRELOAD\" exec \"\$0\" \"\$@\""
                  ${FCG_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_ctypes.py)
 set(_py_env "FCG_REFERENCE_DUMP=$<TARGET_FILE:reference_dump>" "FCG_ABI_VERSION=${FCG_ABI_VERSION}"
             "FCG_VERSION=${PROJECT_VERSION}" "FCG_STRUCT_LAYOUT=${PROJECT_SOURCE_DIR}/tests/abi/struct_layout.txt"
-            "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
-if(_ffi_env)
-  list(APPEND _py_env "${_ffi_env}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+            "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}" "FCG_FFI_PRELOAD=${_preload}")
+if(_preload)
+  list(APPEND _py_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
 set_tests_properties(ffi.python_ctypes PROPERTIES ENVIRONMENT "${_py_env}")
 
@@ -42,7 +44,7 @@ if(FCG_CARGO)
                    $<TARGET_FILE:reference_dump> ${PROJECT_SOURCE_DIR}/tests/abi/struct_layout.txt ${FCG_PYTHON})
   # rustup's cargo proxy finds its toolchain from HOME; keep PATH for rustc.
   get_filename_component(_cargo_dir ${FCG_CARGO} DIRECTORY)
-  set_tests_properties(ffi.rust PROPERTIES ENVIRONMENT "PATH=${_cargo_dir}:$ENV{PATH};${_ffi_env}")
+  set_tests_properties(ffi.rust PROPERTIES ENVIRONMENT "PATH=${_cargo_dir}:$ENV{PATH};FCG_FFI_PRELOAD=${_preload}")
 else()
   add_test(NAME ffi.rust COMMAND sh -c "echo 'ffi.rust: cargo not found (install Rust: rustup, or the cargo package)' >&2; exit 1")
 endif()

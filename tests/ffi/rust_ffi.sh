@@ -14,7 +14,7 @@ exe=$target/release/fcg_rust_dump
 export LD_LIBRARY_PATH=$FCG_LIBDIR
 ldd "$exe" | grep -q "libfcg.so.* => $FCG_LIBDIR/" || { ldd "$exe"; echo "rust_ffi: not linked to the installed libfcg" >&2; exit 1; }
 
-"$exe" --layout >"$tmp/layout.txt"
+LD_PRELOAD="${FCG_FFI_PRELOAD:-}" "$exe" --layout >"$tmp/layout.txt"
 grep -E ' align | offset ' "$layout" | diff -u - "$tmp/layout.txt" || { echo "rust_ffi: Rust struct layout differs from $layout" >&2; exit 1; }
 echo "rust_ffi: $(grep -c ' align ' "$tmp/layout.txt") #[repr(C)] structs match $layout"
 
@@ -25,7 +25,7 @@ for name, (text, mu) in sorted(MESHES.items()):
     open(name + ".obj", "w").write(text)
     print(name, mu)' >meshes.txt
 while read -r name mu; do
-  "$exe" "$name.obj" "$mu" >"$name.rust"
+  LD_PRELOAD="${FCG_FFI_PRELOAD:-}" "$exe" "$name.obj" "$mu" >"$name.rust"
   "$ref" "$name.obj" "$mu" >"$name.c"
   diff -u "$name.c" "$name.rust" || { echo "rust_ffi: $name: Rust answers differ from the C API's" >&2; exit 1; }
   echo "rust_ffi: $name (mu $mu): $(grep -c '^grasp ' "$name.rust") grasps, every field bit-identical to C"
