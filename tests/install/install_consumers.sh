@@ -9,6 +9,8 @@
 # usage: install_consumers.sh BUILD_DIR SOURCE_DIR CC GENERATOR ABI VERSION
 #        "SANITIZE_FLAGS" HAVE_STATIC(0|1) HAVE_FCGD(0|1)
 set -euo pipefail
+# No `producer | grep -q` below: grep -q stops reading at the first match, the
+# producer may then die of SIGPIPE, and pipefail would call that a failure.
 build=$1 src=$2 cc=$3 generator=$4 abi=$5 version=$6 san=$7 have_static=$8 have_fcgd=$9
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -38,8 +40,9 @@ inst_h=("$prefix"/include/fcg/*)
 [ "${#inst_h[@]}" -eq "${#src_h[@]}" ] || fail "extra files in include/fcg"
 [ "$(readlink "$L/libfcg.so")" = "libfcg.so.$abi" ] || fail "libfcg.so -> $(readlink "$L/libfcg.so")"
 [ "$(readlink "$L/libfcg.so.$abi")" = "libfcg.so.$abi.0.0" ] || fail "libfcg.so.$abi -> $(readlink "$L/libfcg.so.$abi")"
-readelf -d "$L/libfcg.so.$abi.0.0" | grep -q "SONAME.*\[libfcg.so.$abi\]" || fail "SONAME is not libfcg.so.$abi"
-if readelf -d "$L/libfcg.so.$abi.0.0" | grep -qE 'RPATH|RUNPATH'; then fail "installed libfcg.so keeps a build-tree RPATH"; fi
+dyn=$(readelf -d "$L/libfcg.so.$abi.0.0")
+grep -q "SONAME.*\[libfcg.so.$abi\]" <<<"$dyn" || fail "SONAME is not libfcg.so.$abi"
+if grep -qE 'RPATH|RUNPATH' <<<"$dyn"; then fail "installed libfcg.so keeps a build-tree RPATH"; fi
 [ -f "$L/cmake/fcg/fcgConfig.cmake" ] && [ -f "$L/cmake/fcg/fcgConfigVersion.cmake" ] || fail "CMake package missing"
 ok "headers, libfcg.so.$abi.0.0 (SONAME libfcg.so.$abi, symlinks), CMake package under $libdir"
 shopt -s nullglob
@@ -55,7 +58,8 @@ for prog in fcg-tool $([ "$have_fcgd" = 1 ] && echo fcgd); do
   [ -x "$prefix/bin/$prog" ] || fail "bin/$prog not installed"
   loads_installed_lib "$prefix/bin/$prog" || { ldd "$prefix/bin/$prog"; fail "$prog does not load $L/libfcg.so.$abi"; }
 done
-"$prefix/bin/fcg-tool" --version | grep -q "libfcg $version, ABI $abi" || fail "fcg-tool --version"
+tool_version=$("$prefix/bin/fcg-tool" --version)
+grep -q "libfcg $version, ABI $abi" <<<"$tool_version" || fail "fcg-tool --version says $tool_version"
 "$prefix/bin/fcg-tool" faces --json >"$tmp/faces.json" || fail "installed fcg-tool faces"
 grep -q '"face_table"' "$tmp/faces.json" || fail "fcg-tool faces printed no face table"
 ok "installed fcg-tool runs against $L/libfcg.so.$abi$([ "$have_fcgd" = 1 ] && echo ', fcgd installed')"
@@ -68,7 +72,8 @@ export PKG_CONFIG_PATH=$L/pkgconfig
 "$cc" -std=c99 -pedantic -Werror -Wall -Wextra $san "$consumer/plan_cube.c" -o "$tmp/pc_shared" \
   $(pkg-config --cflags --libs fcg) -lm || fail "cc with pkg-config fcg"
 LD_LIBRARY_PATH=$L "$tmp/pc_shared" || fail "pkg-config consumer (shared)"
-ldd "$tmp/pc_shared" | grep -q "libfcg.so.$abi => not found" || fail "pc_shared should need LD_LIBRARY_PATH (no hidden rpath)"
+deps=$(ldd "$tmp/pc_shared" || true)
+grep -q "libfcg.so.$abi => not found" <<<"$deps" || fail "pc_shared should need LD_LIBRARY_PATH (no hidden rpath)"
 ok "cc \$(pkg-config --cflags --libs fcg): built, planned, checked"
 
 cmake_consumer() {  # dir, extra cmake args...
@@ -95,7 +100,8 @@ if [ "$have_static" = 1 ]; then
   cmake_consumer "$tmp/cm_static" -DFCG_CONSUMER_STATIC=ON >"$tmp/cms.log" 2>&1 && cmake --build "$tmp/cm_static" >>"$tmp/cms.log" 2>&1 \
     || { cat "$tmp/cms.log"; fail "find_package consumer (fcg::fcg_static) does not build"; }
   for exe in "$tmp/pc_static" "$tmp/cm_static/plan_cube"; do
-    if readelf -d "$exe" | grep -q 'NEEDED.*libfcg'; then fail "$exe links libfcg.so, not libfcg.a"; fi
+    dyn=$(readelf -d "$exe")
+    if grep -q 'NEEDED.*libfcg' <<<"$dyn"; then fail "$exe links libfcg.so, not libfcg.a"; fi
     "$exe" >"$tmp/static.out" || { cat "$tmp/static.out"; fail "static consumer $exe"; }
     grep -q "compiled with FCG_STATIC" "$tmp/static.out" || fail "$exe was not compiled with FCG_STATIC"
     tail -n 1 "$tmp/static.out"
