@@ -47,6 +47,10 @@ struct Options {
 struct Item {
     std::string name;
     Mesh mesh;
+    // fcg_plan_options.edge_margin; < 0: the library's default (2% of the
+    // bounding-box diagonal), which leaves no room on the many small faces
+    // of the large spheres.
+    double edge_margin = -1;
 };
 
 // Deterministic points on the unit sphere: std::mt19937's output is fixed by
@@ -89,6 +93,9 @@ std::vector<Item> corpus(bool quick) {
     c.push_back({"sphere-hull-20", fcg::shapes::convex_hull(sphere_points(20, 20240601))});
     c.push_back({"sphere-hull-50", fcg::shapes::convex_hull(sphere_points(50, 20240602))});
     c.push_back({"sphere-hull-100", fcg::shapes::convex_hull(sphere_points(100, 20240603))});
+    // 500 and 1,000 faces: latitude-longitude spheres (planar trapezoids).
+    c.push_back({"uv-sphere-500", fcg::shapes::uv_sphere(20, 25), 0.005});
+    c.push_back({"uv-sphere-1000", fcg::shapes::uv_sphere(25, 40), 0.005});
     return c;
 }
 
@@ -131,12 +138,13 @@ struct Row {
     uint64_t first_cap = 0;
 };
 
-bool plan_once(const fcg_object *obj, const Options &o, uint64_t cap, fcg_plan_stats *st,
+bool plan_once(const fcg_object *obj, const Options &o, double margin, uint64_t cap, fcg_plan_stats *st,
                size_t *count, double *wall, fcg_grasp *best, std::string *err) {
     fcg_plan_options po;
     fcg_plan_options_init(&po, sizeof po);
     po.mu = o.mu;
     po.max_face_sets = cap;
+    po.edge_margin = margin;
     po.time_budget_s = o.time_budget_s;
     po.threads = o.threads;
     fcg_plan_result *res = nullptr;
@@ -200,7 +208,7 @@ Row bench_one(const Item &it, const Options &o) {
         size_t count = 0;
         double wall = 0;
         fcg_grasp best;
-        if (!plan_once(obj, o, o.max_face_sets, &st, &count, &wall, k == 0 ? &best : nullptr,
+        if (!plan_once(obj, o, it.edge_margin, o.max_face_sets, &st, &count, &wall, k == 0 ? &best : nullptr,
                        &r.error)) {
             fcg_object_destroy(obj);
             return r;
@@ -265,7 +273,7 @@ Row bench_one(const Item &it, const Options &o) {
             size_t count = 0;
             double wall = 0;
             std::string err;
-            if (!plan_once(obj, o, c, &st, &count, &wall, nullptr, &err)) break;
+            if (!plan_once(obj, o, it.edge_margin, c, &st, &count, &wall, nullptr, &err)) break;
             if (count > 0) {
                 r.first_status = "found";
                 r.first_s = st.time_total_s;
@@ -348,6 +356,7 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
     }
     std::printf("\nstop: complete = every face set examined; cap = stopped at --max-face-sets;"
                 " time = stopped by --time-budget.\n"
+                "uv-sphere-*: planned with edge_margin 0.005 (the default, 2%% of the diagonal, excludes their faces).\n"
                 "excl = faces too small to hold a finger inside the edge margin (plan stats"
                 " faces_excluded); the search runs over C(F - excl, 4) sets, so complete may"
                 " come with examined < C(F,4).\n"

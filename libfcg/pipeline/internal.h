@@ -123,7 +123,7 @@ struct Candidate {
     int pairing = -1;
     double V_c = 0, d_c = 0;
     double q1 = 0, q2 = 0, Q = 0;
-    uint64_t order = 0;  // lexicographic rank of the set (tie-break)
+    uint64_t order = 0;  // rank of the set in the search order (tie-break)
 };
 // q1, q2, Q from the maxima over all candidates; sorts best first (Q, then order).
 void score_and_rank(std::vector<Candidate> &candidates);

@@ -1,6 +1,7 @@
 // The search: every 4-subset of the faces that can hold a finger, in
-// lexicographic order, through orientation and position; the valid sets
-// ranked by Q; contacts for the best K sets; verification; stats.
+// lexicographic order of the faces' spread order (spread_order), through
+// orientation and position; the valid sets ranked by Q; contacts for the
+// best K sets; verification; stats.
 //
 // Faces with several shrunk convex pieces: D_i is not convex, so instead of
 // the union of prisms each combination of one piece per face is tried when
@@ -52,6 +53,44 @@ std::array<int, 4> piece_counts(const std::vector<detail::ShrunkFace> &shrunk, c
     return counts;
 }
 
+// The order in which faces enter the search: farthest-point order of their
+// normals (start: the largest shrunk face; next: the face whose normal is
+// farthest from every normal taken so far; ties: the lower index). Sets are
+// enumerated lexicographically in this order, so the first sets have
+// well-spread normals and a capped or time-budgeted search meets valid sets
+// at once instead of after every set of neighbouring faces. A complete
+// search examines the same sets whatever the order; the order only breaks
+// ties between equal Q.
+std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const std::vector<detail::ShrunkFace> &shrunk) {
+    const size_t n = shrunk.size();
+    std::vector<uint32_t> order;
+    if (n == 0) return order;
+    order.reserve(n);
+    size_t first = 0;
+    double area = -1;
+    for (size_t i = 0; i < n; ++i) {
+        double a = 0;
+        for (double x : shrunk[i].areas) a += x;
+        if (a > area) area = a, first = i;
+    }
+    std::vector<double> closest(n, 3.0);  // smallest 1 - cos to a face taken so far
+    std::vector<char> taken(n, 0);
+    size_t next = first;
+    for (size_t k = 0; k < n; ++k) {
+        taken[next] = 1;
+        order.push_back(static_cast<uint32_t>(next));
+        const Eigen::Vector3d &m = object.faces[shrunk[next].face].normal;
+        size_t best = n;
+        for (size_t i = 0; i < n; ++i) {
+            if (taken[i]) continue;
+            closest[i] = std::min(closest[i], 1.0 - m.dot(object.faces[shrunk[i].face].normal));
+            if (best == n || closest[i] > closest[best]) best = i;
+        }
+        next = best;
+    }
+    return order;
+}
+
 uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
 
 // Better combination of pieces for one face set.
@@ -79,6 +118,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
 
     const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
+    const std::vector<uint32_t> search_order = spread_order(object, shrunk);
     st.face_sets_total = choose4(n);
 
     // ---- search, on `threads` workers: worker w takes the face sets whose
@@ -114,7 +154,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 break;
                             }
                             ++L.examined;
-                            const std::array<uint32_t, 4> slots{a, b, c, d};
+                            std::array<uint32_t, 4> slots{search_order[a], search_order[b], search_order[c],
+                                                          search_order[d]};
+                            std::sort(slots.begin(), slots.end());  // each set evaluated in face order
                             orientation::Quad normals;
                             for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
                             auto t0 = Clock::now();

@@ -78,3 +78,20 @@ TEST(PlanOptions, FrictionlessGraspsAllFailVerification) {
     EXPECT_GE(r.stats.verification_rejected, 1u);
     EXPECT_EQ(r.stats.no_grasp_reason, "every constructed grasp failed verification");
 }
+
+// The search takes faces in farthest-point order of their normals, so even
+// the first few sets of a 160-face sphere have spread normals: a search
+// capped at 10 sets finds grasps (in face-id order all of the first sets
+// would share three neighbouring faces at the pole, with normals in one
+// small cap, and fail orientation).
+TEST(PlanOptions, CappedSearchMeetsSpreadSetsFirst) {
+    const auto sphere = test::to_polyhedron(shapes::uv_sphere(10, 16));
+    ASSERT_EQ(sphere.faces.size(), 160u);
+    auto o = test::opts(0.25);
+    o.max_face_sets = 10;
+    const auto r = pipeline::plan_grasps(sphere, o);
+    EXPECT_EQ(r.stats.face_sets_examined, 10u);
+    EXPECT_GE(r.stats.orientation_ok, 5u);
+    ASSERT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
+    for (const auto &g : r.grasps) test::expect_valid_grasp(sphere, g, r.stats.edge_margin);
+}

@@ -172,6 +172,32 @@ Mesh prism(const std::vector<std::array<double, 2>> &poly, double z0, double z1)
     return m;
 }
 
+Mesh uv_sphere(int stacks, int slices) {
+    Mesh m;
+    const double pi = 3.14159265358979323846;
+    m.vertices.push_back({0, 0, -1});  // south pole: 0
+    for (int i = 1; i < stacks; ++i) {
+        const double th = -pi / 2 + pi * i / stacks;
+        for (int j = 0; j < slices; ++j) {
+            const double ph = 2 * pi * j / slices;
+            m.vertices.push_back({std::cos(th) * std::cos(ph), std::cos(th) * std::sin(ph), std::sin(th)});
+        }
+    }
+    const uint32_t north = static_cast<uint32_t>(m.vertices.size());
+    m.vertices.push_back({0, 0, 1});
+    auto ring = [&](int i, int j) { return static_cast<uint32_t>(1 + (i - 1) * slices + (j % slices)); };
+    for (int j = 0; j < slices; ++j) {
+        m.triangles.push_back({0, ring(1, j + 1), ring(1, j)});  // outward: counter-clockwise seen from outside
+        m.triangles.push_back({north, ring(stacks - 1, j), ring(stacks - 1, j + 1)});
+    }
+    for (int i = 1; i + 1 < stacks; ++i)
+        for (int j = 0; j < slices; ++j) {
+            m.triangles.push_back({ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
+            m.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)});
+        }
+    return m;
+}
+
 std::vector<std::array<double, 2>> l_shape() { return {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}; }
 
 std::vector<std::array<double, 2>> t_shape() {

@@ -27,6 +27,9 @@ Mesh dodecahedron(double edge);     // regular, 12 pentagons
 Mesh icosahedron(double edge);      // regular
 Mesh rhombicuboctahedron(double edge);  // 26 faces: 8 triangles, 18 squares; 44 triangles
 Mesh box(Point size, Point center);
+// Latitude-longitude sphere of radius 1: `stacks` bands (>= 2) of `slices`
+// (>= 3) planar trapezoids, triangle fans at the poles: stacks * slices faces.
+Mesh uv_sphere(int stacks, int slices);
 
 // A right prism over a simple counter-clockwise polygon (x, y) from z0 to z1.
 Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double z1);
