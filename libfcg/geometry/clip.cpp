@@ -213,12 +213,18 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
 
     // The cap: the kept faces' directed edges without a reverse partner, each
     // reversed. They all lie on the cut plane (an edge loses its partner
-    // only where a face was cut or dropped there).
+    // only where a face was cut or dropped there; a face with a vertex
+    // inside is never dropped, and both faces at an edge from an inside
+    // vertex keep it, crossing point included), so only edges between two
+    // on-plane vertices are looked at.
     auto &edges = w.edges, &capOut = w.capOut;  // sorted directed edges, repeats kept
     edges.clear();
     capOut.clear();
     for (const Face &f : faces)
-        for (size_t k = 0; k < f.loop.size(); ++k) edges.emplace_back(f.loop[k], f.loop[(k + 1) % f.loop.size()]);
+        for (size_t k = 0; k < f.loop.size(); ++k) {
+            const int a = f.loop[k], b = f.loop[(k + 1) % f.loop.size()];
+            if (onPlane[a] && onPlane[b]) edges.emplace_back(a, b);
+        }
     std::sort(edges.begin(), edges.end());
     for (const auto &e : edges)
         if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first)))

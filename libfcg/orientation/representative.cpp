@@ -118,6 +118,14 @@ Quad raise_inradius(const Quad &n, double cap, Quad p) {
     // a local method, asked only to make conv(p) solid around the origin
     // and not too flat.
     constexpr int kDirs = 16;
+    // The compass directions' cosines and sines, and below those of the
+    // step, computed once: the search evaluates thousands of moves.
+    std::array<double, kDirs> cos_phi, sin_phi;
+    for (int k = 0; k < kDirs; ++k) {
+        const double phi = 2 * M_PI * k / kDirs;
+        cos_phi[k] = std::cos(phi);
+        sin_phi[k] = std::sin(phi);
+    }
     std::array<double, 4> best = sorted_facet_distances(p);
     double step = std::max(cap, 1e-3) * 0.25;
     const double min_step = 1e-7;
@@ -125,14 +133,15 @@ Quad raise_inradius(const Quad &n, double cap, Quad p) {
     const int max_evaluations = 4000;
     while (step > min_step && evaluations < max_evaluations) {
         bool improved = false;
+        const double cos_step = std::cos(step), sin_step = std::sin(step);
         for (int i = 0; i < 4; ++i) {
             Vec3 u, w;
             tangent_basis(p[i], u, w);
             Vec3 best_p = p[i];
             for (int k = 0; k < kDirs; ++k) {
-                const double phi = 2 * M_PI * k / kDirs;
                 Quad q = p;
-                q[i] = clamp_to_cap(n[i], cap, geodesic(p[i], std::cos(phi) * u + std::sin(phi) * w, step));
+                const Vec3 dir = cos_phi[k] * u + sin_phi[k] * w;
+                q[i] = clamp_to_cap(n[i], cap, Vec3(cos_step * p[i] + sin_step * dir));  // geodesic(p[i], dir, step)
                 const std::array<double, 4> d = sorted_facet_distances(q);
                 ++evaluations;
                 if (leximin_better(d, best)) {
