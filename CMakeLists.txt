@@ -46,9 +46,11 @@ pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 add_subdirectory(libfcg)
 add_subdirectory(tools)
 add_subdirectory(bench)
-include(cmake/FcgInstall.cmake)
 
 if(FCG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Install rules last, so that every program defined above (fcg-tool, fcgd) is seen.
+include(cmake/FcgInstall.cmake)

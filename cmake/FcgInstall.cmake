@@ -6,6 +6,9 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# The programs installed when their targets exist (fcgd-load is fcgd's
+# mesh-loading child process).
+set(FCG_PROGRAMS fcg-tool fcgd fcgd-load)
 set(FCG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/fcg)
 # Installed programs find the installed libfcg.so wherever the prefix is.
 set(FCG_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -20,7 +23,7 @@ install(TARGETS ${_fcg_libs} EXPORT fcgTargets
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/fcg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 
-foreach(_prog fcg-tool fcgd)
+foreach(_prog ${FCG_PROGRAMS})
   if(TARGET ${_prog})
     set_target_properties(${_prog} PROPERTIES INSTALL_RPATH "${FCG_INSTALL_RPATH}")
     install(TARGETS ${_prog} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -7,11 +7,11 @@
 # checks that find_package(fcg 1.0) refuses this 0.x release (same-major rule).
 #
 # usage: install_consumers.sh BUILD_DIR SOURCE_DIR CC GENERATOR ABI VERSION
-#        "SANITIZE_FLAGS" HAVE_STATIC(0|1) HAVE_FCGD(0|1)
+#        "SANITIZE_FLAGS" HAVE_STATIC(0|1) PROGRAMS(comma-separated, e.g. fcg-tool,fcgd)
 set -euo pipefail
 # No `producer | grep -q` below: grep -q stops reading at the first match, the
 # producer may then die of SIGPIPE, and pipefail would call that a failure.
-build=$1 src=$2 cc=$3 generator=$4 abi=$5 version=$6 san=$7 have_static=$8 have_fcgd=$9
+build=$1 src=$2 cc=$3 generator=$4 abi=$5 version=$6 san=$7 have_static=$8 programs=$9
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
@@ -54,7 +54,7 @@ nlcm=${#src_lcm[@]}
 ok "$nlcm .lcm files installed"
 
 # The installed programs run and load the installed library, not the build's.
-for prog in fcg-tool $([ "$have_fcgd" = 1 ] && echo fcgd); do
+for prog in ${programs//,/ }; do
   [ -x "$prefix/bin/$prog" ] || fail "bin/$prog not installed"
   loads_installed_lib "$prefix/bin/$prog" || { ldd "$prefix/bin/$prog"; fail "$prog does not load $L/libfcg.so.$abi"; }
 done
@@ -62,7 +62,7 @@ tool_version=$("$prefix/bin/fcg-tool" --version)
 grep -q "libfcg $version, ABI $abi" <<<"$tool_version" || fail "fcg-tool --version says $tool_version"
 "$prefix/bin/fcg-tool" faces --json >"$tmp/faces.json" || fail "installed fcg-tool faces"
 grep -q '"face_table"' "$tmp/faces.json" || fail "fcg-tool faces printed no face table"
-ok "installed fcg-tool runs against $L/libfcg.so.$abi$([ "$have_fcgd" = 1 ] && echo ', fcgd installed')"
+ok "installed programs ($programs) load $L/libfcg.so.$abi; fcg-tool runs"
 
 consumer=$src/tests/install/consumer
 # The sanitizer build's library needs instrumented consumers (empty otherwise).
