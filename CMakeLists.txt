@@ -42,10 +42,13 @@ find_package(Qhull REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 
 add_subdirectory(libfcg)
 add_subdirectory(tools)
 add_subdirectory(bench)
+add_subdirectory(lcmtypes)
+add_subdirectory(daemon)
 
 if(FCG_BUILD_TESTS)
   enable_testing()

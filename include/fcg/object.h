@@ -133,6 +133,16 @@ FCG_API fcg_status fcg_object_face_triangles(uint32_t *out_ids, size_t *out_coun
                                              const fcg_object *obj, size_t face,
                                              size_t capacity);
 
+/* The triangle mesh of the kept body: its distinct vertices (3 doubles each)
+ * and its triangles (3 vertex indices each, wound counter-clockwise seen from
+ * outside), same buffer rules as above (capacity counts vertices, or
+ * triangles). fcg_object_create() on these arrays builds the same faces, in
+ * the same order: how an object crosses a process boundary. */
+FCG_API fcg_status fcg_object_mesh_vertices(double *out_points, size_t *out_count,
+                                            const fcg_object *obj, size_t capacity);
+FCG_API fcg_status fcg_object_mesh_triangles(uint32_t *out_indices, size_t *out_count,
+                                             const fcg_object *obj, size_t capacity);
+
 FCG_END_DECLS
 
 #endif /* FCG_OBJECT_H */

@@ -284,4 +284,27 @@ FCG_API fcg_status fcg_object_face_triangles(uint32_t *out_ids, size_t *out_coun
     });
 }
 
+FCG_API fcg_status fcg_object_mesh_vertices(double *out_points, size_t *out_count, const fcg_object *obj,
+                                            size_t capacity) {
+    return FCG_OBJ_CALL("fcg_object_mesh_vertices", obj, {
+        require(out_count != nullptr, "fcg_object_mesh_vertices: out_count is NULL");
+        const auto &v = obj->poly.vertices;
+        return copy_points(out_points, out_count, capacity, fcg::polyhedron::Polygon3(v.begin(), v.end()));
+    });
+}
+
+FCG_API fcg_status fcg_object_mesh_triangles(uint32_t *out_indices, size_t *out_count, const fcg_object *obj,
+                                             size_t capacity) {
+    return FCG_OBJ_CALL("fcg_object_mesh_triangles", obj, {
+        require(out_count != nullptr, "fcg_object_mesh_triangles: out_count is NULL");
+        const auto &t = obj->poly.triangles;
+        *out_count = t.size();
+        if (!out_indices || capacity < t.size())
+            fcg::fail(FCG_E_BUFFER_TOO_SMALL, "the buffer holds " + std::to_string(out_indices ? capacity : 0) +
+                                                  " triangles; this mesh has " + std::to_string(t.size()));
+        for (size_t i = 0; i < t.size(); ++i)
+            for (int k = 0; k < 3; ++k) out_indices[3 * i + k] = t[i][k];
+    });
+}
+
 }  // extern "C"

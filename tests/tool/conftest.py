@@ -1,7 +1,11 @@
 import os
 import subprocess
+import sys
 
 import pytest
+
+# Shared independent checks (tests/python/fcg_checks.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 
 
 @pytest.fixture(scope="session")

@@ -5,9 +5,9 @@ import json
 import math
 
 import numpy as np
-from scipy.spatial import ConvexHull
 
 from conftest import run
+from fcg_checks import wrench_hull_margin
 
 CUBE_OBJ = """v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1
 f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8
@@ -16,25 +16,6 @@ f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\
 TETRA_OBJ = """v 1 1 1\nv 1 -1 -1\nv -1 1 -1\nv -1 -1 1
 f 1 2 3\nf 1 4 2\nf 1 3 4\nf 2 4 3
 """
-
-
-def wrench_hull_margin(contacts, mu, com, scale, edges=16):
-    """Smallest facet distance of the origin inside the hull of the contact
-    wrenches (positive: force closure), with this test's own cone basis."""
-    w = []
-    for c in contacts:
-        p, n = np.array(c["point"]), np.array(c["normal"])
-        a = np.eye(3)[np.argmin(np.abs(n))]
-        u = np.cross(n, a)
-        u /= np.linalg.norm(u)
-        v = np.cross(n, u)
-        for k in range(edges):
-            t = 2 * math.pi * k / edges
-            e = n + mu * (math.cos(t) * u + math.sin(t) * v)
-            e /= np.linalg.norm(e)
-            w.append(np.concatenate([e, np.cross(p - com, e) / scale]))
-    hull = ConvexHull(np.array(w))
-    return float(np.min(-hull.equations[:, -1]))
 
 
 def faces_of(tool, mesh):

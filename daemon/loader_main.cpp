@@ -1,0 +1,84 @@
+// fcgd-load: loads one mesh file with libfcg in a process of its own, under
+// resource limits, and writes the kept body's mesh to stdout for fcgd.
+// assimp 5.2.5 has memory-safety bugs in some importers; a file from the
+// network that trips one kills this process, not the daemon.
+// usage: fcgd-load --memory-mb N --cpu-s N PATH
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <fcg/fcg.h>
+
+#include "loader_protocol.h"
+
+namespace {
+
+bool write_all(const void *p, size_t n) {
+    const char *c = static_cast<const char *>(p);
+    while (n > 0) {
+        const ssize_t w = write(1, c, n);
+        if (w <= 0) return false;
+        c += w;
+        n -= static_cast<size_t>(w);
+    }
+    return true;
+}
+
+void limit(int resource, rlim_t value) {
+    struct rlimit r;
+    r.rlim_cur = r.rlim_max = value;
+    setrlimit(resource, &r);
+}
+
+int fail(fcg_status st, const std::string &message) {
+    const uint32_t s = static_cast<uint32_t>(st), len = static_cast<uint32_t>(message.size());
+    return write_all(fcgd::kLoaderMagic, 8) && write_all(&s, 4) && write_all(&len, 4) &&
+                   write_all(message.data(), len)
+               ? 0
+               : 1;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    if (argc != 6 || std::strcmp(argv[1], "--memory-mb") != 0 || std::strcmp(argv[3], "--cpu-s") != 0) {
+        std::fprintf(stderr, "usage: fcgd-load --memory-mb N --cpu-s N PATH (run by fcgd)\n");
+        return 2;
+    }
+    const long memory_mb = std::atol(argv[2]), cpu_s = std::atol(argv[4]);
+#if !defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer reserves terabytes of shadow address space: no address
+    // limit under it (the CPU and wall-clock limits still hold).
+    if (memory_mb > 0) limit(RLIMIT_AS, static_cast<rlim_t>(memory_mb) << 20);
+#else
+    (void)memory_mb;
+#endif
+    if (cpu_s > 0) limit(RLIMIT_CPU, static_cast<rlim_t>(cpu_s));
+    limit(RLIMIT_FSIZE, 0);  // reads only
+    limit(RLIMIT_CORE, 0);
+    limit(RLIMIT_NOFILE, 64);
+
+    fcg_object *obj = nullptr;
+    const fcg_status st = fcg_object_load_file(&obj, argv[5], nullptr);
+    if (st != FCG_OK) return fail(st, fcg_last_error());
+    size_t nv = 0, nt = 0;
+    fcg_object_mesh_vertices(nullptr, &nv, obj, 0);
+    fcg_object_mesh_triangles(nullptr, &nt, obj, 0);
+    std::vector<double> v(3 * nv);
+    std::vector<uint32_t> t(3 * nt);
+    if (fcg_object_mesh_vertices(v.data(), &nv, obj, nv) != FCG_OK ||
+        fcg_object_mesh_triangles(t.data(), &nt, obj, nt) != FCG_OK)
+        return fail(FCG_E_INTERNAL, fcg_object_last_error(obj));
+    fcg_object_destroy(obj);
+    const uint32_t ok = FCG_OK;
+    const uint64_t counts[2] = {nv, nt};
+    const bool written = write_all(fcgd::kLoaderMagic, 8) && write_all(&ok, 4) && write_all(counts, 16) &&
+                         write_all(v.data(), v.size() * sizeof(double)) &&
+                         write_all(t.data(), t.size() * sizeof(uint32_t));
+    return written ? 0 : 1;
+}

@@ -1,0 +1,53 @@
+#include "mesh_cache.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "fcgmsg_grasp_response_t.h"
+
+namespace fcgd {
+
+ObjectPtr MeshCache::get(const std::string &path, bool *loaded, LoadFailure *why) {
+    *loaded = false;
+    struct stat st;
+    if (stat(path.c_str(), &st) != 0) {
+        why->status = FCGMSG_GRASP_RESPONSE_T_MESH_ERROR;
+        why->message = "mesh_path '" + path + "': " + std::strerror(errno);
+        return nullptr;
+    }
+    if (!S_ISREG(st.st_mode)) {
+        why->status = FCGMSG_GRASP_RESPONSE_T_MESH_ERROR;
+        why->message = "mesh_path '" + path + "' is not a regular file";
+        return nullptr;
+    }
+    const Key key{path,
+                  static_cast<uint64_t>(st.st_dev),
+                  static_cast<uint64_t>(st.st_ino),
+                  static_cast<int64_t>(st.st_size),
+                  static_cast<int64_t>(st.st_mtim.tv_sec),
+                  static_cast<int64_t>(st.st_mtim.tv_nsec)};
+    {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (ObjectPtr *hit = lru_.find(key)) return *hit;
+    }
+    // Loaded outside the lock: a slow file does not hold up cached ones. Two
+    // workers asking for the same new file may both load it.
+    ObjectPtr obj = load_mesh_isolated(limits_, path, why);
+    if (!obj) {
+        why->message = "mesh_path '" + path + "': " + why->message;
+        return nullptr;
+    }
+    *loaded = true;
+    std::lock_guard<std::mutex> lock(mu_);
+    lru_.put(key, obj);
+    return obj;
+}
+
+std::size_t MeshCache::size() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return lru_.size();
+}
+
+}  // namespace fcgd

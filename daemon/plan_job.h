@@ -1,0 +1,23 @@
+// One request, start to finish, on a worker: check every field, get the
+// object (mesh cache or inline arrays), plan with the public C API, and fill
+// the response. Every problem becomes a status and a message.
+#pragma once
+
+#include <string>
+
+#include "config.h"
+#include "mesh_cache.h"
+#include "request.h"
+#include "response.h"
+
+namespace fcgd {
+
+struct PlanContext {
+    const Config *config;
+    MeshCache *meshes;
+    std::string daemon_id;
+};
+
+Response plan_request(const Request &req, const PlanContext &ctx);
+
+}  // namespace fcgd

@@ -1,0 +1,17 @@
+# fcgd tests: the Service in-process on memq:// (gtest), and the daemon as a
+# process inside a network namespace the test creates (pytest, lcm from PyPI).
+add_executable(fcgd_memq_tests service_test.cpp memq_harness.cpp)
+target_link_libraries(fcgd_memq_tests PRIVATE fcgd_core fcg_test_support GTest::gtest_main)
+target_include_directories(fcgd_memq_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/c_api)
+target_compile_definitions(fcgd_memq_tests PRIVATE FCGD_LOADER="$<TARGET_FILE:fcgd-load>")
+add_dependencies(fcgd_memq_tests fcgd-load)
+gtest_discover_tests(fcgd_memq_tests TEST_PREFIX "daemon." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The daemon as a process: every LCM packet stays inside the namespace that
+# in_netns.sh makes for this test.
+add_test(NAME daemon.lcm_cross_process
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh
+                 ${FCG_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_fcgd_lcm.py)
+set_tests_properties(daemon.lcm_cross_process PROPERTIES
+  ENVIRONMENT "FCGD=$<TARGET_FILE:fcgd>;FCGMSG_PYTHON=${FCGMSG_PYTHON_DIR}"
+  TIMEOUT 900)
