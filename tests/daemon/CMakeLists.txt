@@ -15,3 +15,9 @@ add_test(NAME daemon.lcm_cross_process
 set_tests_properties(daemon.lcm_cross_process PROPERTIES
   ENVIRONMENT "FCGD=$<TARGET_FILE:fcgd>;FCGMSG_PYTHON=${FCGMSG_PYTHON_DIR}"
   TIMEOUT 900)
+add_test(NAME daemon.tool_request
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh
+                 ${FCG_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_fcg_tool_request.py)
+set_tests_properties(daemon.tool_request PROPERTIES
+  ENVIRONMENT "FCGD=$<TARGET_FILE:fcgd>;FCG_TOOL=$<TARGET_FILE:fcg-tool>;FCGMSG_PYTHON=${FCGMSG_PYTHON_DIR}"
+  TIMEOUT 600)

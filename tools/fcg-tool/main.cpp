@@ -17,13 +17,15 @@ void usage() {
               "  faces [MESH] [--json]   what libfcg makes of a mesh: faces, volume, centre of mass\n"
               "  grasp [MESH] [--mu M] [--json] ...   plan four-finger force-closure grasps\n"
               "  check [MESH] CONTACTS.json [--mu M] [--json]   score given contacts in wrench space\n"
+              "  request [MESH] [--mu M] [--lcm-url URL] [--json] ...   ask a running fcgd (LCM) for grasps\n"
               "\n"
               "  fcg-tool COMMAND --help   help on one command\n"
               "  fcg-tool --version        the version of fcg-tool and of the libfcg it runs on\n"
               "\n"
               "With no MESH a command uses the built-in example (a rhombicuboctahedron, 26 faces).\n"
               "Exit codes: 0 success, 2 bad usage or bad input (the message is on stderr),\n"
-              "3 no force-closure grasp found (grasp) or a set is not force closure (check).");
+              "3 no force-closure grasp found (grasp, request) or a set is not force closure (check),\n"
+              "4 no answer from fcgd in time (request).");
 }
 
 }  // namespace
@@ -43,6 +45,7 @@ int main(int argc, char **argv) {
     if (cmd == "faces") return fcg::tool::faces_command(args);
     if (cmd == "grasp") return fcg::tool::grasp_command(args);
     if (cmd == "check") return fcg::tool::check_command(args);
+    if (cmd == "request") return fcg::tool::request_command(args);
     std::fprintf(stderr, "fcg-tool: unknown command '%s' (see fcg-tool --help)\n", cmd.c_str());
     return fcg::tool::kExitBadInput;
 }

@@ -1,0 +1,98 @@
+#include "plan_args.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace fcg::tool {
+
+bool parse_number(const char *cmd, const std::string &flag, const std::string &text, double &out) {
+    char *end = nullptr;
+    errno = 0;
+    out = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(out)) {
+        std::fprintf(stderr, "fcg-tool %s: %s needs a number, got '%s'\n", cmd, flag.c_str(), text.c_str());
+        return false;
+    }
+    return true;
+}
+
+bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double max, uint64_t &out) {
+    double v;
+    if (!parse_number(cmd, flag, text, v)) return false;
+    if (v < 0 || v > max || v != std::floor(v)) {
+        std::fprintf(stderr, "fcg-tool %s: %s needs a whole number from 0 to %.0f, got '%s'\n", cmd, flag.c_str(),
+                     max, text.c_str());
+        return false;
+    }
+    out = static_cast<uint64_t>(v);
+    return true;
+}
+
+namespace {
+
+bool parse_types(const char *cmd, const std::string &text, uint32_t &mask) {
+    mask = 0;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = text.find(',', start);
+        const std::string t = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (t == "concurrent") mask |= FCG_GRASP_CONCURRENT;
+        else if (t == "flat-pencil") mask |= FCG_GRASP_FLAT_PENCIL;
+        else if (t == "regulus") mask |= FCG_GRASP_REGULUS;
+        else if (t == "all") mask |= FCG_GRASP_ALL;
+        else {
+            std::fprintf(stderr, "fcg-tool %s: unknown grasp type '%s' (concurrent, flat-pencil, regulus)\n", cmd,
+                         t.c_str());
+            return false;
+        }
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return true;
+}
+
+}  // namespace
+
+ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args, bool local_plan, PlanArgs &out,
+                           const ExtraOption &extra) {
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        auto value = [&](std::string &v) {
+            if (i + 1 >= args.size()) {
+                std::fprintf(stderr, "fcg-tool %s: %s needs a value\n", cmd, a.c_str());
+                return false;
+            }
+            v = args[++i];
+            return true;
+        };
+        std::string v;
+        bool ok = true;
+        if (a == "--json") out.json = true;
+        else if (a == "--help" || a == "-h") return ArgsResult::kHelp;
+        else if (a == "--mu") ok = value(v) && parse_number(cmd, a, v, out.mu);
+        else if (a == "--edge-margin") ok = value(v) && parse_number(cmd, a, v, out.margin);
+        else if (a == "--time-budget") ok = value(v) && parse_number(cmd, a, v, out.budget);
+        else if (a == "--top" && local_plan) ok = value(v) && parse_count(cmd, a, v, 1e6, out.top);
+        else if (a == "--threads" && local_plan) ok = value(v) && parse_count(cmd, a, v, 4096, out.threads);
+        else if (a == "--max-face-sets") ok = value(v) && parse_count(cmd, a, v, 1e18, out.max_sets);
+        else if (a == "--types") ok = value(v) && parse_types(cmd, v, out.types);
+        else if (!a.empty() && a[0] == '-') {
+            const int taken = extra ? extra(a, value) : 0;
+            if (taken == 0)
+                std::fprintf(stderr, "fcg-tool %s: unknown option '%s' (see fcg-tool %s --help)\n", cmd, a.c_str(),
+                             cmd);
+            ok = taken == 1;
+        } else if (out.mesh.empty()) out.mesh = a;
+        else {
+            std::fprintf(stderr, "fcg-tool %s: one mesh at a time (got '%s' and '%s')\n", cmd, out.mesh.c_str(),
+                         a.c_str());
+            ok = false;
+        }
+        if (!ok) return ArgsResult::kError;
+    }
+    return ArgsResult::kOk;
+}
+
+}  // namespace fcg::tool

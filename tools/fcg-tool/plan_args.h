@@ -1,0 +1,36 @@
+// The planning options `fcg-tool grasp` and `fcg-tool request` share, and
+// their parsing (messages name the command).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <fcg/fcg.h>
+
+namespace fcg::tool {
+
+struct PlanArgs {
+    std::string mesh;
+    bool json = false;
+    double mu = 0.25, margin = -1, budget = 0;
+    uint64_t top = 1, threads = 0, max_sets = 0;  // --top and --threads: grasp only
+    uint32_t types = FCG_GRASP_ALL;
+};
+
+enum class ArgsResult { kOk, kHelp, kError };
+
+// Called for an option the shared parser does not take; value() fetches its
+// argument (printing the error when it is missing). Returns 1 when it took
+// the option, 0 when it does not know it, -1 on an error it printed.
+using ExtraOption = std::function<int(const std::string &flag, const std::function<bool(std::string &)> &value)>;
+
+// local_plan: also take --top and --threads (planning in this process).
+ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args, bool local_plan, PlanArgs &out,
+                           const ExtraOption &extra);
+
+bool parse_number(const char *cmd, const std::string &flag, const std::string &text, double &out);
+bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double max, uint64_t &out);
+
+}  // namespace fcg::tool
