@@ -3,3 +3,9 @@
 # would. Not a CTest test: it prints figures, it does not pass or fail.
 add_executable(fcg-bench fcg_bench.cpp)
 target_link_libraries(fcg-bench PRIVATE fcg fcg_shapes)
+
+# fcgd-bench: round-trip latency and throughput through fcgd against the same
+# request done by the C API in-process. Run it inside a network namespace
+# (tools/in_netns.sh). Not a CTest test either.
+add_executable(fcgd-bench fcgd_bench.cpp)
+target_link_libraries(fcgd-bench PRIVATE fcg fcg_shapes fcgmsg Threads::Threads)

@@ -1,2 +1,3 @@
 add_subdirectory(shapes)
 add_subdirectory(fcg-tool)
+add_subdirectory(examples)

@@ -10,14 +10,14 @@ gtest_discover_tests(fcgd_memq_tests TEST_PREFIX "daemon." DISCOVERY_TIMEOUT 60 
 # The daemon as a process: every LCM packet stays inside the namespace that
 # in_netns.sh makes for this test.
 add_test(NAME daemon.lcm_cross_process
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tools/in_netns.sh
                  ${FCG_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_fcgd_lcm.py)
 set_tests_properties(daemon.lcm_cross_process PROPERTIES
   ENVIRONMENT "FCGD=$<TARGET_FILE:fcgd>;FCGMSG_PYTHON=${FCGMSG_PYTHON_DIR}"
   TIMEOUT 900)
-add_test(NAME daemon.tool_request
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh
-                 ${FCG_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_fcg_tool_request.py)
-set_tests_properties(daemon.tool_request PROPERTIES
-  ENVIRONMENT "FCGD=$<TARGET_FILE:fcgd>;FCG_TOOL=$<TARGET_FILE:fcg-tool>;FCGMSG_PYTHON=${FCGMSG_PYTHON_DIR}"
+add_test(NAME daemon.clients
+         COMMAND sh ${PROJECT_SOURCE_DIR}/tools/in_netns.sh
+                 ${FCG_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_clients.py)
+set_tests_properties(daemon.clients PROPERTIES
+  ENVIRONMENT "FCGD=$<TARGET_FILE:fcgd>;FCG_TOOL=$<TARGET_FILE:fcg-tool>;FCG_EXAMPLE_CLIENT=$<TARGET_FILE:fcg-example-grasp-client>;FCGMSG_PYTHON=${FCGMSG_PYTHON_DIR}"
   TIMEOUT 600)

@@ -1,5 +1,5 @@
 """Fixtures of the fcgd cross-process tests: an fcgd process started inside
-this test's network namespace (see in_netns.sh), awaited by its heartbeat."""
+this test's network namespace (see tools/in_netns.sh), awaited by its heartbeat."""
 import os
 import signal
 import subprocess
@@ -44,7 +44,7 @@ def rss_kb(pid):
 
 class Daemon:
     def __init__(self, suffix, *args):
-        assert in_namespace(), "LCM tests must run inside their own network namespace (in_netns.sh)"
+        assert in_namespace(), "LCM tests must run inside their own network namespace (tools/in_netns.sh)"
         self.suffix = suffix
         env = dict(os.environ)
         # ASan keeps up to 256 MB of freed memory in quarantine by default; a

@@ -1,7 +1,7 @@
-"""fcg-tool request against a running fcgd (inside this test's network
-namespace): its output is `fcg-tool grasp`'s for the same mesh, error
-answers and silence get their exit codes, and retries reach a daemon that
-starts late."""
+"""The clients against a running fcgd (inside this test's network
+namespace): fcg-tool request prints `fcg-tool grasp`'s output for the same
+mesh, error answers and silence get their exit codes, retries reach a daemon
+that starts late; the README's C client gets grasps."""
 import json
 import os
 import subprocess
@@ -77,3 +77,13 @@ def test_retries_reach_a_daemon_that_starts_later(tmp_path):
     assert client.returncode == 0, err
     assert json.loads(out)["faces"] == 4
     assert rc == 0, derr
+
+
+def test_c_example_client_gets_grasps(daemon, tmp_path):
+    exe = os.environ.get("FCG_EXAMPLE_CLIENT")
+    assert exe and os.access(exe, os.X_OK), "FCG_EXAMPLE_CLIENT must name the example (run through ctest)"
+    for mesh in ([], [write_obj(str(tmp_path / "tetra.obj"), TETRA)]):
+        r = subprocess.run([exe, "--lcm-url", URL, "--channel-suffix", daemon.suffix, "--cycles", "2", *mesh],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stdout + r.stderr
+        assert r.stdout.count("grasps; best") == 2 and r.stdout.count("finger 3 at") == 2
