@@ -1,6 +1,6 @@
 # fcgd tests: the Service in-process on memq:// (gtest), and the daemon as a
 # process inside a network namespace the test creates (pytest, lcm from PyPI).
-add_executable(fcgd_memq_tests service_test.cpp memq_harness.cpp)
+add_executable(fcgd_memq_tests service_test.cpp memq_harness.cpp request_decode_test.cpp)
 target_link_libraries(fcgd_memq_tests PRIVATE fcgd_core fcg_test_support GTest::gtest_main)
 target_include_directories(fcgd_memq_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/c_api)
 target_compile_definitions(fcgd_memq_tests PRIVATE FCGD_LOADER="$<TARGET_FILE:fcgd-load>")
