@@ -95,6 +95,7 @@ double plan_once(const fcg_object *obj, const fcg_plan_options &p) {
 
 struct Client {
     lcm_t *lcm = nullptr;
+    fcgmsg_grasp_response_t_subscription_t *sub = nullptr;
     std::string reply, client_id;
     int64_t waiting = -1;
     int32_t status = -1;
@@ -108,9 +109,12 @@ struct Client {
     Client(const Options &o, const std::string &name) : client_id(name) {
         lcm = lcm_create(o.url.c_str());
         reply = "BENCH_R_" + name;
-        fcgmsg_grasp_response_t_subscribe(lcm, reply.c_str(), &Client::on, this);
+        sub = fcgmsg_grasp_response_t_subscribe(lcm, reply.c_str(), &Client::on, this);
     }
-    ~Client() { lcm_destroy(lcm); }
+    ~Client() {
+        fcgmsg_grasp_response_t_unsubscribe(lcm, sub);
+        lcm_destroy(lcm);
+    }
     // One request, answered: its round-trip time.
     double ask(int64_t id, const std::string &path, const Options &o, const std::string &suffix) {
         fcgmsg_grasp_request_t q{};
@@ -157,9 +161,10 @@ pid_t start_fcgd(const Options &o, const std::string &suffix) {
     auto on_status = [](const lcm_recv_buf_t *, const char *, const fcgmsg_daemon_status_t *, void *u) {
         *static_cast<bool *>(u) = true;
     };
-    fcgmsg_daemon_status_t_subscribe(lcm, ("FCG_DAEMON_STATUS" + suffix).c_str(), on_status, &up);
+    auto *sub = fcgmsg_daemon_status_t_subscribe(lcm, ("FCG_DAEMON_STATUS" + suffix).c_str(), on_status, &up);
     const auto t0 = Clock::now();
     while (!up && seconds_since(t0) < 60) lcm_handle_timeout(lcm, 100);
+    fcgmsg_daemon_status_t_unsubscribe(lcm, sub);
     lcm_destroy(lcm);
     if (!up) {
         std::fprintf(stderr, "fcgd-bench: no heartbeat from fcgd\n");

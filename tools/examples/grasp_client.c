@@ -71,7 +71,8 @@ int main(int argc, char **argv) {
     loop_state state;
     memset(&state, 0, sizeof state);
     state.waiting_for = -1;
-    fcgmsg_grasp_response_t_subscribe(lcm, reply_channel, on_response, &state);
+    fcgmsg_grasp_response_t_subscription_t *sub =
+        fcgmsg_grasp_response_t_subscribe(lcm, reply_channel, on_response, &state);
 
     /* An inline unit cube, in case no mesh path is given. */
     double cube_v[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
@@ -123,6 +124,7 @@ int main(int argc, char **argv) {
                    state.best.contacts[i].force_direction[0], state.best.contacts[i].force_direction[1],
                    state.best.contacts[i].force_direction[2]);
     }
+    fcgmsg_grasp_response_t_unsubscribe(lcm, sub);
     lcm_destroy(lcm);
     return failures ? 1 : 0;
 }
