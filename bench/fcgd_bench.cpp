@@ -247,27 +247,35 @@ int main(int argc, char **argv) {
                 static_cast<unsigned long long>(o.max_face_sets), o.max_face_sets ? "" : " (full search)", o.workers,
                 std::thread::hardware_concurrency());
 
-    const auto p = plan_options(o);
-    plan_once(obj, p);  // warm-up
-    std::vector<double> direct;
-    for (int i = 0; i < o.latency_requests; ++i) direct.push_back(plan_once(obj, p));
-
     const std::string suffix = "_BENCH" + std::to_string(getpid());
     const pid_t daemon = start_fcgd(o, suffix);
-    std::vector<double> remote;
+    int64_t id = 1;
     {
         Client c(o, "latency");
-        c.ask(1, path, o, suffix);  // loads and caches the mesh
-        for (int i = 0; i < o.latency_requests; ++i) remote.push_back(c.ask(10 + i, path, o, suffix));
+        c.ask(id++, path, o, suffix);  // loads and caches the mesh
+        // Two requests: the one above, and one face set only (almost all overhead).
+        // Direct and fcgd requests alternate, so both see the same machine load.
+        for (uint64_t cap : {o.max_face_sets, uint64_t{1}}) {
+            Options oc = o;
+            oc.max_face_sets = cap;
+            const auto p = plan_options(oc);
+            plan_once(obj, p);  // warm-up
+            std::vector<double> direct, remote;
+            for (int i = 0; i < o.latency_requests; ++i) {
+                direct.push_back(plan_once(obj, p));
+                remote.push_back(c.ask(id++, path, oc, suffix));
+            }
+            const Summary d = summarize(direct), r = summarize(remote);
+            std::printf("\nlatency, max_face_sets %llu (%d requests)  median ms    p99 ms\n",
+                        static_cast<unsigned long long>(cap), o.latency_requests);
+            std::printf("  direct C API            %9.2f %9.2f\n", d.median_ms, d.p99_ms);
+            std::printf("  fcgd round trip         %9.2f %9.2f\n", r.median_ms, r.p99_ms);
+            std::printf("  fcgd overhead (median)  %9.2f\n", r.median_ms - d.median_ms);
+        }
     }
-    const Summary d = summarize(direct), r = summarize(remote);
-    std::printf("\nlatency (%d requests)      median ms    p99 ms\n", o.latency_requests);
-    std::printf("  direct C API            %9.2f %9.2f\n", d.median_ms, d.p99_ms);
-    std::printf("  fcgd round trip         %9.2f %9.2f\n", r.median_ms, r.p99_ms);
-    std::printf("  fcgd overhead (median)  %9.2f\n", r.median_ms - d.median_ms);
 
     std::printf("\nthroughput (%d requests)   direct req/s  fcgd req/s\n", o.throughput_requests);
-    int64_t id = 1000000;
+    id = 1000000;
     for (int clients : {1, 2, 4}) {
         const double dt = throughput_direct(o, obj, clients);
         const double ft = throughput_fcgd(o, path, suffix, clients, id);
