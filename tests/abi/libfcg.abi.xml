@@ -27,6 +27,8 @@
     <elf-symbol name='fcg_object_last_error' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_object_load_file' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_object_load_memory' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='fcg_object_mesh_triangles' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='fcg_object_mesh_vertices' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_object_report' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_object_volume' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_object_warning' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -488,6 +490,20 @@
       <parameter type-id='78c01427' name='out_count'/>
       <parameter type-id='114d41e8' name='obj'/>
       <parameter type-id='b59d7dce' name='face'/>
+      <parameter type-id='b59d7dce' name='capacity'/>
+      <return type-id='79517917'/>
+    </function-decl>
+    <function-decl name='fcg_object_mesh_vertices' mangled-name='fcg_object_mesh_vertices' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='fcg_object_mesh_vertices@@FCG_1'>
+      <parameter type-id='7408d286' name='out_points'/>
+      <parameter type-id='78c01427' name='out_count'/>
+      <parameter type-id='114d41e8' name='obj'/>
+      <parameter type-id='b59d7dce' name='capacity'/>
+      <return type-id='79517917'/>
+    </function-decl>
+    <function-decl name='fcg_object_mesh_triangles' mangled-name='fcg_object_mesh_triangles' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='fcg_object_mesh_triangles@@FCG_1'>
+      <parameter type-id='90421557' name='out_indices'/>
+      <parameter type-id='78c01427' name='out_count'/>
+      <parameter type-id='114d41e8' name='obj'/>
       <parameter type-id='b59d7dce' name='capacity'/>
       <return type-id='79517917'/>
     </function-decl>

@@ -58,11 +58,14 @@ for prog in ${programs//,/ }; do
   [ -x "$prefix/bin/$prog" ] || fail "bin/$prog not installed"
   loads_installed_lib "$prefix/bin/$prog" || { ldd "$prefix/bin/$prog"; fail "$prog does not load $L/libfcg.so.$abi"; }
 done
-tool_version=$("$prefix/bin/fcg-tool" --version)
-grep -q "libfcg $version, ABI $abi" <<<"$tool_version" || fail "fcg-tool --version says $tool_version"
+for prog in fcg-tool fcgd; do  # --version exits before fcgd touches LCM
+  case ",$programs," in *",$prog,"*) ;; *) continue ;; esac
+  said=$("$prefix/bin/$prog" --version)
+  grep -q "libfcg $version, ABI $abi" <<<"$said" || fail "$prog --version says $said"
+done
 "$prefix/bin/fcg-tool" faces --json >"$tmp/faces.json" || fail "installed fcg-tool faces"
 grep -q '"face_table"' "$tmp/faces.json" || fail "fcg-tool faces printed no face table"
-ok "installed programs ($programs) load $L/libfcg.so.$abi; fcg-tool runs"
+ok "installed programs ($programs) load $L/libfcg.so.$abi; fcg-tool (and fcgd) --version, fcg-tool faces run"
 
 consumer=$src/tests/install/consumer
 # The sanitizer build's library needs instrumented consumers (empty otherwise).
