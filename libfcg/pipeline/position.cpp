@@ -24,6 +24,30 @@ namespace {
 // Below this |a x b| the two force directions are taken as parallel: their
 // force plane, hence n_I, is undefined, and the pairing is skipped.
 constexpr double kParallel = 1e-9;
+// Whether the prisms of two pieces along d_a and d_b cannot meet, decided
+// in 1-D: x = p + s d_a = q + t d_b needs (p - q) . u = 0 with
+// u = d_a x d_b, so the prisms meet iff the pieces' extents along u overlap.
+// Only a clear gap (4 eps) counts, so this never rejects a pair the 3-D
+// intersection would keep; it only spares the clipping.
+bool prisms_apart(const geometry::Polygon3 &a, const geometry::Polygon3 &b, const Eigen::Vector3d &d_a,
+                  const Eigen::Vector3d &d_b, double eps) {
+    Eigen::Vector3d u = d_a.cross(d_b);
+    if (u.norm() < 1e-6) return false;  // nearly parallel: the extents say little
+    u.normalize();
+    auto extent = [&u](const geometry::Polygon3 &poly, double &lo, double &hi) {
+        lo = std::numeric_limits<double>::infinity();
+        hi = -lo;
+        for (const Eigen::Vector3d &p : poly.points) {
+            lo = std::min(lo, u.dot(p));
+            hi = std::max(hi, u.dot(p));
+        }
+    };
+    double alo, ahi, blo, bhi;
+    extent(a, alo, ahi);
+    extent(b, blo, bhi);
+    return ahi < blo - 4 * eps || bhi < alo - 4 * eps;
+}
+
 }  // namespace
 
 bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
@@ -35,6 +59,7 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
     for (int a = 0; a < 4; ++a)
         for (int b = a + 1; b < 4; ++b) {
             const int p = pair_index(a, b);
+            if (prisms_apart(*pieces[a], *pieces[b], n_f[a], n_f[b], g.tol.eps())) continue;
             out.pair[p] = geometry::intersect(*out.D[a], *out.D[b]);
             solid[p] = out.pair[p]->dimension() == 3;
         }
