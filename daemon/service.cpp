@@ -134,9 +134,10 @@ void Service::handle_request(const void *data, std::size_t size) {
         log(LogLevel::kDebug, "dropped a message of %zu bytes: %s", size, d.error.c_str());
         return;
     }
-    const std::string channel = d.have_reply_channel && !req.reply_channel.empty() && valid_channel(req.reply_channel)
-                                    ? req.reply_channel
-                                    : config_.response_channel();
+    // The daemon's own channels are no place for answers.
+    const bool own = req.reply_channel == config_.request_channel() || req.reply_channel == config_.status_channel();
+    const bool usable = d.have_reply_channel && !req.reply_channel.empty() && valid_channel(req.reply_channel) && !own;
+    const std::string channel = usable ? req.reply_channel : config_.response_channel();
     if (d.kind == DecodeResult::kMalformed) {
         ++counters_.malformed_requests;
         log(LogLevel::kInfo, "request %lld: %s", static_cast<long long>(req.request_id), d.error.c_str());
@@ -153,9 +154,11 @@ void Service::handle_request(const void *data, std::size_t size) {
         return;
     }
     if (in_flight_.count(key)) return;  // a retry of a request still being computed: answered once, when done
-    if (!req.reply_channel.empty() && !valid_channel(req.reply_channel)) {
+    if (!req.reply_channel.empty() && !usable) {
         publish_error(req.request_id, req.client_id, channel, FCGMSG_GRASP_RESPONSE_T_BAD_REQUEST,
-                      "reply_channel is longer than LCM's limit of 63 characters", true);
+                      own ? "reply_channel must not be one of the daemon's own channels"
+                          : "reply_channel is longer than LCM's limit of 63 characters",
+                      true);
         return;
     }
     if (stopping_.load()) {

@@ -234,6 +234,12 @@ TEST(FcgdMemq, EveryBadRequestGetsAStatusAndAMessage) {
              r.reply_channel = std::string(64, 'C');
          },
          FCGMSG_GRASP_RESPONSE_T_BAD_REQUEST, "reply_channel"},
+        {"reply channel is the daemon's status channel",
+         [](auto &r, auto &) {
+             r.mesh(shapes::tetrahedron(1.0));
+             r.reply_channel = "FCG_DAEMON_STATUS";
+         },
+         FCGMSG_GRASP_RESPONSE_T_BAD_REQUEST, "own channels"},
         {"no grasp without friction",
          [](auto &r, auto &) {
              r.mesh(shapes::cube(1.0));
