@@ -17,7 +17,10 @@ Overlap overlapAlong(const ConvexPolytope &a, const ConvexPolytope &b, const Eig
 }
 
 std::vector<Plane> sweepHalfspaces(const ConvexPolytope &p, const Eigen::Vector3d &dir) {
-    const Projection pr = project(p, dir);
+    return sweepHalfspaces(project(p, dir));
+}
+
+std::vector<Plane> sweepHalfspaces(const Projection &pr) {
     std::vector<Plane> h;
     // A 2-D half-plane m . (u.x, v.x) <= c is the 3-D half-space
     // (m_u u + m_v v) . x <= c, whose normal is unit and orthogonal to dir.

@@ -30,6 +30,8 @@ Overlap overlapAlong(const ConvexPolytope &a, const ConvexPolytope &b, const Eig
 // to dir per edge of the projection (a degenerate projection is pinned by
 // opposite pairs; an empty polytope gives contradictory planes).
 std::vector<Plane> sweepHalfspaces(const ConvexPolytope &p, const Eigen::Vector3d &dir);
+// The same from a projection already made (project(p, dir)).
+std::vector<Plane> sweepHalfspaces(const Projection &projection);
 
 // The sweep clipped to `box`, with the polytope's tolerance.
 ConvexPolytope sweep(const ConvexPolytope &p, const Eigen::Vector3d &dir, const Box &box);

@@ -17,6 +17,7 @@
 
 #include "geometry/polytope.h"
 #include "geometry/prism.h"
+#include "geometry/projection.h"
 #include "geometry/tolerance.h"
 #include "geometry/types.h"
 #include "orientation/orientation.h"
@@ -108,8 +109,10 @@ struct QualityRegion {
     double volume = 0;
     Eigen::Vector3d centroid{0, 0, 0};
 };
+// proj_jk, proj_rh: the two pair regions projected along n_I (geometry::project).
 bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexPolytope &prh,
-                    const Eigen::Vector3d &n_I, const Geometry &g, bool keep_regions, QualityRegion &out);
+                    const geometry::Projection &proj_jk, const geometry::Projection &proj_rh, const Geometry &g,
+                    bool keep_regions, QualityRegion &out);
 
 // A valid set as the search keeps it (scalars only; the geometry is rebuilt
 // for the sets that get contacts).

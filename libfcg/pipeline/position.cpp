@@ -87,6 +87,7 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         int p;
         Eigen::Vector3d nI;
         double v_bound;
+        geometry::Projection proj_jk, proj_rh;  // made once, for the bound and the sweeps
     };
     std::vector<Option> options;
     const double eps = g.tol.eps();
@@ -116,7 +117,7 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         for (size_t i = 0; i < sv.size(); ++i) perimeter += (sv[(i + 1) % sv.size()] - sv[i]).norm();
         const double bound =
             (1 + 1e-6) * (shadow.area() + 8 * eps * perimeter + 256 * eps * eps) * (hi - lo + 8 * eps);
-        options.push_back({p, nI, bound});
+        options.push_back({p, nI, bound, pa, pb});
     }
     std::stable_sort(options.begin(), options.end(),
                      [](const Option &a, const Option &b) { return a.v_bound > b.v_bound; });
@@ -126,7 +127,7 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         const int jk = pair_index(q[0], q[1]), rh = pair_index(q[2], q[3]);
         const auto t0 = std::chrono::steady_clock::now();
         QualityRegion q_r;
-        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], o.nI, g, keep_regions, q_r);
+        const bool ok = quality_region(*out.pair[jk], *out.pair[rh], o.proj_jk, o.proj_rh, g, keep_regions, q_r);
         time_quality_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!ok) continue;
         const double vc = q_r.volume;

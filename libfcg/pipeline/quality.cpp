@@ -10,13 +10,14 @@
 namespace fcg::pipeline::detail {
 
 bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexPolytope &prh,
-                    const Eigen::Vector3d &n_I, const Geometry &g, bool keep_regions, QualityRegion &out) {
+                    const geometry::Projection &proj_jk, const geometry::Projection &proj_rh, const Geometry &g,
+                    bool keep_regions, QualityRegion &out) {
     // D' ⊇ D_j ∩ D_k, so D' ∩ D'' ∩ D_j ∩ D_k = D'' ∩ (D_j ∩ D_k); likewise for
     // the other pair. The sweeps are applied as half-spaces (no box clip).
     (void)g;
-    geometry::ConvexPolytope a = pjk.clipped(geometry::sweepHalfspaces(prh, n_I));
+    geometry::ConvexPolytope a = pjk.clipped(geometry::sweepHalfspaces(proj_rh));
     if (a.empty()) return false;
-    geometry::ConvexPolytope b = prh.clipped(geometry::sweepHalfspaces(pjk, n_I));
+    geometry::ConvexPolytope b = prh.clipped(geometry::sweepHalfspaces(proj_jk));
     if (b.empty()) return false;
     if (!keep_regions) {
         std::vector<Eigen::Vector3d> pts = a.vertices();
