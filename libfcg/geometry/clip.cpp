@@ -107,7 +107,10 @@ struct ClipScratch {
     std::vector<std::pair<int, int>> edges, capOut;
 };
 
-ClipScratch &scratch() {
+// Not inlined: inlined, gcc re-derives the thread-local address (a
+// __tls_get_addr call in a shared library) at dozens of places in
+// clipSolid, which cost 6% of a search.
+[[gnu::noinline]] ClipScratch &scratch() {
     static thread_local ClipScratch w;
     return w;
 }
