@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -27,6 +28,42 @@ bool make_tri(const std::vector<Vector3d> &p, int a, int b, int c, Tri &t) {
     t.off = t.n.dot(p[a]);
     return true;
 }
+
+// A set of directed edges (a, b) of one hull: open addressing on a table
+// at least twice the size of what goes in, cleared per use. Sorting edge
+// lists and binary-searching them cost a quarter of the search.
+class EdgeSet {
+public:
+    void reset(size_t expected) {
+        size_t cap = 16;
+        while (cap < 2 * expected) cap *= 2;
+        slots_.assign(cap, kEmpty);
+    }
+    // False when (a, b) was already in.
+    bool insert(int a, int b) {
+        const uint64_t key = pack(a, b);
+        for (size_t i = hash(key);; i = (i + 1) & (slots_.size() - 1)) {
+            if (slots_[i] == kEmpty) {
+                slots_[i] = key;
+                return true;
+            }
+            if (slots_[i] == key) return false;
+        }
+    }
+    bool contains(int a, int b) const {
+        const uint64_t key = pack(a, b);
+        for (size_t i = hash(key);; i = (i + 1) & (slots_.size() - 1)) {
+            if (slots_[i] == kEmpty) return false;
+            if (slots_[i] == key) return true;
+        }
+    }
+
+private:
+    static constexpr uint64_t kEmpty = ~uint64_t{0};
+    static uint64_t pack(int a, int b) { return (uint64_t(uint32_t(a)) << 32) | uint32_t(b); }
+    size_t hash(uint64_t key) const { return size_t((key * 0x9E3779B97F4A7C15ull) >> 32) & (slots_.size() - 1); }
+    std::vector<uint64_t> slots_;
+};
 
 }  // namespace
 
@@ -96,7 +133,8 @@ std::optional<HullMeasure> hullMeasure(const std::vector<Vector3d> &input, doubl
 
     std::vector<char> used(n, 0);
     used[i0] = used[i1] = used[i2] = used[i3] = 1;
-    std::vector<std::pair<int, int>> vis_edges, horizon;
+    std::vector<std::pair<int, int>> horizon;
+    EdgeSet vis_edges;
     std::vector<int> visible;
     for (int q = 0; q < n; ++q) {
         if (used[q]) continue;
@@ -105,14 +143,16 @@ std::optional<HullMeasure> hullMeasure(const std::vector<Vector3d> &input, doubl
             if (tris[f].alive && tris[f].n.dot(p[q]) - tris[f].off > eps) visible.push_back(f);
         if (visible.empty()) continue;  // inside, or within eps of the surface
         used[q] = 1;
-        vis_edges.clear();
+        vis_edges.reset(3 * visible.size());
         for (int f : visible)
-            for (int k = 0; k < 3; ++k) vis_edges.emplace_back(tris[f].v[k], tris[f].v[(k + 1) % 3]);
-        std::sort(vis_edges.begin(), vis_edges.end());
+            for (int k = 0; k < 3; ++k) vis_edges.insert(tris[f].v[k], tris[f].v[(k + 1) % 3]);
         horizon.clear();
-        for (const auto &e : vis_edges)
-            if (!std::binary_search(vis_edges.begin(), vis_edges.end(), std::make_pair(e.second, e.first)))
-                horizon.push_back(e);
+        for (int f : visible)
+            for (int k = 0; k < 3; ++k) {
+                const int a = tris[f].v[k], b = tris[f].v[(k + 1) % 3];
+                if (!vis_edges.contains(b, a)) horizon.emplace_back(a, b);
+            }
+        std::sort(horizon.begin(), horizon.end());  // the new triangles in edge order
         for (int f : visible) tris[f].alive = false;
         for (const auto &e : horizon)
             if (!add(e.first, e.second, q)) return std::nullopt;
@@ -123,18 +163,18 @@ std::optional<HullMeasure> hullMeasure(const std::vector<Vector3d> &input, doubl
     tris.erase(std::remove_if(tris.begin(), tris.end(), [](const Tri &t) { return !t.alive; }), tris.end());
 
     // Certificate: a closed oriented sphere, every point inside every facet.
-    std::vector<std::pair<int, int>> edges;
+    EdgeSet edges;
+    edges.reset(3 * tris.size());
     std::vector<char> vert(n, 0);
     for (const Tri &t : tris)
         for (int k = 0; k < 3; ++k) {
-            edges.emplace_back(t.v[k], t.v[(k + 1) % 3]);
+            if (!edges.insert(t.v[k], t.v[(k + 1) % 3])) return std::nullopt;  // an edge used twice one way
             vert[t.v[k]] = 1;
         }
-    std::sort(edges.begin(), edges.end());
-    if (std::adjacent_find(edges.begin(), edges.end()) != edges.end()) return std::nullopt;
-    for (const auto &e : edges)
-        if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(e.second, e.first))) return std::nullopt;
-    const long V = std::count(vert.begin(), vert.end(), 1), E = static_cast<long>(edges.size()) / 2,
+    for (const Tri &t : tris)
+        for (int k = 0; k < 3; ++k)
+            if (!edges.contains(t.v[(k + 1) % 3], t.v[k])) return std::nullopt;  // an open edge
+    const long V = std::count(vert.begin(), vert.end(), 1), E = 3 * static_cast<long>(tris.size()) / 2,
                F = static_cast<long>(tris.size());
     if (V - E + F != 2) return std::nullopt;
     for (const Tri &t : tris)
