@@ -198,7 +198,7 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     // Remap the loops in place (a loop only shrinks), dropping collapsed faces.
     size_t kept = 0;
     for (size_t fi = 0; fi < faces.size(); ++fi) {
-        std::vector<int> &loop = faces[fi].loop;
+        IndexLoop &loop = faces[fi].loop;
         size_t len = 0;
         for (size_t k = 0; k < loop.size(); ++k) {
             const int r = rep[loop[k]];
@@ -236,7 +236,7 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     // Usually one loop. None: the cut only removed slivers that merging
     // collapsed. Several (rare, eps-level folds): each is a coplanar piece of
     // the cap, and together they still close the surface.
-    for (auto &loop : chainLoops(capOut)) faces.push_back(Face{std::move(loop), pl});
+    for (const auto &loop : chainLoops(capOut)) faces.push_back(Face{IndexLoop(loop), pl});
 
     // Compact: keep referenced vertices in their old order.
     std::vector<int> &newId = w.newId;

@@ -34,6 +34,7 @@
 
 #include <Eigen/Core>
 
+#include "geometry/index_loop.h"
 #include "geometry/tolerance.h"
 #include "geometry/types.h"
 
@@ -41,7 +42,7 @@ namespace fcg::geometry {
 
 // A face of a B-rep: vertex indices counter-clockwise about plane.normal.
 struct Face {
-    std::vector<int> loop;
+    IndexLoop loop;
     Plane plane;
 };
 
