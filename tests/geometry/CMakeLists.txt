@@ -4,6 +4,7 @@ add_executable(test_geometry
   test_projection.cpp
   test_hull.cpp
   test_hull_measure.cpp
+  test_index_loop.cpp
   test_fuzz.cpp
   test_bad_input.cpp)
 target_link_libraries(test_geometry PRIVATE fcg_geometry Qhull::qhull_r GTest::gtest_main)
