@@ -140,7 +140,7 @@ std::optional<HullMeasure> hullMeasure(const std::vector<Vector3d> &input, doubl
         if (used[q]) continue;
         visible.clear();
         for (int f = 0; f < static_cast<int>(tris.size()); ++f)
-            if (tris[f].alive && tris[f].n.dot(p[q]) - tris[f].off > eps) visible.push_back(f);
+            if (tris[f].n.dot(p[q]) - tris[f].off > eps) visible.push_back(f);
         if (visible.empty()) continue;  // inside, or within eps of the surface
         used[q] = 1;
         vis_edges.reset(3 * visible.size());
@@ -156,11 +156,10 @@ std::optional<HullMeasure> hullMeasure(const std::vector<Vector3d> &input, doubl
         for (int f : visible) tris[f].alive = false;
         for (const auto &e : horizon)
             if (!add(e.first, e.second, q)) return std::nullopt;
-        // Keep the list short: drop dead triangles now and then.
-        if (tris.size() > 8 * static_cast<size_t>(n))
-            tris.erase(std::remove_if(tris.begin(), tris.end(), [](const Tri &t) { return !t.alive; }), tris.end());
+        // Drop the dead triangles at once: the next point's visibility scan
+        // then reads live ones only (the live ones keep their order).
+        tris.erase(std::remove_if(tris.begin(), tris.end(), [](const Tri &t) { return !t.alive; }), tris.end());
     }
-    tris.erase(std::remove_if(tris.begin(), tris.end(), [](const Tri &t) { return !t.alive; }), tris.end());
 
     // Certificate: a closed oriented sphere, every point inside every facet.
     EdgeSet edges;
