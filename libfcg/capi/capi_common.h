@@ -61,6 +61,16 @@ inline void require(bool ok, const char *message) {
     if (!ok) fail(FCG_E_INVALID_ARGUMENT, message);
 }
 
+// The body of an entry point on a handle `h` (any handle with an `errors`
+// member) named `what` in the messages: a NULL handle is refused, errors
+// go to the handle's last error, the statements run behind the barrier.
+#define FCG_HANDLE_CALL(fn, h, what, ...)                               \
+    ::fcg::capi::guarded((h) ? &(h)->errors : nullptr, [&]() -> fcg_status { \
+        ::fcg::capi::require((h) != nullptr, fn ": " what " is NULL");  \
+        __VA_ARGS__                                                      \
+        return FCG_OK;                                                   \
+    })
+
 // Options structs: a caller's struct may be older (smaller: the rest keeps its
 // defaults) or newer (larger: accepted only if the fields we do not know are
 // all zero, i.e. left at their defaults by a newer _init()).

@@ -98,12 +98,7 @@ FCG_API const char *fcg_plan_result_reason(const fcg_plan_result *result) {
     return result ? result->plan.stats.no_grasp_reason.c_str() : "";
 }
 
-#define FCG_RESULT_CALL(fn, r, ...)                                  \
-    guarded((r) ? &(r)->errors : nullptr, [&]() -> fcg_status {     \
-        require((r) != nullptr, fn ": result is NULL");              \
-        __VA_ARGS__                                                  \
-        return FCG_OK;                                               \
-    })
+#define FCG_RESULT_CALL(fn, r, ...) FCG_HANDLE_CALL(fn, r, "result", __VA_ARGS__)
 
 FCG_API fcg_status fcg_plan_result_stats(fcg_plan_stats *out, const fcg_plan_result *result) {
     return FCG_RESULT_CALL("fcg_plan_result_stats", result, {

@@ -141,12 +141,7 @@ FCG_API const char *fcg_object_last_error(const fcg_object *obj) {
     }
 }
 
-#define FCG_OBJ_CALL(fn, obj, ...)                                   \
-    guarded((obj) ? &(obj)->errors : nullptr, [&]() -> fcg_status { \
-        require((obj) != nullptr, fn ": obj is NULL");               \
-        __VA_ARGS__                                                  \
-        return FCG_OK;                                               \
-    })
+#define FCG_OBJ_CALL(fn, obj, ...) FCG_HANDLE_CALL(fn, obj, "obj", __VA_ARGS__)
 
 FCG_API fcg_status fcg_object_report(fcg_mesh_report *out, const fcg_object *obj) {
     return FCG_OBJ_CALL("fcg_object_report", obj, {

@@ -95,16 +95,9 @@ detail::Brep qhullBrep(const std::vector<Eigen::Vector3d> &pts) {
 
 }  // namespace
 
-ConvexPolytope convexHull(const std::vector<Eigen::Vector3d> &points, const Tolerance &tol) {
-    for (size_t i = 0; i < points.size(); ++i) requireFinite(points[i], "hull point " + std::to_string(i));
-    if (points.empty()) return ConvexPolytope(tol);
-    const double eps = tol.eps();
-    const detail::AffineFrame f = detail::affineFrame(points, eps);
-    if (f.dim < 3) return detail::makePolytope(detail::flatBrep(points, f.dim == 2 ? &f.n : nullptr, eps), tol);
-
-    // Merge points closer than eps (the first one survives), as the clipper
-    // does, so that no two vertices of the result are within eps.
+std::vector<Eigen::Vector3d> mergeClosePoints(const std::vector<Eigen::Vector3d> &points, double eps) {
     std::vector<Eigen::Vector3d> unique;
+    unique.reserve(points.size());
     for (const auto &p : points) {
         bool dup = false;
         for (const auto &u : unique)
@@ -114,6 +107,18 @@ ConvexPolytope convexHull(const std::vector<Eigen::Vector3d> &points, const Tole
             }
         if (!dup) unique.push_back(p);
     }
+    return unique;
+}
+
+ConvexPolytope convexHull(const std::vector<Eigen::Vector3d> &points, const Tolerance &tol) {
+    for (size_t i = 0; i < points.size(); ++i) requireFinite(points[i], "hull point " + std::to_string(i));
+    if (points.empty()) return ConvexPolytope(tol);
+    const double eps = tol.eps();
+    const detail::AffineFrame f = detail::affineFrame(points, eps);
+    if (f.dim < 3) return detail::makePolytope(detail::flatBrep(points, f.dim == 2 ? &f.n : nullptr, eps), tol);
+
+    // No two vertices of the result within eps, as in the clipper's output.
+    const std::vector<Eigen::Vector3d> unique = mergeClosePoints(points, eps);
     return detail::makePolytope(qhullBrep(unique), tol);
 }
 

@@ -20,6 +20,11 @@ namespace fcg::geometry {
 // FCG_E_NON_FINITE; a Qhull failure throws FCG_E_INTERNAL with its message.
 ConvexPolytope convexHull(const std::vector<Eigen::Vector3d> &points, const Tolerance &tol);
 
+// The points without those closer than eps to an earlier survivor (the
+// first one survives): how convexHull() and hullMeasure() merge, and how
+// the clipper merges vertices.
+std::vector<Eigen::Vector3d> mergeClosePoints(const std::vector<Eigen::Vector3d> &points, double eps);
+
 // conv(a ∪ b) of two polytopes' vertex sets, with the looser tolerance.
 ConvexPolytope convexHull(const ConvexPolytope &a, const ConvexPolytope &b);
 

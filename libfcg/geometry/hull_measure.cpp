@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "geometry/hull.h"
+
 namespace fcg::geometry {
 
 using Eigen::Vector3d;
@@ -68,19 +70,9 @@ private:
 }  // namespace
 
 std::optional<HullMeasure> hullMeasure(const std::vector<Vector3d> &input, double eps) {
-    // Points closer than eps are one point (the first survives), as in convexHull().
-    std::vector<Vector3d> p;
-    p.reserve(input.size());
-    for (const Vector3d &x : input) {
+    for (const Vector3d &x : input)
         if (!x.allFinite()) return std::nullopt;
-        bool dup = false;
-        for (const Vector3d &y : p)
-            if ((x - y).squaredNorm() <= eps * eps) {
-                dup = true;
-                break;
-            }
-        if (!dup) p.push_back(x);
-    }
+    const std::vector<Vector3d> p = mergeClosePoints(input, eps);  // as convexHull() does
     const int n = static_cast<int>(p.size());
     if (n < 4) return std::nullopt;
 
