@@ -6,10 +6,12 @@
 //   quality.cpp       C_D per pairing, and q1 q2 q3 over all valid sets
 //   contacts.cpp      contact points of concurrent / flat-pencil / regulus grasps
 //   check.cpp         verification of a constructed grasp
+//   verify_batch.cpp  one set's verifications side by side on threads
 //   planner.cpp       the search and the stats
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -159,5 +161,25 @@ double regulus_room(const SetGeometry &s, const Candidate &c, const Eigen::Vecto
 bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
                   const std::vector<ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
                   const Resolved &opt, const geometry::Tolerance &tol);
+
+// ---- verify_batch.cpp
+// One grasp to verify. Tasks of one `chain` (>= 0) are the tries of a
+// sequence of which only the first that passes is wanted (the regulus
+// offsets d, d/2, ...); -1: verified on its own.
+struct VerifyTask {
+    Grasp grasp;
+    int kind = 0;   // the caller's label (which grasp type)
+    int chain = -1;
+    bool ran = false, passed = false;
+    double time_s = 0;
+};
+// verify(task.grasp) for every task, on up to `threads` threads (this one
+// included). A chain's tries after its first passing one may be skipped;
+// every try before it runs. So which tasks pass, and which try of a chain
+// passes first, is what one thread going through the list in order would
+// find; only how many later tries ran (and were wasted) depends on the
+// thread count. An exception from verify is rethrown after all threads
+// have stopped (the one a single thread would have met first).
+void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::function<bool(Grasp &)> &verify);
 
 }  // namespace fcg::pipeline::detail

@@ -239,7 +239,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     st.time_position_s = t_pos;
     st.time_quality_s = t_qual;
 
-    // ---- contacts and verification for the best K sets that yield a grasp
+    // ---- contacts and verification for the best K sets that yield a grasp;
+    // each set's verifications run side by side on the threads allowed.
+    const unsigned verify_threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     double t_cont = 0, t_ver = 0;
     unsigned sets_done = 0;
     bool any_type_available = false;
@@ -267,46 +269,55 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         // hull measure did not could make the pairing vanish here.
         if (!ok || sg.pairing != cand.pairing) continue;
 
-        unsigned produced = 0;
-        auto accept = [&](std::optional<Grasp> gr) {
-            if (!gr) return false;
-            for (int i = 0; i < 4; ++i) gr->contacts[i].face = ids[i];
-            gr->faces = ids;
-            const auto tv = Clock::now();
-            const bool pass = detail::verify_grasp(*gr, object, shrunk, cand.slots, opt, tol);
-            t_ver += since(tv);
-            if (pass) {
-                result.grasps.push_back(*gr);
-                ++produced;
-            }
-            return pass;
+        // The set's grasps, in the order one thread would verify them:
+        // concurrent, flat-pencil, then the regulus offsets d, d/2, ...
+        // (one chain: the first offset that passes is kept).
+        enum Kind { kConcurrentTask, kFlatPencilTask, kRegulusTask };
+        std::vector<detail::VerifyTask> tasks;
+        auto add_task = [&](Grasp gr, int kind, int chain) {
+            for (int i = 0; i < 4; ++i) gr.contacts[i].face = ids[i];
+            gr.faces = ids;
+            detail::VerifyTask t;
+            t.grasp = std::move(gr);
+            t.kind = kind;
+            t.chain = chain;
+            tasks.push_back(std::move(t));
         };
         if (want_c) {
             t0 = Clock::now();
             auto gr = detail::concurrent_grasp(sg, cand, faces, g);
             t_cont += since(t0);
-            if (!accept(gr)) ++st.verification_rejected;
+            if (gr) add_task(std::move(*gr), kConcurrentTask, -1);
         }
         if (want_f || want_r) {
             t0 = Clock::now();
             Eigen::Vector3d p1, p2;
             auto gr = detail::flat_pencil_grasp(sg, cand, faces, g, p1, p2);
             t_cont += since(t0);
-            if (want_f && !accept(gr)) ++st.verification_rejected;
-            if (want_r) {
-                bool done = false;
-                if (gr) {
-                    double d = 0.5 * detail::regulus_room(sg, cand, p1, p2);
-                    for (int h = 0; h < kRegulusHalvings && d > 1e-6 * object.length_scale && !done; ++h, d *= 0.5) {
-                        t0 = Clock::now();
-                        Grasp rg = detail::regulus_grasp(cand, faces, p1, p2, d);
-                        t_cont += since(t0);
-                        done = accept(rg);
-                    }
-                }
-                if (!done) ++st.verification_rejected;
+            if (gr && want_f) add_task(*gr, kFlatPencilTask, -1);
+            if (gr && want_r) {
+                t0 = Clock::now();
+                double d = 0.5 * detail::regulus_room(sg, cand, p1, p2);
+                for (int h = 0; h < kRegulusHalvings && d > 1e-6 * object.length_scale; ++h, d *= 0.5)
+                    add_task(detail::regulus_grasp(cand, faces, p1, p2, d), kRegulusTask, 0);
+                t_cont += since(t0);
             }
         }
+        detail::verify_batch(tasks, verify_threads, [&](Grasp &gr) {
+            return detail::verify_grasp(gr, object, shrunk, cand.slots, opt, tol);
+        });
+        std::array<bool, 3> kept{};
+        for (const detail::VerifyTask &t : tasks) {
+            t_ver += t.time_s;  // CPU time, summed as for the search's stages
+            if (t.passed && !kept[t.kind]) {
+                kept[t.kind] = true;
+                result.grasps.push_back(t.grasp);
+            }
+        }
+        const unsigned produced = unsigned(kept[0]) + unsigned(kept[1]) + unsigned(kept[2]);
+        st.verification_rejected += unsigned(want_c && !kept[kConcurrentTask]) +
+                                    unsigned(want_f && !kept[kFlatPencilTask]) +
+                                    unsigned(want_r && !kept[kRegulusTask]);
         if (produced) ++sets_done;
     }
     st.time_contacts_s = t_cont;

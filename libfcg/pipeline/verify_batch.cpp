@@ -1,0 +1,70 @@
+// Verification of one face set's grasps side by side (see internal.h). Each
+// verification is a 6-D Qhull run of a few milliseconds, and a set has three
+// or more of them (concurrent, flat-pencil, regulus offsets), so on several
+// cores the first grasp comes back in about the time of the slowest one.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "pipeline/internal.h"
+
+namespace fcg::pipeline::detail {
+
+void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::function<bool(Grasp &)> &verify) {
+    constexpr size_t kNone = std::numeric_limits<size_t>::max();
+    int chains = 0;
+    for (const VerifyTask &t : tasks) chains = std::max(chains, t.chain + 1);
+    // Per chain, the lowest index of a task that passed (kNone: none yet).
+    std::unique_ptr<std::atomic<size_t>[]> first_pass(new std::atomic<size_t>[static_cast<size_t>(chains) + 1]);
+    for (int c = 0; c <= chains; ++c) first_pass[c].store(kNone);
+    std::atomic<size_t> next{0};
+    std::vector<std::exception_ptr> errors(tasks.size());
+
+    auto work = [&] {
+        for (;;) {
+            const size_t i = next.fetch_add(1);
+            if (i >= tasks.size()) return;
+            VerifyTask &t = tasks[i];
+            // A later try of a chain whose earlier try passed is not wanted.
+            // Tries before the chain's first pass are never skipped, so
+            // which one is first does not depend on the thread count.
+            if (t.chain >= 0 && first_pass[t.chain].load() < i) continue;
+            const auto t0 = std::chrono::steady_clock::now();
+            try {
+                t.passed = verify(t.grasp);
+            } catch (...) {
+                errors[i] = std::current_exception();
+                t.passed = false;
+            }
+            t.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            t.ran = true;
+            if (t.passed && t.chain >= 0) {
+                size_t seen = first_pass[t.chain].load();
+                while (i < seen && !first_pass[t.chain].compare_exchange_weak(seen, i)) {
+                }
+            }
+        }
+    };
+    const size_t helpers = std::min<size_t>(threads > 1 ? threads - 1 : 0, tasks.size() > 1 ? tasks.size() - 1 : 0);
+    std::vector<std::thread> pool;
+    try {
+        for (size_t h = 0; h < helpers; ++h) pool.emplace_back(work);
+    } catch (const std::system_error &) {
+        // No more threads to be had: the ones started and this one finish the list.
+    }
+    work();
+    for (std::thread &th : pool) th.join();
+    // The error a single thread would have met first.
+    for (size_t i = 0; i < tasks.size(); ++i) {
+        if (!errors[i]) continue;
+        const int c = tasks[i].chain;
+        if (c >= 0 && first_pass[c].load() < i) continue;  // a try one thread would have skipped
+        std::rethrow_exception(errors[i]);
+    }
+}
+
+}  // namespace fcg::pipeline::detail
