@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "common/error.h"
+#include "geometry/brep.h"
 #include "geometry/validate.h"
 
 namespace fcg::geometry {
@@ -13,6 +15,64 @@ using Eigen::Vector3d;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+
+// Polygons with more edges than this are swept directly: a B-rep of the
+// prism between two caps beyond the box, cut by the six box planes, instead
+// of the box cut by every slab plane (6 clips instead of one per edge; the
+// caps of cylinders have dozens of edges). Same set, same planes; vertices
+// may differ in the last bits, so small polygons keep the box clipping.
+constexpr size_t kDirectSweepEdges = 6;
+
+// Points a, b, c, ... of a loop: the Newell normal (not unit).
+Vector3d newell(const std::vector<Vector3d> &v, const IndexLoop &loop) {
+    Vector3d n = Vector3d::Zero();
+    for (size_t i = 0; i < loop.size(); ++i) n += v[loop[i]].cross(v[loop[(i + 1) % loop.size()]]);
+    return n;
+}
+
+ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vector<Plane> &sides, const Box &box,
+                          const Tolerance &tol) {
+    // Caps at dir . x = t_lo and t_hi, farther out along dir than any corner of the box.
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < 8; ++i) {
+        const Vector3d c(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
+                         i & 4 ? box.hi.z() : box.lo.z());
+        lo = std::min(lo, dir.dot(c));
+        hi = std::max(hi, dir.dot(c));
+    }
+    const double reach = (box.hi - box.lo).norm();
+    const double t_lo = lo - reach, t_hi = hi + reach;
+    const size_t n = p.points.size();
+    detail::Brep b;
+    b.dim = 3;
+    b.verts.reserve(2 * n);
+    for (double t : {t_lo, t_hi})
+        for (const Vector3d &a : p.points) b.verts.push_back(a + (t - dir.dot(a)) * dir);
+    auto add = [&](IndexLoop loop, const Plane &plane) {
+        if (newell(b.verts, loop).dot(plane.normal) < 0.0) std::reverse(loop.begin(), loop.end());
+        b.faces.push_back(Face{std::move(loop), plane});
+    };
+    const int m = static_cast<int>(n);
+    for (int i = 0; i < m; ++i) {
+        const int j = (i + 1) % m;
+        add(IndexLoop{i, j, m + j, m + i}, sides[i]);
+    }
+    IndexLoop bottom, top;
+    for (int i = 0; i < m; ++i) {
+        bottom.push_back(i);
+        top.push_back(m + i);
+    }
+    add(std::move(bottom), Plane{-dir, -t_lo});
+    add(std::move(top), Plane{dir, t_hi});
+    // The box's planes, as boxBrep() has them; both caps go.
+    const detail::Brep boxRep = detail::boxBrep(box);
+    for (const Face &f : boxRep.faces) {
+        if (b.dim < 0) break;
+        detail::clipBrepInPlace(b, f.plane, tol.eps());
+    }
+    return detail::makePolytope(std::move(b), tol);
+}
+
 }  // namespace
 
 Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
@@ -76,9 +136,20 @@ Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
     return r;
 }
 
-std::vector<Plane> prismHalfspaces(const Polygon3 &polygon, const Vector3d &d, const Tolerance &tol) {
-    const Polygon3 p = validatePolygon(polygon, tol);
-    const Vector3d dir = unitDirection(d, "prism direction");
+namespace {
+
+struct PrismSides {
+    Polygon3 polygon;  // validated
+    Vector3d dir;      // unit
+    std::vector<Plane> planes;
+};
+
+PrismSides prismSides(const Polygon3 &polygon, const Vector3d &d, const Tolerance &tol) {
+    PrismSides out;
+    out.polygon = validatePolygon(polygon, tol);
+    out.dir = unitDirection(d, "prism direction");
+    const Polygon3 &p = out.polygon;
+    const Vector3d &dir = out.dir;
     const double c = dir.dot(p.normal);
     // |cos(angle to the normal)| = sin(angle to the plane).
     if (std::abs(c) < std::sin(tol.angle()))
@@ -94,7 +165,7 @@ std::vector<Plane> prismHalfspaces(const Polygon3 &polygon, const Vector3d &d, c
     Vector3d mean = Vector3d::Zero();
     for (const Vector3d &q : p.points) mean += q;
     mean /= static_cast<double>(p.points.size());
-    std::vector<Plane> h;
+    std::vector<Plane> &h = out.planes;
     const size_t n = p.points.size();
     for (size_t i = 0; i < n; ++i) {
         const Vector3d &a = p.points[i], &b = p.points[(i + 1) % n];
@@ -102,11 +173,21 @@ std::vector<Plane> prismHalfspaces(const Polygon3 &polygon, const Vector3d &d, c
         if (m.dot(mean - a) > 0.0) m = -m;
         h.push_back(Plane{m, m.dot(a)});
     }
-    return h;
+    return out;
+}
+
+}  // namespace
+
+std::vector<Plane> prismHalfspaces(const Polygon3 &polygon, const Vector3d &d, const Tolerance &tol) {
+    return prismSides(polygon, d, tol).planes;
 }
 
 ConvexPolytope prism(const Polygon3 &polygon, const Vector3d &d, const Box &box, const Tolerance &tol) {
-    return ConvexPolytope::fromHalfspaces(prismHalfspaces(polygon, d, tol), box, tol);
+    PrismSides s = prismSides(polygon, d, tol);
+    if (s.planes.size() <= kDirectSweepEdges) return ConvexPolytope::fromHalfspaces(s.planes, box, tol);
+    validateBox(box, tol);
+    for (Plane &pl : s.planes) pl = pl.normalized();  // as fromHalfspaces() takes them
+    return sweptPrism(s.polygon, s.dir, s.planes, box, tol);
 }
 
 }  // namespace fcg::geometry

@@ -1,6 +1,7 @@
 // Prisms of convex polygons and their intersections (the D_i of the
 // position stage).
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,65 @@ TEST(Prism, CollinearAndDuplicatePointsAccepted) {
     const ConvexPolytope q = prism(p, Vector3d(0, 1, 1), Box{Vector3d(-10, -10, -3), Vector3d(10, 10, 3)}, kTol);
     // Volume: cross-section of the slab z in [-3, 3] is the unit square.
     EXPECT_NEAR(q.volume(), 6.0, 1e-13);
+}
+
+
+// Polygons of more than six edges are swept directly (a prism cut by the box
+// planes) instead of clipping the box by every slab plane: checked against
+// that clipping (fromHalfspaces of the same slab planes) and against the
+// brute-force vertex enumeration of test_util.h, on random convex polygons
+// of 7 to 64 edges in random planes, swept along random directions up to
+// 80 degrees off the normal, inside a box that cuts both ends.
+TEST(Prism, DirectSweepMatchesBoxClipping) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Box box = Box::cube(Vector3d(0.1, -0.2, 0.3), 3.0);
+    for (int round = 0; round < 120; ++round) {
+        const int n = 7 + static_cast<int>(rng() % 58);
+        Vector3d normal(u(rng), u(rng), u(rng));
+        if (normal.norm() < 0.1) normal = Vector3d::UnitZ();
+        normal.normalize();
+        const Vector3d e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+        const Vector3d centre(0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng));
+        // Random angles sorted: a convex polygon inscribed in an ellipse.
+        std::vector<double> angles;
+        for (int k = 0; k < n; ++k) angles.push_back((k + 0.8 * (u(rng) + 1) / 2) * 2 * kPi / n);
+        const double ra = 0.3 + 0.5 * (u(rng) + 1), rb = 0.3 + 0.5 * (u(rng) + 1);
+        Polygon3 poly;
+        poly.normal = normal;
+        for (double a : angles) poly.points.push_back(centre + ra * std::cos(a) * e1 + rb * std::sin(a) * e2);
+        // A direction at most 80 degrees from the normal, either way.
+        const double tilt = 80.0 * kPi / 180.0 * (u(rng) + 1) / 2, turn = kPi * u(rng);
+        Vector3d dir = std::cos(tilt) * normal + std::sin(tilt) * (std::cos(turn) * e1 + std::sin(turn) * e2);
+        if (rng() % 2) dir = -dir;
+
+        const ConvexPolytope swept = prism(poly, dir, box, kTol);
+        const ConvexPolytope clipped = ConvexPolytope::fromHalfspaces(prismHalfspaces(poly, dir, kTol), box, kTol);
+        ASSERT_EQ(swept.dimension(), 3) << "round " << round;
+        ASSERT_EQ(clipped.dimension(), 3);
+        EXPECT_NEAR(swept.volume(), clipped.volume(), 1e-9 * clipped.volume()) << "round " << round << ", " << n << " edges";
+        expectNear(swept.centroid(), clipped.centroid(), 1e-9);
+        EXPECT_TRUE(test::closedSurface(swept)) << "round " << round;
+        // The same planes (as a set) and the same vertices (within eps).
+        ASSERT_EQ(swept.halfspaces().size(), clipped.halfspaces().size()) << "round " << round;
+        for (const Plane &a : swept.halfspaces()) {
+            bool found = false;
+            for (const Plane &b : clipped.halfspaces())
+                if (a.normal == b.normal && a.offset == b.offset) found = true;
+            EXPECT_TRUE(found) << "round " << round << ": a plane the box clipping does not have";
+        }
+        ASSERT_EQ(swept.vertices().size(), clipped.vertices().size()) << "round " << round;
+        for (const Vector3d &v : swept.vertices()) {
+            double nearest = 1e300;
+            for (const Vector3d &w : clipped.vertices()) nearest = std::min(nearest, (v - w).norm());
+            EXPECT_LE(nearest, 1e-9) << "round " << round;
+        }
+        if (round % 4 == 0) {  // brute force is O(planes^4)
+            const auto brute = test::bruteVertices(prismHalfspaces(poly, dir, kTol), box);
+            EXPECT_EQ(brute.size(), swept.vertices().size()) << "round " << round;
+            EXPECT_NEAR(test::qhullVolume(brute), swept.volume(), 1e-9 * swept.volume()) << "round " << round;
+        }
+    }
 }
 
 }  // namespace
