@@ -73,20 +73,33 @@ std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const s
         for (double x : shrunk[i].areas) a += x;
         if (a > area) area = a, first = i;
     }
-    std::vector<double> closest(n, 3.0);  // smallest 1 - cos to a face taken so far
-    std::vector<char> taken(n, 0);
-    size_t next = first;
-    for (size_t k = 0; k < n; ++k) {
-        taken[next] = 1;
-        order.push_back(static_cast<uint32_t>(next));
-        const Eigen::Vector3d &m = object.faces[shrunk[next].face].normal;
-        size_t best = n;
-        for (size_t i = 0; i < n; ++i) {
-            if (taken[i]) continue;
-            closest[i] = std::min(closest[i], 1.0 - m.dot(object.faces[shrunk[i].face].normal));
-            if (best == n || closest[i] > closest[best]) best = i;
+    // O(n^2) over the faces not yet taken, kept in index order in flat
+    // arrays (for 1,000 faces this is part of the time to the first grasp).
+    std::vector<uint32_t> left;
+    std::vector<double> x, y, z, closest;  // normal and smallest 1 - cos to a face taken so far
+    for (size_t i = 0; i < n; ++i) {
+        if (i == first) continue;
+        const Eigen::Vector3d &v = object.faces[shrunk[i].face].normal;
+        left.push_back(static_cast<uint32_t>(i));
+        x.push_back(v.x());
+        y.push_back(v.y());
+        z.push_back(v.z());
+        closest.push_back(3.0);
+    }
+    order.push_back(static_cast<uint32_t>(first));
+    Eigen::Vector3d m = object.faces[shrunk[first].face].normal;
+    while (!left.empty()) {
+        const size_t count = left.size();
+        size_t best = 0;
+        for (size_t k = 0; k < count; ++k) {
+            // The same arithmetic as 1 - m.dot(normal): (mx x + my y) + mz z.
+            closest[k] = std::min(closest[k], 1.0 - (m.x() * x[k] + m.y() * y[k] + m.z() * z[k]));
+            if (closest[k] > closest[best]) best = k;  // ties: the lower index
         }
-        next = best;
+        order.push_back(left[best]);
+        m = Eigen::Vector3d(x[best], y[best], z[best]);
+        for (auto *v : {&x, &y, &z, &closest}) v->erase(v->begin() + static_cast<long>(best));
+        left.erase(left.begin() + static_cast<long>(best));
     }
     return order;
 }
