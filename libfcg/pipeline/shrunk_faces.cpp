@@ -2,6 +2,7 @@
 // inward by the margin), so that a contact inside it is at least the margin
 // away from every edge of the piece. Pieces that vanish are dropped.
 #include <algorithm>
+#include <functional>
 
 #include "common/error.h"
 #include "pipeline/internal.h"
@@ -33,6 +34,11 @@ double loop_area(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d
     return 0.5 * s.dot(outward);
 }
 
+// One convex piece shrunk by the margin, as the search takes it, or nothing.
+std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d> &piece,
+                                               const Eigen::Vector3d &outward, double margin,
+                                               const geometry::Tolerance &tol);
+
 }  // namespace
 
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
@@ -57,6 +63,63 @@ std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eig
     return out;
 }
 
+namespace {
+
+std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d> &piece,
+                                               const Eigen::Vector3d &outward, double margin,
+                                               const geometry::Tolerance &tol) {
+    auto s = shrink_polygon(piece, outward, margin, tol.eps());
+    if (!s) return std::nullopt;
+    try {
+        return geometry::validatePolygon({*s, outward}, tol);
+    } catch (const fcg::Error &) {
+        return std::nullopt;  // a sliver the geometry layer does not accept: it cannot hold a finger
+    }
+}
+
+// Whether some piece of the face keeps room for a finger at this margin.
+bool face_kept(const polyhedron::Face &face, double margin, const geometry::Tolerance &tol) {
+    for (const auto &piece : face.pieces)
+        if (shrunk_piece(piece, -face.normal, margin, tol)) return true;
+    return false;
+}
+
+}  // namespace
+
+double largest_margin_for_four_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol) {
+    // A convex piece of area A and perimeter P has inradius at most 2A / P,
+    // and shrinking by more than the inradius leaves nothing: faces are
+    // bisected in decreasing order of that bound, until the bound of the
+    // next one cannot beat the fourth-largest margin found.
+    std::vector<std::pair<double, uint32_t>> bound;
+    for (uint32_t f = 0; f < object.faces.size(); ++f) {
+        const auto &face = object.faces[f];
+        double b = 0;
+        for (const auto &piece : face.pieces) {
+            double perimeter = 0;
+            for (size_t i = 0; i < piece.size(); ++i) perimeter += (piece[(i + 1) % piece.size()] - piece[i]).norm();
+            if (perimeter > 0) b = std::max(b, 2.0 * std::abs(loop_area(piece, -face.normal)) / perimeter);
+        }
+        bound.emplace_back(b, f);
+    }
+    std::stable_sort(bound.begin(), bound.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    std::vector<double> best;  // the largest margins found, descending, at most four
+    for (const auto &[b, f] : bound) {
+        if (best.size() == 4 && b <= best[3]) break;
+        const auto &face = object.faces[f];
+        if (!face_kept(face, 0.0, tol)) continue;
+        double lo = 0, hi = 1.01 * b + tol.eps();  // kept at lo, not at hi
+        for (int it = 0; it < 60 && hi - lo > 1e-9 * hi; ++it) {
+            const double mid = 0.5 * (lo + hi);
+            (face_kept(face, mid, tol) ? lo : hi) = mid;
+        }
+        best.push_back(lo);
+        std::sort(best.begin(), best.end(), std::greater<double>());
+        if (best.size() > 4) best.pop_back();
+    }
+    return best.size() == 4 ? best[3] : 0.0;
+}
+
 bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
                     const Eigen::Vector3d &p, double tol) {
     const size_t n = loop.size();
@@ -79,16 +142,9 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
         ShrunkFace sf;
         sf.face = f;
         std::vector<std::pair<double, geometry::Polygon3>> kept;
-        for (const auto &piece : face.pieces) {
-            auto s = shrink_polygon(piece, outward, margin, tol.eps());
-            if (!s) continue;
-            try {
-                geometry::Polygon3 poly = geometry::validatePolygon({*s, outward}, tol);
-                kept.emplace_back(loop_area(poly.points, outward), std::move(poly));
-            } catch (const fcg::Error &) {
-                // A sliver the geometry layer does not accept: it cannot hold a finger.
-            }
-        }
+        for (const auto &piece : face.pieces)
+            if (auto poly = shrunk_piece(piece, outward, margin, tol))
+                kept.emplace_back(loop_area(poly->points, outward), std::move(*poly));
         std::stable_sort(kept.begin(), kept.end(),
                          [](const auto &a, const auto &b) { return a.first > b.first; });
         for (auto &k : kept) {

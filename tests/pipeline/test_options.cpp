@@ -56,6 +56,53 @@ TEST(PlanOptions, HugeMarginExcludesEveryFace) {
     EXPECT_FALSE(r.stats.no_grasp_reason.empty());
 }
 
+// A finely tessellated object whose every face is too small for the default
+// margin: the reason names the margin and a margin that works, and that
+// margin does work while a slightly larger one does not.
+TEST(PlanOptions, TooSmallFacesGetAWorkableMargin) {
+    const auto sphere = test::to_polyhedron(shapes::uv_sphere(25, 40));  // 1,000 faces
+    const uint64_t faces = sphere.faces.size();
+    auto o = test::opts(0.25);
+    o.max_face_sets = 1;  // should faces be left, the search stays short
+    const auto r = pipeline::plan_grasps(sphere, o);
+    ASSERT_TRUE(r.grasps.empty());
+    ASSERT_GT(r.stats.faces_excluded, faces - 4);
+    const std::string &why = r.stats.no_grasp_reason;
+    EXPECT_EQ(why.rfind("fewer than four faces can hold a finger after the edge margin of ", 0), 0u) << why;
+    EXPECT_NE(why.find("(" + std::to_string(r.stats.faces_excluded) + " of " + std::to_string(faces) + " faces excluded)"),
+              std::string::npos)
+        << why;
+    const std::string key = "an edge_margin of at most ";
+    const size_t at = why.find(key);
+    ASSERT_NE(at, std::string::npos) << why;
+    const double fits = std::stod(why.substr(at + key.size()));
+    ASSERT_GT(fits, 0.0);
+    ASSERT_LT(fits, r.stats.edge_margin);
+
+    o.edge_margin = fits;
+    const auto ok = pipeline::plan_grasps(sphere, o);
+    EXPECT_LE(ok.stats.faces_excluded, faces - 4) << "the suggested margin leaves fewer than four faces";
+    EXPECT_GE(ok.stats.face_sets_total, 1u);
+    o.edge_margin = fits * 1.001;
+    const auto too_big = pipeline::plan_grasps(sphere, o);
+    EXPECT_GT(too_big.stats.faces_excluded, faces - 4) << "the suggestion is not the largest margin that works";
+    EXPECT_TRUE(too_big.grasps.empty());
+}
+
+TEST(PlanOptions, NoMarginLeavesFourFacesOnlyWhenNoneDoes) {
+    // Huge margin on the cube: every face excluded; margin 0.5 (half the edge) is the bound.
+    const auto cube = test::to_polyhedron(shapes::cube(1.0));
+    auto o = test::opts(0.25);
+    o.edge_margin = 0.6;
+    const auto r = pipeline::plan_grasps(cube, o);
+    const std::string key = "an edge_margin of at most ";
+    const size_t at = r.stats.no_grasp_reason.find(key);
+    ASSERT_NE(at, std::string::npos) << r.stats.no_grasp_reason;
+    const double fits = std::stod(r.stats.no_grasp_reason.substr(at + key.size()));
+    EXPECT_LE(fits, 0.5);
+    EXPECT_GT(fits, 0.499);
+}
+
 TEST(PlanOptions, MaxFaceSetsStopsEarly) {
     const auto cube = test::to_polyhedron(shapes::cube(1.0));
     auto o = test::opts(0.25);
