@@ -30,6 +30,21 @@ Vector3d newell(const std::vector<Vector3d> &v, const IndexLoop &loop) {
     return n;
 }
 
+// Whether every corner turns left by clearly more than eps (the distance of
+// the next point from the line of the previous edge). The sweep keeps every
+// side face, while clipping drops a slab plane that cuts off nothing; the
+// two agree only when no corner is (nearly) straight, which validatePolygon
+// allows within eps.
+bool clearlyConvex(const Polygon3 &p, double eps) {
+    const size_t n = p.points.size();
+    for (size_t i = 0; i < n; ++i) {
+        const Vector3d &a = p.points[(i + n - 1) % n], &b = p.points[i], &c = p.points[(i + 1) % n];
+        const Vector3d e1 = b - a, e2 = c - b;
+        if (!(p.normal.dot(e1.cross(e2)) > 16.0 * eps * e1.norm())) return false;
+    }
+    return true;
+}
+
 ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vector<Plane> &sides, const Box &box,
                           const Tolerance &tol) {
     // Caps at dir . x = t_lo and t_hi, farther out along dir than any corner of the box.
@@ -184,7 +199,8 @@ std::vector<Plane> prismHalfspaces(const Polygon3 &polygon, const Vector3d &d, c
 
 ConvexPolytope prism(const Polygon3 &polygon, const Vector3d &d, const Box &box, const Tolerance &tol) {
     PrismSides s = prismSides(polygon, d, tol);
-    if (s.planes.size() <= kDirectSweepEdges) return ConvexPolytope::fromHalfspaces(s.planes, box, tol);
+    if (s.planes.size() <= kDirectSweepEdges || !clearlyConvex(s.polygon, tol.eps()))
+        return ConvexPolytope::fromHalfspaces(s.planes, box, tol);
     validateBox(box, tol);
     for (Plane &pl : s.planes) pl = pl.normalized();  // as fromHalfspaces() takes them
     return sweptPrism(s.polygon, s.dir, s.planes, box, tol);

@@ -55,10 +55,12 @@ struct ShrunkFace {
 // (excluded counts them).
 std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
                                      const geometry::Tolerance &tol, uint64_t &excluded);
-// The largest edge margin (to 1e-9 relative, rounded down) at which four
-// faces still keep room for a finger, 0 when not even margin 0 gives four:
-// what the planner suggests when every face but three is excluded.
-double largest_margin_for_four_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol);
+// The largest edge margin (to 1e-5 relative, rounded down to 6 digits) at
+// which four faces still keep room for a finger, checked at that value;
+// nullopt when no margin is found to leave four: what the planner suggests
+// when all but three faces are excluded.
+std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron &object,
+                                                    const geometry::Tolerance &tol);
 // One convex polygon (CCW about outward) shrunk by `margin` in its plane;
 // nullopt when nothing of area is left.
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,

@@ -346,11 +346,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
             st.no_grasp_reason = "fewer than four faces can hold a finger after the edge margin of " +
                                  number_text(opt.margin, 6) + " (" + std::to_string(st.faces_excluded) + " of " +
                                  std::to_string(object.faces.size()) + " faces excluded)";
-            const double fits = detail::largest_margin_for_four_faces(object, tol);
-            // Shown to 6 digits, rounded down (so that the number shown does work).
-            st.no_grasp_reason += fits > 0 ? "; an edge_margin of at most " + number_text(fits * (1 - 1e-5), 6) +
-                                                 " leaves four faces room for a finger"
-                                           : "; not even edge_margin 0 leaves four usable faces";
+            if (const auto fits = detail::largest_margin_for_four_faces(object, tol))
+                st.no_grasp_reason +=
+                    "; an edge_margin of at most " + number_text(*fits, 6) + " leaves four faces room for a finger";
         }
         else if (st.orientation_ok == 0)
             st.no_grasp_reason = "no face set passed orientation";

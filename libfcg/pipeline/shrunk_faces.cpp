@@ -2,9 +2,11 @@
 // inward by the margin), so that a contact inside it is at least the margin
 // away from every edge of the piece. Pieces that vanish are dropped.
 #include <algorithm>
-#include <functional>
+#include <charconv>
+#include <string>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "pipeline/internal.h"
 
 namespace fcg::pipeline::detail {
@@ -86,11 +88,14 @@ bool face_kept(const polyhedron::Face &face, double margin, const geometry::Tole
 
 }  // namespace
 
-double largest_margin_for_four_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol) {
+std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron &object,
+                                                    const geometry::Tolerance &tol) {
     // A convex piece of area A and perimeter P has inradius at most 2A / P,
     // and shrinking by more than the inradius leaves nothing: faces are
     // bisected in decreasing order of that bound, until the bound of the
-    // next one cannot beat the fourth-largest margin found.
+    // next one cannot beat the fourth-largest margin found; once four are
+    // known, a face that has no room at the fourth-largest is passed over
+    // and the others are bisected from there.
     std::vector<std::pair<double, uint32_t>> bound;
     for (uint32_t f = 0; f < object.faces.size(); ++f) {
         const auto &face = object.faces[f];
@@ -103,21 +108,30 @@ double largest_margin_for_four_faces(const polyhedron::Polyhedron &object, const
         bound.emplace_back(b, f);
     }
     std::stable_sort(bound.begin(), bound.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
-    std::vector<double> best;  // the largest margins found, descending, at most four
+    std::vector<std::pair<double, uint32_t>> best;  // the largest margins found and their faces, at most four
     for (const auto &[b, f] : bound) {
-        if (best.size() == 4 && b <= best[3]) break;
+        if (best.size() == 4 && b <= best[3].first) break;
         const auto &face = object.faces[f];
-        if (!face_kept(face, 0.0, tol)) continue;
-        double lo = 0, hi = 1.01 * b + tol.eps();  // kept at lo, not at hi
+        double lo = best.size() == 4 ? best[3].first : 0.0;  // kept at lo, not at hi
+        if (!face_kept(face, lo, tol)) continue;
+        double hi = std::max(lo, 1.01 * b + tol.eps());
         for (int it = 0; it < 60 && hi - lo > 1e-9 * hi; ++it) {
             const double mid = 0.5 * (lo + hi);
             (face_kept(face, mid, tol) ? lo : hi) = mid;
         }
-        best.push_back(lo);
-        std::sort(best.begin(), best.end(), std::greater<double>());
+        best.emplace_back(lo, f);
+        std::sort(best.begin(), best.end(), [](const auto &x, const auto &y) { return x.first > y.first; });
         if (best.size() > 4) best.pop_back();
     }
-    return best.size() == 4 ? best[3] : 0.0;
+    if (best.size() < 4) return std::nullopt;
+    // The value as it will be shown (6 digits, rounded down), checked rather
+    // than assumed to leave the four faces room.
+    const std::string text = number_text(best[3].first * (1 - 1e-5), 6);
+    double shown = 0;
+    if (std::from_chars(text.data(), text.data() + text.size(), shown).ec != std::errc()) return std::nullopt;
+    for (const auto &kept : best)
+        if (!face_kept(object.faces[kept.second], shown, tol)) return std::nullopt;
+    return shown;
 }
 
 bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,

@@ -52,9 +52,11 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
     const size_t helpers = std::min<size_t>(threads > 1 ? threads - 1 : 0, tasks.size() > 1 ? tasks.size() - 1 : 0);
     std::vector<std::thread> pool;
     try {
+        pool.reserve(helpers);
         for (size_t h = 0; h < helpers; ++h) pool.emplace_back(work);
-    } catch (const std::system_error &) {
-        // No more threads to be had: the ones started and this one finish the list.
+    } catch (...) {
+        // No more threads (or memory for them): the ones started and this
+        // one finish the list; none is left unjoined.
     }
     work();
     for (std::thread &th : pool) th.join();

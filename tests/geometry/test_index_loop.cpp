@@ -75,7 +75,10 @@ TEST(IndexLoop, CopiesAndMovesInlineAndHeapLoops) {
         expect_same(assigned, ref);
         assigned = std::move(moved);
         EXPECT_EQ(assigned.size(), n + 1);
-        assigned = assigned;  // self-assignment keeps the contents
+        IndexLoop &alias = assigned;  // (an alias: compilers warn about x = x)
+        assigned = alias;             // self-assignment keeps the contents
+        EXPECT_EQ(assigned.size(), n + 1);
+        assigned = std::move(alias);  // and so does self-move-assignment
         EXPECT_EQ(assigned.size(), n + 1);
     }
 }

@@ -2,6 +2,7 @@
 // position stage).
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -182,6 +183,42 @@ TEST(Prism, DirectSweepMatchesBoxClipping) {
             EXPECT_EQ(brute.size(), swept.vertices().size()) << "round " << round;
             EXPECT_NEAR(test::qhullVolume(brute), swept.volume(), 1e-9 * swept.volume()) << "round " << round;
         }
+    }
+}
+
+
+// Where the sweep and the box clipping could part: corners that are straight
+// within eps (validatePolygon accepts them; the clipping drops their
+// redundant planes), and prisms that leave the box sideways or miss it.
+TEST(Prism, DirectSweepAgreesOnStraightCornersAndOutsideTheBox) {
+    auto same = [](const ConvexPolytope &a, const ConvexPolytope &b, const char *what) {
+        ASSERT_EQ(a.dimension(), b.dimension()) << what;
+        if (b.dimension() < 3) return;
+        EXPECT_NEAR(a.volume(), b.volume(), 1e-9 * b.volume()) << what;
+        EXPECT_EQ(a.halfspaces().size(), b.halfspaces().size()) << what;
+        EXPECT_EQ(a.vertices().size(), b.vertices().size()) << what;
+        EXPECT_TRUE(test::closedSurface(a)) << what;
+    };
+    const Box box = Box::cube(Vector3d::Zero(), 2.0);
+    const Vector3d dir = Vector3d(0.3, -0.2, 1.0).normalized();
+    // A square with three extra points on every edge (16 points, 4 true corners).
+    Polygon3 sq;
+    sq.normal = Vector3d::UnitZ();
+    const Vector3d corner[4] = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}};
+    for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < 4; ++j) sq.points.push_back(corner[k] + 0.25 * j * (corner[(k + 1) % 4] - corner[k]));
+    same(prism(sq, dir, box, kTol), ConvexPolytope::fromHalfspaces(prismHalfspaces(sq, dir, kTol), box, kTol),
+         "square with straight corners");
+    EXPECT_EQ(prism(sq, dir, box, kTol).halfspaces().size(), 6u) << "4 sides + the 2 box planes that cut it";
+    // A 12-gon moved sideways: partly out of the box, then wholly out.
+    for (double shift : {1.6, 2.4, 5.0}) {
+        Polygon3 g;
+        g.normal = Vector3d::UnitZ();
+        for (int k = 0; k < 12; ++k)
+            g.points.push_back(Vector3d(shift + 0.7 * std::cos(k * kPi / 6), 0.7 * std::sin(k * kPi / 6), 0.1));
+        const std::string what = "12-gon shifted by " + std::to_string(shift);
+        same(prism(g, dir, box, kTol), ConvexPolytope::fromHalfspaces(prismHalfspaces(g, dir, kTol), box, kTol),
+             what.c_str());
     }
 }
 

@@ -89,8 +89,8 @@ TEST(PlanOptions, TooSmallFacesGetAWorkableMargin) {
     EXPECT_TRUE(too_big.grasps.empty());
 }
 
-TEST(PlanOptions, NoMarginLeavesFourFacesOnlyWhenNoneDoes) {
-    // Huge margin on the cube: every face excluded; margin 0.5 (half the edge) is the bound.
+TEST(PlanOptions, CubeMarginSuggestionIsHalfTheEdge) {
+    // Huge margin on the unit cube: every face excluded; 0.5 (half the edge) is the bound.
     const auto cube = test::to_polyhedron(shapes::cube(1.0));
     auto o = test::opts(0.25);
     o.edge_margin = 0.6;
