@@ -39,7 +39,10 @@ typedef struct fcg_contact_score {
 } fcg_contact_score;
 
 /* Score four contacts given as points (4 x 3 doubles) and inward normals
- * (4 x 3 doubles; normalised by the library, zero normals are refused). */
+ * (4 x 3 doubles; normalised by the library, zero normals are refused).
+ * A planned grasp's fcg_grasp.points and .normals (double[4][3]) have this
+ * layout: pass them as (const double *)g.points; &g.points[0][0] names one
+ * row of 3, and gcc warns (-Wstringop-overread) about reading 12 from it. */
 FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double points[12],
                                       const double normals[12], const fcg_score_options *opts);
 

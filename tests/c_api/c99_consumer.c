@@ -46,6 +46,35 @@ int main(void) {
         CHECK(fcg_object_face_loop(loop, &count, obj, f, 0, 8) == FCG_OK && count == 4);
         printf("face %u: inward normal (%g, %g, %g), area %g\n", (unsigned)f, normal[0], normal[1], normal[2], area);
     }
+    {
+        /* Plan, then score the first grasp again with fcg_score_contacts,
+         * passing its points and normals as score.h says (-Werror here). */
+        fcg_plan_options po;
+        fcg_plan_result *result = NULL;
+        fcg_plan_stats stats;
+        fcg_grasp g;
+        fcg_score_options so;
+        fcg_contact_score score;
+        size_t grasps = 0;
+        CHECK(fcg_plan_options_init(&po, sizeof po) == FCG_OK);
+        po.mu = 0.25;
+        CHECK(fcg_plan_grasps(&result, obj, &po) == FCG_OK && result != NULL);
+        stats.struct_size = sizeof stats;
+        CHECK(fcg_plan_result_stats(&stats, result) == FCG_OK);
+        CHECK(fcg_plan_result_grasp_count(&grasps, result) == FCG_OK && grasps > 0);
+        g.struct_size = sizeof g;
+        if (grasps > 0 && fcg_plan_result_grasp(&g, result, 0) == FCG_OK) {
+            CHECK(fcg_score_options_init(&so, sizeof so) == FCG_OK);
+            so.mu = 0.25;
+            so.torque_scale = stats.torque_scale;
+            memcpy(so.center_of_mass, stats.center_of_mass, sizeof so.center_of_mass);
+            score.struct_size = sizeof score;
+            CHECK(fcg_score_contacts(&score, (const double *)g.points, (const double *)g.normals, &so) == FCG_OK);
+            CHECK(score.force_closure == 1 && fabs(score.epsilon - g.epsilon) < 1e-12);
+            printf("grasp 0 rescored: epsilon %g (planned %g)\n", score.epsilon, g.epsilon);
+        }
+        fcg_plan_result_destroy(result);
+    }
     CHECK(fcg_object_face_normal(normal, obj, 6) == FCG_E_OUT_OF_RANGE);
     CHECK(strlen(fcg_object_last_error(obj)) > 0);
     printf("expected error: %s (%s)\n", fcg_object_last_error(obj), fcg_status_string(FCG_E_OUT_OF_RANGE));
