@@ -19,6 +19,10 @@ struct Brep {
     std::vector<Face> faces;
 };
 
+// Reverses `loop` when it runs clockwise about `normal` (by its Newell
+// normal over `verts`), so that it is counter-clockwise seen from outside.
+void orientLoop(const std::vector<Eigen::Vector3d> &verts, IndexLoop &loop, const Eigen::Vector3d &normal);
+
 // The box as a 3-D B-rep: 8 vertices (index bit k set = hi along axis k),
 // 6 quadrilateral faces.
 Brep boxBrep(const Box &box);

@@ -15,6 +15,13 @@
 
 namespace fcg::geometry::detail {
 
+void orientLoop(const std::vector<Eigen::Vector3d> &verts, IndexLoop &loop, const Eigen::Vector3d &normal) {
+    Eigen::Vector3d newell = Eigen::Vector3d::Zero();
+    const size_t m = loop.size();
+    for (size_t i = 0; i < m; ++i) newell += verts[loop[i]].cross(verts[loop[(i + 1) % m]]);
+    if (newell.dot(normal) < 0.0) std::reverse(loop.begin(), loop.end());
+}
+
 Brep boxBrep(const Box &box) {
     Brep r;
     r.dim = 3;

@@ -64,9 +64,7 @@ detail::Brep qhullBrep(const std::vector<Eigen::Vector3d> &pts) {
                 f.loop.push_back(qh_pointid(q, static_cast<vertexT *>(vs->e[i].p)->point));
             qh_settempfree(q, &vs);
             // Make the loop counter-clockwise about the outward normal.
-            Eigen::Vector3d newell = Eigen::Vector3d::Zero();
-            for (int i = 0; i < m; ++i) newell += pts[f.loop[i]].cross(pts[f.loop[(i + 1) % m]]);
-            if (newell.dot(f.plane.normal) < 0.0) std::reverse(f.loop.begin(), f.loop.end());
+            detail::orientLoop(pts, f.loop, f.plane.normal);
             faces.push_back(std::move(f));
         }
     }

@@ -23,13 +23,6 @@ constexpr double kPi = 3.14159265358979323846;
 // may differ in the last bits, so small polygons keep the box clipping.
 constexpr size_t kDirectSweepEdges = 6;
 
-// Points a, b, c, ... of a loop: the Newell normal (not unit).
-Vector3d newell(const std::vector<Vector3d> &v, const IndexLoop &loop) {
-    Vector3d n = Vector3d::Zero();
-    for (size_t i = 0; i < loop.size(); ++i) n += v[loop[i]].cross(v[loop[(i + 1) % loop.size()]]);
-    return n;
-}
-
 // Whether every corner turns left by clearly more than eps (the distance of
 // the next point from the line of the previous edge). The sweep keeps every
 // side face, while clipping drops a slab plane that cuts off nothing; the
@@ -48,10 +41,9 @@ bool clearlyConvex(const Polygon3 &p, double eps) {
 ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vector<Plane> &sides, const Box &box,
                           const Tolerance &tol) {
     // Caps at dir . x = t_lo and t_hi, farther out along dir than any corner of the box.
+    const detail::Brep boxRep = detail::boxBrep(box);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < 8; ++i) {
-        const Vector3d c(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
-                         i & 4 ? box.hi.z() : box.lo.z());
+    for (const Vector3d &c : boxRep.verts) {
         lo = std::min(lo, dir.dot(c));
         hi = std::max(hi, dir.dot(c));
     }
@@ -64,7 +56,7 @@ ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vec
     for (double t : {t_lo, t_hi})
         for (const Vector3d &a : p.points) b.verts.push_back(a + (t - dir.dot(a)) * dir);
     auto add = [&](IndexLoop loop, const Plane &plane) {
-        if (newell(b.verts, loop).dot(plane.normal) < 0.0) std::reverse(loop.begin(), loop.end());
+        detail::orientLoop(b.verts, loop, plane.normal);
         b.faces.push_back(Face{std::move(loop), plane});
     };
     const int m = static_cast<int>(n);
@@ -80,7 +72,6 @@ ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vec
     add(std::move(bottom), Plane{-dir, -t_lo});
     add(std::move(top), Plane{dir, t_hi});
     // The box's planes, as boxBrep() has them; both caps go.
-    const detail::Brep boxRep = detail::boxBrep(box);
     for (const Face &f : boxRep.faces) {
         if (b.dim < 0) break;
         detail::clipBrepInPlace(b, f.plane, tol.eps());

@@ -140,8 +140,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     // merged back in that order, so the result does not depend on the count
     // (only a time budget, by its nature, can make it differ).
     const uint64_t limit = opt.max_face_sets ? std::min(opt.max_face_sets, st.face_sets_total) : st.face_sets_total;
-    unsigned workers = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-    workers = static_cast<unsigned>(std::min<uint64_t>(workers, std::max<uint64_t>(limit / 64, 1)));
+    const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+    const unsigned workers = static_cast<unsigned>(std::min<uint64_t>(threads, std::max<uint64_t>(limit / 64, 1)));
     struct Local {
         std::vector<detail::Candidate> candidates;
         uint64_t examined = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0;
@@ -255,7 +255,6 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
 
     // ---- contacts and verification for the best K sets that yield a grasp;
     // each set's verifications run side by side on the threads allowed.
-    const unsigned verify_threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     double t_cont = 0, t_ver = 0;
     unsigned sets_done = 0;
     bool any_type_available = false;
@@ -317,7 +316,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                 t_cont += since(t0);
             }
         }
-        detail::verify_batch(tasks, verify_threads, [&](Grasp &gr) {
+        detail::verify_batch(tasks, threads, [&](Grasp &gr) {
             return detail::verify_grasp(gr, object, shrunk, cand.slots, opt, tol);
         });
         std::array<bool, 3> kept{};

@@ -101,8 +101,8 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         Eigen::Vector3d nI = u.normalized().cross(w.normalized());
         if (nI.norm() < kParallel) continue;  // the two force planes coincide
         nI.normalize();
-        const geometry::Projection pa = geometry::project(*out.pair[jk], nI);
-        const geometry::Projection pb = geometry::project(*out.pair[rh], nI);
+        geometry::Projection pa = geometry::project(*out.pair[jk], nI);
+        geometry::Projection pb = geometry::project(*out.pair[rh], nI);
         if (geometry::overlap(pa.polygon, pb.polygon, g.tol) != geometry::Overlap::Overlapping) continue;
         const geometry::ConvexPolygon2 shadow = geometry::intersection(pa.polygon, pb.polygon, g.tol);
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -117,7 +117,7 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
         for (size_t i = 0; i < sv.size(); ++i) perimeter += (sv[(i + 1) % sv.size()] - sv[i]).norm();
         const double bound =
             (1 + 1e-6) * (shadow.area() + 8 * eps * perimeter + 256 * eps * eps) * (hi - lo + 8 * eps);
-        options.push_back({p, nI, bound, pa, pb});
+        options.push_back({p, nI, bound, std::move(pa), std::move(pb)});
     }
     std::stable_sort(options.begin(), options.end(),
                      [](const Option &a, const Option &b) { return a.v_bound > b.v_bound; });

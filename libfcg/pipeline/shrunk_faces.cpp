@@ -36,11 +36,6 @@ double loop_area(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d
     return 0.5 * s.dot(outward);
 }
 
-// One convex piece shrunk by the margin, as the search takes it, or nothing.
-std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d> &piece,
-                                               const Eigen::Vector3d &outward, double margin,
-                                               const geometry::Tolerance &tol);
-
 }  // namespace
 
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
@@ -67,6 +62,7 @@ std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eig
 
 namespace {
 
+// One convex piece shrunk by the margin, as the search takes it, or nothing.
 std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d> &piece,
                                                const Eigen::Vector3d &outward, double margin,
                                                const geometry::Tolerance &tol) {
