@@ -27,10 +27,8 @@ void orientLoop(const std::vector<Eigen::Vector3d> &verts, IndexLoop &loop, cons
 // 6 quadrilateral faces.
 Brep boxBrep(const Box &box);
 
-// brep ∩ {plane.distance(x) <= 0}; plane must have a unit normal.
-Brep clipBrep(const Brep &brep, const Plane &plane, double eps);
-// The same in place; a plane that leaves every vertex within eps inside
-// (clipBrep would return a copy of `brep`) costs no copy.
+// brep ∩ {plane.distance(x) <= 0}, in place; plane must have a unit normal.
+// A plane that leaves every vertex within eps inside changes nothing.
 void clipBrepInPlace(Brep &brep, const Plane &plane, double eps);
 
 // The convex hull of points known to be flat (affine dimension <= 2 within

@@ -70,11 +70,12 @@ Brep clipFlat(const Brep &b, const Plane &pl, double eps) {
 
 // Closed loops from a set of directed edges in which every vertex has as many
 // edges in as out (the boundary of a union of closed loops, minus matched
-// pairs, has that property). `out` must be sorted ascending by (from, to).
-// Deterministic: starts and branches take the smallest index.
-std::vector<std::vector<int>> chainLoops(const std::vector<std::pair<int, int>> &out) {
-    std::vector<std::vector<int>> loops;
-    std::vector<char> used(out.size(), 0);
+// pairs, has that property), appended to `faces` on `plane`. `out` must be
+// sorted ascending by (from, to). Deterministic: starts and branches take
+// the smallest index. `used` and `loop` are working arrays.
+void chainLoops(const std::vector<std::pair<int, int>> &out, const Plane &plane, std::vector<Face> &faces,
+                std::vector<char> &used, std::vector<int> &loop) {
+    used.assign(out.size(), 0);
     size_t left = out.size(), first = 0;
     // The first unused edge leaving `v` (the smallest target), or npos.
     auto next_from = [&](int v) {
@@ -86,7 +87,7 @@ std::vector<std::vector<int>> chainLoops(const std::vector<std::pair<int, int>> 
     while (left > 0) {
         while (used[first]) ++first;
         const int start = out[first].first;
-        std::vector<int> loop{start};
+        loop.assign(1, start);
         int cur = start;
         for (;;) {
             const size_t k = next_from(cur);
@@ -98,20 +99,23 @@ std::vector<std::vector<int>> chainLoops(const std::vector<std::pair<int, int>> 
             loop.push_back(next);
             cur = next;
         }
-        if (loop.size() >= 3) loops.push_back(std::move(loop));
+        if (loop.size() >= 3) faces.push_back(Face{IndexLoop(loop), plane});
     }
-    return loops;
 }
 
 // Per-thread working arrays of clipSolid: the search clips thousands of
 // times per second, and allocating these each time cost as much as the
 // clipping itself.
+// The result is built in `out` and swapped with the caller's B-rep, so the
+// buffers of both circulate between the clips of one thread.
 struct ClipScratch {
     std::vector<double> d;
-    std::vector<int> s, rep, keep, newId;
-    std::vector<char> onPlane;
+    std::vector<int> s, rep, keep, newId, loop;
+    std::vector<char> onPlane, used;
+    std::vector<Eigen::Vector3d> verts;
     std::vector<std::pair<std::pair<int, int>, int>> crossings;
     std::vector<std::pair<int, int>> edges, capOut;
+    Brep out;
 };
 
 // Not inlined: inlined, gcc re-derives the thread-local address (a
@@ -122,8 +126,9 @@ struct ClipScratch {
     return w;
 }
 
-Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
-    ClipScratch &w = scratch();
+// b ∩ {pl <= 0} into `out` (distinct from b). False: the plane leaves
+// every vertex within eps inside, so the result is b itself (out untouched).
+bool clipSolid(const Brep &b, const Plane &pl, double eps, ClipScratch &w, Brep &out) {
     const int n = static_cast<int>(b.verts.size());
     std::vector<double> &d = w.d;
     std::vector<int> &s = w.s;  // -1 in, 0 on, +1 out
@@ -136,19 +141,19 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
         anyIn |= s[i] < 0;
         anyOut |= s[i] > 0;
     }
-    if (!anyOut) return b;  // redundant (or supporting) plane
+    if (!anyOut) return false;  // redundant (or supporting) plane
     if (!anyIn) {
         // Nothing more than eps inside: the result is the face, edge or
         // vertex lying on the plane, or nothing.
         std::vector<Eigen::Vector3d> on;
         for (int i = 0; i < n; ++i)
             if (s[i] == 0) on.push_back(b.verts[i]);
-        return flatBrep(on, &pl.normal, eps);
+        out = flatBrep(on, &pl.normal, eps);
+        return true;
     }
 
-    std::vector<Eigen::Vector3d> verts;
-    verts.reserve(n + 16);
-    verts = b.verts;
+    std::vector<Eigen::Vector3d> &verts = w.verts;
+    verts.assign(b.verts.begin(), b.verts.end());
     std::vector<char> &onPlane = w.onPlane;
     onPlane.resize(n);
     for (int i = 0; i < n; ++i) onPlane[i] = s[i] == 0;
@@ -170,8 +175,8 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
         return id;
     };
 
-    std::vector<Face> faces;
-    faces.reserve(b.faces.size() + 1);
+    std::vector<Face> &faces = out.faces;
+    faces.clear();
     for (const Face &f : b.faces) {
         const size_t m = f.loop.size();
         Face g;
@@ -243,47 +248,50 @@ Brep clipSolid(const Brep &b, const Plane &pl, double eps) {
     // Usually one loop. None: the cut only removed slivers that merging
     // collapsed. Several (rare, eps-level folds): each is a coplanar piece of
     // the cap, and together they still close the surface.
-    for (const auto &loop : chainLoops(capOut)) faces.push_back(Face{IndexLoop(loop), pl});
+    chainLoops(capOut, pl, faces, w.used, w.loop);
 
     // Compact: keep referenced vertices in their old order.
     std::vector<int> &newId = w.newId;
     newId.assign(verts.size(), -1);
     for (const Face &f : faces)
         for (int v : f.loop) newId[v] = 0;
-    Brep r;
-    r.dim = 3;
-    r.verts.reserve(verts.size());
+    out.dim = 3;
+    out.verts.clear();
     for (size_t i = 0; i < verts.size(); ++i)
         if (newId[i] == 0) {
-            newId[i] = static_cast<int>(r.verts.size());
-            r.verts.push_back(verts[i]);
+            newId[i] = static_cast<int>(out.verts.size());
+            out.verts.push_back(verts[i]);
         }
     for (Face &f : faces)
         for (int &v : f.loop) v = newId[v];
-    r.faces = std::move(faces);
-    if (r.faces.size() >= 4 && r.verts.size() >= 4) return r;
+    if (out.faces.size() >= 4 && out.verts.size() >= 4) return true;
     // Merging collapsed the solid (a sliver whose cross-section shrank below
     // eps, e.g. two faces of a needle folded onto each other). Merges move
     // points by at most eps, so what is left is flat to within a few eps:
     // take it as the flat hull of the remaining vertices in their best plane.
-    if (r.verts.empty()) return Brep{};
-    const AffineFrame fr = affineFrame(r.verts, eps);
-    return flatBrep(r.verts, fr.dim >= 2 ? &fr.n : nullptr, eps);
+    if (out.verts.empty()) {
+        out = Brep{};
+        return true;
+    }
+    const AffineFrame fr = affineFrame(out.verts, eps);
+    Brep flat = flatBrep(out.verts, fr.dim >= 2 ? &fr.n : nullptr, eps);
+    out = std::move(flat);
+    return true;
 }
 
 }  // namespace
 
 void clipBrepInPlace(Brep &b, const Plane &pl, double eps) {
     if (b.dim < 0) return;
-    if (std::all_of(b.verts.begin(), b.verts.end(), [&](const Eigen::Vector3d &v) { return pl.distance(v) <= eps; }))
-        return;  // clipBrep would return b unchanged
-    b = clipBrep(b, pl, eps);
-}
-
-Brep clipBrep(const Brep &b, const Plane &pl, double eps) {
-    if (b.dim < 0) return b;
-    if (b.dim == 3) return clipSolid(b, pl, eps);
-    return clipFlat(b, pl, eps);
+    if (b.dim < 3) {
+        if (std::all_of(b.verts.begin(), b.verts.end(),
+                        [&](const Eigen::Vector3d &v) { return pl.distance(v) <= eps; }))
+            return;  // clipFlat would return b unchanged
+        b = clipFlat(b, pl, eps);
+        return;
+    }
+    ClipScratch &w = scratch();
+    if (clipSolid(b, pl, eps, w, w.out)) std::swap(b, w.out);
 }
 
 }  // namespace fcg::geometry::detail
