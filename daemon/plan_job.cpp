@@ -159,6 +159,13 @@ Response plan_checked(const Request &q, const PlanContext &ctx) {
     o.time_budget_s = q.time_budget_s > 0 ? std::min(q.time_budget_s, c.max_time_budget_s) : c.max_time_budget_s;
     o.max_face_sets = static_cast<uint64_t>(q.max_face_sets);
     o.threads = 1;  // the worker pool is the parallelism
+    if (ctx.cut_searches) {
+        o.progress = [](uint64_t, uint64_t, uint64_t, double, void *cut) -> int {
+            return static_cast<const std::atomic<bool> *>(cut)->load() ? 1 : 0;
+        };
+        o.progress_payload = const_cast<std::atomic<bool> *>(ctx.cut_searches);
+        o.progress_interval_s = 0.05;
+    }
     fcg_plan_result *res = nullptr;
     const fcg_status st = fcg_plan_grasps(&res, obj.get(), &o);
     if (st != FCG_OK) {

@@ -3,6 +3,7 @@
 // the response. Every problem becomes a status and a message.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "config.h"
@@ -16,6 +17,9 @@ struct PlanContext {
     const Config *config;
     MeshCache *meshes;
     std::string daemon_id;
+    // Once true, a running search stops where it is and is answered with
+    // what it found (complete = false): the end of the shutdown grace.
+    const std::atomic<bool> *cut_searches = nullptr;
 };
 
 Response plan_request(const Request &req, const PlanContext &ctx);

@@ -59,7 +59,7 @@ Service::Service(const Config &config, lcm_t *lcm, std::string loader_program)
       replies_(static_cast<std::size_t>(config.reply_cache)) {
     g_level = config.log_level;
     stop_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
-    PlanContext ctx{&config_, &meshes_, daemon_id_};
+    PlanContext ctx{&config_, &meshes_, daemon_id_, &cut_searches_};
     pool_ = std::make_unique<WorkerPool>(config.workers, static_cast<std::size_t>(config.queue),
                                          [ctx](const Job &job) {
                                              Response r = plan_request(job.request, ctx);
@@ -239,7 +239,16 @@ bool Service::run() {
                 log(LogLevel::kInfo, "stopped");
                 return true;
             }
-            if (now >= deadline) {
+            if (now >= deadline && !cut_searches_.load()) {
+                // Grace is over: running searches stop where they are and
+                // are answered with what they found (complete = false); they
+                // notice within 0.05 s plus one face set. Whatever is not
+                // done after a last half second (a mesh still loading) is
+                // abandoned.
+                cut_searches_.store(true);
+                deadline = now + std::chrono::milliseconds(500);
+                log(LogLevel::kInfo, "grace period over: cutting %d running requests short", pool_->running());
+            } else if (now >= deadline) {
                 publish_status();
                 log(LogLevel::kWarn, "stopped with %d requests still running (unanswered)", pool_->running());
                 return false;

@@ -32,8 +32,9 @@ public:
     ~Service();
 
     // Serves until request_stop(). Returns true when every running request
-    // finished within --shutdown-grace; false when some were abandoned (the
-    // caller must then _exit without destroying the Service).
+    // was answered (searches still running after --shutdown-grace are cut
+    // short and answered with what they found); false when some were
+    // abandoned (the caller must then _exit without destroying the Service).
     bool run();
     // Async-signal-safe and thread-safe.
     void request_stop();
@@ -56,6 +57,7 @@ private:
     std::string daemon_id_;
     int stop_fd_ = -1;
     std::atomic<bool> stopping_{false};
+    std::atomic<bool> cut_searches_{false};  // PlanContext::cut_searches
     std::chrono::steady_clock::time_point started_;
     MeshCache meshes_;
     Lru<ReplyKey, Answer> replies_;

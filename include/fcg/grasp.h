@@ -19,6 +19,17 @@ typedef enum fcg_grasp_type {
 } fcg_grasp_type;
 #define FCG_GRASP_ALL 7u
 
+/* Progress of a running search (fcg_plan_options.progress): face sets
+ * examined so far of face_sets_total, how many of them are valid by
+ * position, and wall-clock seconds since fcg_plan_grasps() started. Return 0
+ * to go on, non-zero to stop the search now: it then ends as a time budget
+ * would (complete = 0; grasps and Q from the sets examined). Called from one
+ * of the search's threads, never from two at once, about every
+ * progress_interval_s; a search shorter than that may never call it. It must
+ * not throw (C++) or longjmp out, and should return quickly. */
+typedef int (*fcg_progress_cb)(uint64_t face_sets_examined, uint64_t face_sets_total,
+                               uint64_t face_sets_valid, double elapsed_s, void *payload);
+
 /* Options of fcg_plan_grasps(). Fill with fcg_plan_options_init(), then set
  * mu: it has no default (init sets it to NaN so forgetting it is an error). */
 typedef struct fcg_plan_options {
@@ -37,6 +48,9 @@ typedef struct fcg_plan_options {
     double center_of_mass[3];
     double time_budget_s;      /* stop the search after this long; 0: no limit */
     uint64_t max_face_sets;    /* stop after examining this many face sets; 0: no limit */
+    fcg_progress_cb progress;  /* NULL (default): no progress reports */
+    void *progress_payload;    /* passed to progress as is */
+    double progress_interval_s; /* seconds between reports, finite and > 0; default 0.25 */
 } fcg_plan_options;
 
 FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_size);

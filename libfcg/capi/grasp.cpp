@@ -33,6 +33,9 @@ fcg::pipeline::PlanOptions read_options(const fcg_plan_options *in) {
     FCG_COPY_FIELD(o, in, center_of_mass);
     FCG_COPY_FIELD(o, in, time_budget_s);
     FCG_COPY_FIELD(o, in, max_face_sets);
+    FCG_COPY_FIELD(o, in, progress);
+    FCG_COPY_FIELD(o, in, progress_payload);
+    FCG_COPY_FIELD(o, in, progress_interval_s);
     if (std::isnan(o.mu)) fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_plan_options.mu is not set (it has no default)");
     fcg::pipeline::PlanOptions p;
     p.mu = o.mu;
@@ -45,6 +48,14 @@ fcg::pipeline::PlanOptions read_options(const fcg_plan_options *in) {
     p.threads = o.threads;
     p.time_budget_s = o.time_budget_s;
     p.max_face_sets = o.max_face_sets;
+    p.progress_interval_s = o.progress_interval_s;
+    if (o.progress) {
+        const fcg_progress_cb cb = o.progress;
+        void *const payload = o.progress_payload;
+        p.progress = [cb, payload](const fcg::pipeline::SearchProgress &s) {
+            return cb(s.examined, s.total, s.valid, s.elapsed_s, payload) != 0;
+        };
+    }
     return p;
 }
 
@@ -67,6 +78,7 @@ FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_s
         d.max_face_sets_returned = 1;
         d.cone_edges = 8;
         d.edge_margin = -1;
+        d.progress_interval_s = 0.25;
         fcg::capi::init_options(opts, struct_size, d, "fcg_plan_options_init");
         return FCG_OK;
     });

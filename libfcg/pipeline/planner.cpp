@@ -13,10 +13,12 @@
 //
 // Threads: the face sets are shared out by their lexicographic number and
 // the candidates merged back in that order, so any thread count gives the
-// same grasps (a time budget aside).
+// same grasps (a time budget or a progress callback that stops it aside).
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 #include "common/text.h"
@@ -105,6 +107,56 @@ std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const s
     return order;
 }
 
+// PlanOptions::progress: whichever worker finds a report due makes it, one
+// at a time (the others skip rather than wait), from counts every worker
+// publishes as it goes; a callback asking to stop raises a flag that every
+// worker checks before its next set.
+class ProgressGate {
+public:
+    ProgressGate(const PlanOptions &o, Clock::time_point start, uint64_t total, unsigned workers)
+        : fn_(o.progress), interval_(o.progress_interval_s), start_(start), total_(total), counts_(workers) {
+        next_due_ns_.store(ticks(start) + nanos(interval_), std::memory_order_relaxed);
+    }
+    bool stop_requested() const { return stop_.load(std::memory_order_relaxed); }
+    // Worker w has examined `examined` sets, `valid` of them valid.
+    void poll(unsigned w, uint64_t examined, uint64_t valid) {
+        if (!fn_ || stop_requested()) return;  // once told to stop, never called again
+        counts_[w].examined.store(examined, std::memory_order_relaxed);
+        counts_[w].valid.store(valid, std::memory_order_relaxed);
+        const Clock::time_point now = Clock::now();
+        if (ticks(now) < next_due_ns_.load(std::memory_order_relaxed)) return;
+        std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+        if (!lock.owns_lock() || stop_requested() || ticks(now) < next_due_ns_.load(std::memory_order_relaxed))
+            return;
+        next_due_ns_.store(ticks(now) + nanos(interval_), std::memory_order_relaxed);
+        SearchProgress p;
+        p.total = total_;
+        for (const Counts &c : counts_) {
+            p.examined += c.examined.load(std::memory_order_relaxed);
+            p.valid += c.valid.load(std::memory_order_relaxed);
+        }
+        p.elapsed_s = std::chrono::duration<double>(now - start_).count();
+        if (fn_(p)) stop_.store(true, std::memory_order_relaxed);
+    }
+
+private:
+    struct Counts {
+        std::atomic<uint64_t> examined{0}, valid{0};
+    };
+    static int64_t ticks(Clock::time_point t) {
+        return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+    }
+    static int64_t nanos(double s) { return static_cast<int64_t>(std::min(s, 1e9) * 1e9); }
+    const std::function<bool(const SearchProgress &)> &fn_;
+    const double interval_;
+    const Clock::time_point start_;
+    const uint64_t total_;
+    std::vector<Counts> counts_;
+    std::atomic<int64_t> next_due_ns_{0};
+    std::atomic<bool> stop_{false};
+    std::mutex mutex_;
+};
+
 uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
 
 // Better combination of pieces for one face set.
@@ -150,6 +202,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         std::exception_ptr error;
     };
     std::vector<Local> locals(workers);
+    ProgressGate progress(options, t_start, st.face_sets_total, workers);
     auto work = [&](unsigned w) {
         Local &L = locals[w];
         try {
@@ -163,7 +216,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 goto done;
                             }
                             if (order % workers != w) continue;
-                            if (opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) {
+                            progress.poll(w, L.examined, L.position_ok);
+                            if ((opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) ||
+                                progress.stop_requested()) {
                                 L.stopped = true;
                                 break;
                             }

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,14 @@ namespace fcg::pipeline {
 enum class GraspType : unsigned { kConcurrent = 1, kFlatPencil = 2, kRegulus = 4 };
 constexpr unsigned kAllGraspTypes = 7;
 
+// What a running search has done so far (PlanOptions::progress).
+struct SearchProgress {
+    uint64_t examined = 0;  // face sets examined
+    uint64_t total = 0;     // C(F, 4) over the faces that can hold a finger
+    uint64_t valid = 0;     // of those examined, valid by position
+    double elapsed_s = 0;   // wall-clock time since plan_grasps started
+};
+
 struct PlanOptions {
     double mu = -1;                       // required: >= 0 and finite, else fcg::Error
     unsigned grasp_types = kAllGraspTypes;  // mask of GraspType; 0 or unknown bits: fcg::Error
@@ -29,6 +38,11 @@ struct PlanOptions {
     unsigned threads = 0;                 // 0: all cores; results identical for any count
     double time_budget_s = 0;             // 0: none
     uint64_t max_face_sets = 0;           // 0: no cap
+    // Called about every progress_interval_s (wall clock, > 0) while face
+    // sets are examined, by one worker at a time; returning true stops the
+    // search as a time budget would (incomplete, ranked over what was seen).
+    std::function<bool(const SearchProgress &)> progress;
+    double progress_interval_s = 0.25;
 };
 
 struct Contact {

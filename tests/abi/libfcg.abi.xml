@@ -48,7 +48,7 @@
     <elf-symbol name='fcg_version' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_version_string' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
   </elf-function-symbols>
-  <abi-instr address-size='64' path='/work/wt-abi/libfcg/capi/capi_common.cpp' language='LANG_C_plus_plus_14'>
+  <abi-instr address-size='64' path='/work/main/libfcg/capi/capi_common.cpp' language='LANG_C_plus_plus_14'>
     <type-decl name='char' size-in-bits='8' id='a84c031d'/>
     <qualified-type-def type-id='a84c031d' const='yes' id='9b45d938'/>
     <pointer-type-def type-id='9b45d938' size-in-bits='64' id='80f4b756'/>
@@ -56,7 +56,7 @@
       <return type-id='80f4b756'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/wt-abi/libfcg/capi/grasp.cpp' language='LANG_C_plus_plus_14'>
+  <abi-instr address-size='64' path='/work/main/libfcg/capi/grasp.cpp' language='LANG_C_plus_plus_14'>
     <array-type-def dimensions='1' type-id='a0eb0f08' size-in-bits='256' id='ea094c0e'>
       <subrange length='4' type-id='f0981eeb' id='16fe7105'/>
     </array-type-def>
@@ -111,7 +111,7 @@
         <var-decl name='regulus_offset' type-id='a0eb0f08' visibility='default'/>
       </data-member>
     </class-decl>
-    <class-decl name='fcg_plan_options' size-in-bits='640' is-struct='yes' visibility='default' id='c13f40d6'>
+    <class-decl name='fcg_plan_options' size-in-bits='832' is-struct='yes' visibility='default' id='c13f40d6'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='8f92235e' visibility='default'/>
       </data-member>
@@ -144,6 +144,15 @@
       </data-member>
       <data-member access='public' layout-offset-in-bits='576'>
         <var-decl name='max_face_sets' type-id='9c313c2d' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='640'>
+        <var-decl name='progress' type-id='81d3de36' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='704'>
+        <var-decl name='progress_payload' type-id='eaa32e2f' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='768'>
+        <var-decl name='progress_interval_s' type-id='a0eb0f08' visibility='default'/>
       </data-member>
     </class-decl>
     <class-decl name='fcg_plan_stats' size-in-bits='1216' is-struct='yes' visibility='default' id='c0b5a56b'>
@@ -206,6 +215,7 @@
     <typedef-decl name='fcg_plan_options' type-id='c13f40d6' id='c01450fb'/>
     <typedef-decl name='fcg_plan_result' type-id='a51823f1' id='44ffe9e6'/>
     <typedef-decl name='fcg_plan_stats' type-id='c0b5a56b' id='eaf438b2'/>
+    <typedef-decl name='fcg_progress_cb' type-id='d5604830' id='81d3de36'/>
     <array-type-def dimensions='1' type-id='8f92235e' size-in-bits='128' id='6f6d70c7'>
       <subrange length='4' type-id='f0981eeb' id='16fe7105'/>
     </array-type-def>
@@ -218,6 +228,7 @@
     <pointer-type-def type-id='44ffe9e6' size-in-bits='64' id='9f6c1fd9'/>
     <pointer-type-def type-id='9f6c1fd9' size-in-bits='64' id='ea364b89'/>
     <pointer-type-def type-id='eaf438b2' size-in-bits='64' id='da5d350b'/>
+    <pointer-type-def type-id='5140bca6' size-in-bits='64' id='d5604830'/>
     <class-decl name='fcg_plan_result' is-struct='yes' visibility='default' is-declaration-only='yes' id='a51823f1'/>
     <function-decl name='fcg_plan_options_init' mangled-name='fcg_plan_options_init' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='fcg_plan_options_init@@FCG_1'>
       <parameter type-id='f85e89ec' name='opts'/>
@@ -258,8 +269,16 @@
       <parameter type-id='b59d7dce' name='index'/>
       <return type-id='79517917'/>
     </function-decl>
+    <function-type size-in-bits='64' id='5140bca6'>
+      <parameter type-id='9c313c2d'/>
+      <parameter type-id='9c313c2d'/>
+      <parameter type-id='9c313c2d'/>
+      <parameter type-id='a0eb0f08'/>
+      <parameter type-id='eaa32e2f'/>
+      <return type-id='95e97e5e'/>
+    </function-type>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/wt-abi/libfcg/capi/object.cpp' language='LANG_C_plus_plus_14'>
+  <abi-instr address-size='64' path='/work/main/libfcg/capi/object.cpp' language='LANG_C_plus_plus_14'>
     <type-decl name='double' size-in-bits='64' id='a0eb0f08'/>
     <enum-decl name='fcg_status' id='385a3feb'>
       <underlying-type type-id='9cac1fee'/>
@@ -509,7 +528,7 @@
     </function-decl>
     <class-decl name='fcg_object' is-struct='yes' visibility='default' is-declaration-only='yes' id='b49b4883'/>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/wt-abi/libfcg/capi/score.cpp' language='LANG_C_plus_plus_14'>
+  <abi-instr address-size='64' path='/work/main/libfcg/capi/score.cpp' language='LANG_C_plus_plus_14'>
     <array-type-def dimensions='1' type-id='a0eb0f08' size-in-bits='192' id='ea00fd49'>
       <subrange length='3' type-id='f0981eeb' id='56f209d2'/>
     </array-type-def>
@@ -574,14 +593,14 @@
       <return type-id='79517917'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/wt-abi/libfcg/capi/status.cpp' language='LANG_C_plus_plus_14'>
+  <abi-instr address-size='64' path='/work/main/libfcg/capi/status.cpp' language='LANG_C_plus_plus_14'>
     <type-decl name='int' size-in-bits='32' id='95e97e5e'/>
     <function-decl name='fcg_status_string' mangled-name='fcg_status_string' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='fcg_status_string@@FCG_1'>
       <parameter type-id='95e97e5e' name='status'/>
       <return type-id='80f4b756'/>
     </function-decl>
   </abi-instr>
-  <abi-instr address-size='64' path='/work/wt-abi/libfcg/capi/version.cpp' language='LANG_C_plus_plus_14'>
+  <abi-instr address-size='64' path='/work/main/libfcg/capi/version.cpp' language='LANG_C_plus_plus_14'>
     <pointer-type-def type-id='95e97e5e' size-in-bits='64' id='7292109c'/>
     <type-decl name='void' id='48b5725f'/>
     <function-decl name='fcg_version_string' mangled-name='fcg_version_string' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='fcg_version_string@@FCG_1'>

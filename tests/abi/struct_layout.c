@@ -67,6 +67,9 @@ int main(void) {
     FIELD(fcg_plan_options, center_of_mass);
     FIELD(fcg_plan_options, time_budget_s);
     FIELD(fcg_plan_options, max_face_sets);
+    FIELD(fcg_plan_options, progress);
+    FIELD(fcg_plan_options, progress_payload);
+    FIELD(fcg_plan_options, progress_interval_s);
 
     STRUCT(fcg_plan_stats);
     FIELD(fcg_plan_stats, struct_size);

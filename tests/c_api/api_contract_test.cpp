@@ -181,23 +181,16 @@ TEST(ApiContract, LargerOptionsStructNeedsZeroTail) {
 // it belong to that program, not to libfcg: they are filled with 0xFF, which
 // read as options would be garbage (a NaN time budget, a huge face-set cap).
 std::vector<fcg_grasp> plan_all(const fcg_object *obj, const fcg_plan_options *o) {
-    std::vector<fcg_grasp> out;
     fcg_plan_result *r = nullptr;
-    if (fcg_plan_grasps(&r, obj, o) != FCG_OK) return out;
-    size_t n = 0;
-    fcg_plan_result_grasp_count(&n, r);
-    for (size_t i = 0; i < n; ++i) {
-        fcg_grasp g;
-        std::memset(&g, 0, sizeof g);
-        g.struct_size = sizeof g;
-        fcg_plan_result_grasp(&g, r, i);
-        out.push_back(g);
-    }
+    if (fcg_plan_grasps(&r, obj, o) != FCG_OK) return {};
+    const auto out = fcg::test::grasps_of(r);
     fcg_plan_result_destroy(r);
     return out;
 }
 
-TEST(ApiContract, OlderPlanOptionsGetDefaultsForTheRest) {
+// An options struct that ends at old_size, the rest of its bytes 0xFF,
+// plans exactly as a full one with the same settings.
+void expect_old_plan_options_plan_the_same(size_t old_size) {
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
     ASSERT_NE(obj, nullptr);
     fcg_plan_options full;
@@ -206,7 +199,6 @@ TEST(ApiContract, OlderPlanOptionsGetDefaultsForTheRest) {
     const auto want = plan_all(obj, &full);
     ASSERT_FALSE(want.empty());
 
-    const size_t old_size = offsetof(fcg_plan_options, time_budget_s);
     alignas(fcg_plan_options) unsigned char buf[sizeof(fcg_plan_options)];
     std::memset(buf, 0xFF, sizeof buf);
     auto *old = reinterpret_cast<fcg_plan_options *>(buf);
@@ -214,10 +206,18 @@ TEST(ApiContract, OlderPlanOptionsGetDefaultsForTheRest) {
     EXPECT_EQ(old->struct_size, old_size);
     EXPECT_EQ(buf[old_size], 0xFF);  // init wrote nothing past the caller's size
     old->mu = 0.3;
-    const auto got = plan_all(obj, old);
-    ASSERT_EQ(got.size(), want.size()) << fcg_last_error();
-    for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(std::memcmp(&got[i], &want[i], sizeof got[i]), 0) << i;
+    fcg::test::expect_same_grasps(plan_all(obj, old), want);
     fcg_object_destroy(obj);
+}
+
+TEST(ApiContract, OlderPlanOptionsGetDefaultsForTheRest) {
+    expect_old_plan_options_plan_the_same(offsetof(fcg_plan_options, time_budget_s));
+}
+
+// A caller built before the progress fields: its bytes after max_face_sets
+// would be a wild function pointer if they were read.
+TEST(ApiContract, PlanOptionsWithoutProgressFieldsNeverCallBack) {
+    expect_old_plan_options_plan_the_same(offsetof(fcg_plan_options, progress));
 }
 
 TEST(ApiContract, NewerPlanOptionsNeedZeroTail) {

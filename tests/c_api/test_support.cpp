@@ -1,11 +1,31 @@
 #include "test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 namespace fcg::test {
+
+std::vector<fcg_grasp> grasps_of(const fcg_plan_result *r) {
+    size_t n = 0;
+    fcg_plan_result_grasp_count(&n, r);
+    std::vector<fcg_grasp> out(n);
+    for (size_t i = 0; i < n; ++i) {
+        std::memset(&out[i], 0, sizeof out[i]);
+        out[i].struct_size = sizeof out[i];
+        fcg_plan_result_grasp(&out[i], r, i);
+    }
+    return out;
+}
+
+void expect_same_grasps(const std::vector<fcg_grasp> &got, const std::vector<fcg_grasp> &want) {
+    ASSERT_EQ(got.size(), want.size()) << fcg_last_error();
+    for (size_t i = 0; i < got.size(); ++i) EXPECT_EQ(std::memcmp(&got[i], &want[i], sizeof got[i]), 0) << i;
+}
 
 fcg_object *from_mesh(const fcg::shapes::Mesh &m, fcg_status *status, const fcg_load_options *opts) {
     std::vector<double> v;

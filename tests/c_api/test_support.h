@@ -30,6 +30,11 @@ private:
     std::string dir_;
 };
 
+// Every grasp of a plan result, each struct zeroed before it is filled.
+std::vector<fcg_grasp> grasps_of(const fcg_plan_result *r);
+// The same grasps, byte for byte.
+void expect_same_grasps(const std::vector<fcg_grasp> &got, const std::vector<fcg_grasp> &want);
+
 struct FaceData {
     double normal[3];
     double area;

@@ -5,6 +5,7 @@
 
 #include <sys/stat.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -420,13 +421,46 @@ TEST(FcgdMemq, StopAnswersQueuedRequestsAndFinishesRunningOnes) {
     EXPECT_EQ(computed, 1);
 }
 
-TEST(FcgdMemq, StopGivesUpOnRunningRequestsAfterTheGracePeriod) {
+TEST(FcgdMemq, StopCutsRunningSearchesShortAfterTheGracePeriod) {
     auto config = MemqDaemon::default_config();
     config.workers = 1;
     config.shutdown_grace_s = 0.01;
     MemqDaemon d(config);
     auto running = slow_request(1);
+    running.msg.time_budget_s = 30;  // far beyond the grace period
     d.send(running);
+    d.wait_status([](const fcgmsg_daemon_status_t &s) { return s.busy_workers == 1; });
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_TRUE(d.stop());  // cut short and answered: nothing abandoned
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(took, config.shutdown_grace_s + 1.0);  // the bound daemon/README.md states
+    const auto replies = d.wait_replies(1);
+    ASSERT_EQ(replies.size(), 1u);
+    const Reply &r = replies[0];
+    EXPECT_EQ(r.request_id, 1);
+    EXPECT_TRUE(r.status == FCGMSG_GRASP_RESPONSE_T_OK || r.status == FCGMSG_GRASP_RESPONSE_T_NO_GRASP)
+        << r.status << " " << r.status_message;
+    EXPECT_FALSE(r.search_complete);
+    EXPECT_LT(r.face_sets_examined, 14950);
+    for (const auto &g : r.grasps) EXPECT_GT(g.epsilon, 0);  // every grasp sent is verified
+}
+
+TEST(FcgdMemq, StopGivesUpOnRequestsStillLoadingAfterTheGracePeriod) {
+    // A mesh load cannot be cut short: after the grace period and the last
+    // half second the request is abandoned, and nothing half-done is published.
+    TempDir dir;
+    ASSERT_TRUE(shapes::write_obj(shapes::cube(1.0), dir.path("cube.obj")));
+    const std::string loader = dir.write("hang.sh", "#!/bin/sh\nexec sleep 60\n");
+    chmod(loader.c_str(), 0755);
+    auto config = MemqDaemon::default_config();
+    config.workers = 1;
+    config.shutdown_grace_s = 0.01;
+    config.loader = loader;
+    config.load_timeout_s = 2.0;  // the test waits for the worker: keep it short
+    MemqDaemon d(config);
+    RequestBuilder r(1);
+    r.path(dir.path("cube.obj"));
+    d.send(r);
     d.wait_status([](const fcgmsg_daemon_status_t &s) { return s.busy_workers == 1; });
     EXPECT_FALSE(d.stop());  // abandoned: fcgd would _exit here; the test waits for the worker
     EXPECT_TRUE(d.wait_replies(0).empty()) << "nothing half-done is published";

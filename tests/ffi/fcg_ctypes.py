@@ -30,11 +30,16 @@ class ContactScore(ctypes.Structure):
                 ("torque_scale", c_double), ("center_of_mass", c_double * 3)]
 
 
+# int (*fcg_progress_cb)(uint64_t examined, uint64_t total, uint64_t valid, double elapsed_s, void *payload)
+ProgressCallback = ctypes.CFUNCTYPE(ctypes.c_int, c_uint64, c_uint64, c_uint64, c_double, ctypes.c_void_p)
+
+
 class PlanOptions(ctypes.Structure):
     _fields_ = [("struct_size", c_uint32), ("grasp_types", c_uint32), ("mu", c_double),
                 ("max_face_sets_returned", c_uint32), ("cone_edges", c_uint32), ("edge_margin", c_double),
                 ("has_center_of_mass", c_uint32), ("threads", c_uint32), ("center_of_mass", c_double * 3),
-                ("time_budget_s", c_double), ("max_face_sets", c_uint64)]
+                ("time_budget_s", c_double), ("max_face_sets", c_uint64), ("progress", ProgressCallback),
+                ("progress_payload", ctypes.c_void_p), ("progress_interval_s", c_double)]
 
 
 class PlanStats(ctypes.Structure):

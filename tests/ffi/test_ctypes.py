@@ -8,11 +8,15 @@ import math
 import os
 import struct
 import subprocess
+import sys
 
 import pytest
 
 import fcg_ctypes as F
 from meshes import MESHES
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from fcg_meshes import prism_obj  # noqa: E402
 
 LIBDIR = os.environ["FCG_LIBDIR"]
 ABI = int(os.environ["FCG_ABI_VERSION"])
@@ -157,3 +161,38 @@ def test_struct_mirrors_match_the_committed_layout():
 def test_library_versions(lib):
     assert lib.fcg_abi_version() == ABI
     assert lib.fcg_version_string().decode() == os.environ["FCG_VERSION"]
+
+
+def test_a_python_progress_callback_reports_and_stops_the_search(lib, tmp_path):
+    # A 24-gon prism: 26 faces, 14,950 face sets, seconds of search; the
+    # callback (called from the library's threads, ctypes takes the GIL)
+    # stops it at its second report.
+    path = tmp_path / "prism24.obj"
+    path.write_text(prism_obj(24))
+    obj = ctypes.c_void_p()
+    F.check(lib, lib.fcg_object_load_file(ctypes.byref(obj), str(path).encode(), None), "load")
+    calls = []
+
+    def report(examined, total, valid, elapsed_s, payload):
+        calls.append((examined, total, valid, elapsed_s, payload))
+        return 1 if len(calls) >= 2 else 0
+
+    cb = F.ProgressCallback(report)  # kept alive until the plan returns
+    po = F.PlanOptions()
+    F.check(lib, lib.fcg_plan_options_init(ctypes.byref(po), ctypes.sizeof(po)), "plan_options_init")
+    assert po.progress_interval_s == 0.25 and not po.progress
+    po.mu = 0.25
+    po.threads = 2
+    po.progress = cb
+    po.progress_payload = 1234
+    po.progress_interval_s = 0.02
+    res = ctypes.c_void_p()
+    F.check(lib, lib.fcg_plan_grasps(ctypes.byref(res), obj, ctypes.byref(po)), "plan")
+    st = F.PlanStats(struct_size=ctypes.sizeof(F.PlanStats))
+    F.check(lib, lib.fcg_plan_result_stats(ctypes.byref(st), res), "stats")
+    assert len(calls) == 2, calls
+    assert all(c[1] == 14950 and c[4] == 1234 and c[2] <= c[0] for c in calls), calls
+    assert calls[0][3] >= 0.02 and calls[1][3] >= calls[0][3] + 0.02 - 1e-3, calls
+    assert st.complete == 0 and calls[1][0] <= st.face_sets_examined < st.face_sets_total == 14950
+    lib.fcg_plan_result_destroy(res)
+    lib.fcg_object_destroy(obj)

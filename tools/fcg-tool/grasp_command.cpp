@@ -1,6 +1,9 @@
 // fcg-tool grasp: plan four-finger force-closure grasps and print them.
 #include <cstdio>
+#include <functional>
 #include <string>
+
+#include <unistd.h>
 #include <vector>
 
 #include <fcg/fcg.h>
@@ -9,6 +12,7 @@
 #include "grasp_report.h"
 #include "object_source.h"
 #include "plan_args.h"
+#include "search_progress.h"
 
 namespace fcg::tool {
 
@@ -23,12 +27,21 @@ void grasp_usage() {
               "  --edge-margin L  contacts stay L inside their faces (default 2% of the bounding-box diagonal)\n"
               "  --time-budget S  stop searching after S seconds; --max-face-sets N after N face sets\n"
               "  --json           one JSON document\n"
+              "  --progress       report the search's progress on stderr (the default when stderr is a terminal)\n"
+              "  Ctrl-C stops the search early and prints the best grasps of the face sets examined so far\n"
+              "  (\"complete\": false in the JSON); a second Ctrl-C kills the process.\n"
               "  Exit codes: 0 grasps found, 3 no force-closure grasp (the reason is printed), 2 bad input.");
 }
 
 int grasp_command(const std::vector<std::string> &args) {
     PlanArgs p;
-    switch (parse_plan_args("grasp", args, true, p, nullptr)) {
+    bool progress = false;
+    auto extra = [&progress](const std::string &flag, const std::function<bool(std::string &)> &) {
+        if (flag != "--progress") return 0;
+        progress = true;
+        return 1;
+    };
+    switch (parse_plan_args("grasp", args, true, p, extra)) {
         case ArgsResult::kHelp: grasp_usage(); return kExitOk;
         case ArgsResult::kError: return kExitBadInput;
         case ArgsResult::kOk: break;
@@ -47,7 +60,17 @@ int grasp_command(const std::vector<std::string> &args) {
     o.threads = static_cast<uint32_t>(p.threads);
     o.max_face_sets = p.max_sets;
     fcg_plan_result *r = nullptr;
-    if (fcg_plan_grasps(&r, src.object, &o) != FCG_OK) {
+    fcg_status planned;
+    {
+        SearchWatch watch("grasp", progress || isatty(STDERR_FILENO) == 1, 0.25, p.max_sets, p.budget);
+        watch.attach(o);
+        planned = fcg_plan_grasps(&r, src.object, &o);
+        fcg_plan_stats stats{};
+        stats.struct_size = sizeof stats;
+        if (planned == FCG_OK) fcg_plan_result_stats(&stats, r);
+        watch.finish(stats);
+    }
+    if (planned != FCG_OK) {
         std::fprintf(stderr, "fcg-tool grasp: %s\n", fcg_last_error());
         fcg_object_destroy(src.object);
         return kExitBadInput;

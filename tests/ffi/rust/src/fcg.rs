@@ -2,7 +2,7 @@
 //! structs field for field (checked against tests/abi/struct_layout.txt by the
 //! test), opaque handles, and the functions with their exact C types.
 #![allow(dead_code)]
-use std::os::raw::{c_char, c_int};
+use std::os::raw::{c_char, c_int, c_void};
 
 pub type Status = c_int;
 pub const FCG_OK: Status = 0;
@@ -65,8 +65,10 @@ pub struct ContactScore {
     pub center_of_mass: [f64; 3],
 }
 
+/// int (*fcg_progress_cb)(uint64_t examined, uint64_t total, uint64_t valid, double elapsed_s, void *payload)
+pub type ProgressCb = Option<unsafe extern "C" fn(u64, u64, u64, f64, *mut c_void) -> c_int>;
+
 #[repr(C)]
-#[derive(Default)]
 pub struct PlanOptions {
     pub struct_size: u32,
     pub grasp_types: u32,
@@ -79,6 +81,31 @@ pub struct PlanOptions {
     pub center_of_mass: [f64; 3],
     pub time_budget_s: f64,
     pub max_face_sets: u64,
+    pub progress: ProgressCb,
+    pub progress_payload: *mut c_void,
+    pub progress_interval_s: f64,
+}
+
+// By hand: raw pointers have no Default.
+impl Default for PlanOptions {
+    fn default() -> Self {
+        PlanOptions {
+            struct_size: 0,
+            grasp_types: 0,
+            mu: 0.0,
+            max_face_sets_returned: 0,
+            cone_edges: 0,
+            edge_margin: 0.0,
+            has_center_of_mass: 0,
+            threads: 0,
+            center_of_mass: [0.0; 3],
+            time_budget_s: 0.0,
+            max_face_sets: 0,
+            progress: None,
+            progress_payload: std::ptr::null_mut(),
+            progress_interval_s: 0.0,
+        }
+    }
 }
 
 #[repr(C)]

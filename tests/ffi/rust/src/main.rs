@@ -58,7 +58,8 @@ fn print_layout() {
             mu => "mu", max_face_sets_returned => "max_face_sets_returned", cone_edges => "cone_edges",
             edge_margin => "edge_margin", has_center_of_mass => "has_center_of_mass", threads => "threads",
             center_of_mass => "center_of_mass", time_budget_s => "time_budget_s",
-            max_face_sets => "max_face_sets");
+            max_face_sets => "max_face_sets", progress => "progress", progress_payload => "progress_payload",
+            progress_interval_s => "progress_interval_s");
     layout!(PlanStats, "fcg_plan_stats", struct_size => "struct_size", complete => "complete",
             face_sets_total => "face_sets_total", face_sets_examined => "face_sets_examined",
             orientation_ok => "orientation_ok", position_ok => "position_ok", concurrent_ok => "concurrent_ok",

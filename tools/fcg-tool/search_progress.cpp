@@ -1,0 +1,105 @@
+#include "search_progress.h"
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <string>
+
+#include <unistd.h>
+
+namespace fcg::tool {
+
+namespace {
+
+// Set by the SIGINT handler, read by the progress callback on the library's
+// threads: a lock-free atomic, so both are safe.
+std::atomic<int> g_interrupted{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
+struct sigaction g_previous;
+
+extern "C" void on_sigint(int) { g_interrupted.store(1); }
+
+// A duration for people: 0.4 s, 12 s, 3.5 min, 2.1 h, 4.0 days.
+std::string duration_text(double s) {
+    char buf[32];
+    if (s < 10) std::snprintf(buf, sizeof buf, "%.1f s", s);
+    else if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
+    else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+    else if (s < 172800) std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+    else std::snprintf(buf, sizeof buf, "%.1f days", s / 86400);
+    return buf;  // the tool never sets a locale: '.' is the decimal point
+}
+
+// Expected to take longer than this: say how to stop it.
+constexpr double kLongSearchS = 10;
+
+}  // namespace
+
+SearchWatch::SearchWatch(const char *cmd, bool show, double interval_s, uint64_t max_face_sets, double time_budget_s)
+    : cmd_(cmd),
+      show_(show),
+      tty_(isatty(STDERR_FILENO) == 1),
+      interval_s_(interval_s),
+      cap_(max_face_sets),
+      budget_s_(time_budget_s) {
+    g_interrupted.store(0);
+    struct sigaction sa = {};
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;  // the second Ctrl-C gets the default action
+    sigaction(SIGINT, &sa, &g_previous);
+}
+
+SearchWatch::~SearchWatch() { sigaction(SIGINT, &g_previous, nullptr); }
+
+void SearchWatch::attach(fcg_plan_options &o) {
+    o.progress = &SearchWatch::report;
+    o.progress_payload = this;
+    o.progress_interval_s = interval_s_;
+}
+
+bool SearchWatch::interrupted() const { return g_interrupted.load() != 0; }
+
+int SearchWatch::report(uint64_t examined, uint64_t total, uint64_t valid, double elapsed_s, void *self) {
+    auto *w = static_cast<SearchWatch *>(self);
+    if (g_interrupted.load()) return 1;
+    // Time left at the pace so far, to the cap or the end, within the budget.
+    const uint64_t end = w->cap_ > 0 && w->cap_ < total ? w->cap_ : total;
+    double left = examined > 0 && examined <= end
+                      ? elapsed_s * static_cast<double>(end - examined) / static_cast<double>(examined)
+                      : -1;
+    if (left >= 0 && w->budget_s_ > 0 && left > w->budget_s_ - elapsed_s) left = std::max(0.0, w->budget_s_ - elapsed_s);
+    const std::string eta = left >= 0 ? ", about " + duration_text(left) + " left" : "";
+    if (!w->hinted_ && w->cap_ == 0 && w->budget_s_ == 0 && left > kLongSearchS) {
+        w->hinted_ = true;
+        std::fprintf(stderr, "%sfcg-tool %s: %llu face sets to examine%s at this pace; Ctrl-C stops the search and "
+                     "prints the best grasps found so far (or use --time-budget S, --max-face-sets N)\n",
+                     w->line_open_ ? "\r\033[K" : "", w->cmd_, static_cast<unsigned long long>(total), eta.c_str());
+        w->line_open_ = false;
+    }
+    if (w->show_) {
+        const double pct = total ? 100.0 * static_cast<double>(examined) / static_cast<double>(total) : 100.0;
+        std::fprintf(stderr, "%sfcg-tool %s: %llu of %llu face sets (%.1f%%), %llu valid, %s%s%s",
+                     w->tty_ ? "\r\033[K" : "", w->cmd_, static_cast<unsigned long long>(examined),
+                     static_cast<unsigned long long>(total), pct, static_cast<unsigned long long>(valid),
+                     duration_text(elapsed_s).c_str(), eta.c_str(), w->tty_ ? "" : "\n");
+        w->line_open_ = w->tty_;
+    }
+    std::fflush(stderr);
+    return 0;
+}
+
+void SearchWatch::finish(const fcg_plan_stats &stats) {
+    if (line_open_) std::fputs("\r\033[K", stderr);
+    line_open_ = false;
+    if (interrupted() && !stats.complete)
+        std::fprintf(stderr,
+                     "fcg-tool %s: interrupted after %llu of %llu face sets; the grasps rank only the sets "
+                     "examined\n",
+                     cmd_, static_cast<unsigned long long>(stats.face_sets_examined),
+                     static_cast<unsigned long long>(stats.face_sets_total));
+    std::fflush(stderr);
+}
+
+}  // namespace fcg::tool
