@@ -1,8 +1,8 @@
 #include "json_writer.h"
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
+
+#include "number_text.h"
 
 namespace fcg::tool {
 
@@ -94,13 +94,7 @@ JsonWriter &JsonWriter::value(const std::string &s) {
 
 JsonWriter &JsonWriter::value(double d) {
     separate();
-    if (!std::isfinite(d)) {
-        out_ += "null";
-        return *this;
-    }
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, d);
-    out_.append(buf, r.ptr);
+    out_ += shortest_text(d);  // "null" when not finite
     return *this;
 }
 

@@ -1,4 +1,4 @@
-// A small streaming JSON writer. Numbers are written with std::to_chars
+// A small streaming JSON writer. Numbers are written with shortest_text
 // (shortest round-trip form, no locale); non-finite numbers become null.
 #pragma once
 
