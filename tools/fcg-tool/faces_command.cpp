@@ -9,6 +9,8 @@
 #include "face_info.h"
 #include "json_writer.h"
 #include "object_source.h"
+#include "output_file.h"
+#include "svg_writer.h"
 
 namespace fcg::tool {
 namespace {
@@ -137,18 +139,31 @@ void print_human(const ObjectSource &src) {
 }  // namespace
 
 void faces_usage() {
-    std::puts("usage: fcg-tool faces [MESH] [--json]\n"
+    std::puts("usage: fcg-tool faces [MESH] [--json] [--svg FILE]\n"
               "  Load MESH (any format assimp reads; default: the built-in example) and print\n"
               "  what libfcg made of it: triangles in, faces out, volume, centre of mass,\n"
               "  bounds, warnings and a table of faces (inward normals, polygons).\n"
-              "  --json   one JSON document instead of the human summary");
+              "  --json       one JSON document instead of the human summary\n"
+              "  --svg FILE   also write a picture of the object with the id of each face seen,\n"
+              "               from two opposite orthographic views (azimuth 35 deg about +z,\n"
+              "               elevation 30 deg, and azimuth 215, elevation -30): the ids that\n"
+              "               fcg-tool grasp prints. Written to FILE.tmp, then renamed; '-' is refused.");
 }
 
 int faces_command(const std::vector<std::string> &args) {
-    std::string mesh;
-    bool json = false;
-    for (const auto &a : args) {
+    std::string mesh, svg;
+    bool json = false, want_svg = false;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
         if (a == "--json") json = true;
+        else if (a == "--svg") {
+            if (i + 1 >= args.size()) {
+                std::fprintf(stderr, "fcg-tool faces: --svg needs a value\n");
+                return kExitBadInput;
+            }
+            want_svg = true;
+            svg = args[++i];
+        }
         else if (a == "--help" || a == "-h") { faces_usage(); return kExitOk; }
         else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "fcg-tool faces: unknown option '%s' (see fcg-tool faces --help)\n", a.c_str());
@@ -159,8 +174,13 @@ int faces_command(const std::vector<std::string> &args) {
             return kExitBadInput;
         }
     }
+    if (want_svg && !probe_output_file("faces", svg)) return kExitBadInput;
     ObjectSource src;
     if (!load_object(mesh, src)) return kExitBadInput;
+    if (want_svg && !write_output_file("faces", svg, faces_svg(svg_object(src.name, src.object)))) {
+        fcg_object_destroy(src.object);
+        return kExitBadInput;
+    }
     if (json) print_json(src);
     else print_human(src);
     fcg_object_destroy(src.object);

@@ -11,14 +11,17 @@
 #include "commands.h"
 #include "grasp_report.h"
 #include "object_source.h"
+#include "output_file.h"
 #include "plan_args.h"
 #include "search_progress.h"
+#include "svg_writer.h"
 
 namespace fcg::tool {
 
 void grasp_usage() {
     std::puts("usage: fcg-tool grasp [MESH] [--mu 0.25] [--types concurrent,flat-pencil,regulus] [--top K]\n"
               "                      [--edge-margin L] [--time-budget S] [--max-face-sets N] [--threads N] [--json]\n"
+              "                      [--progress] [--svg FILE]\n"
               "  Plan four-finger force-closure grasps (Prado & Suarez 2005) on MESH (default: the\n"
               "  built-in example). Every grasp printed passed a wrench-space force-closure check.\n"
               "  --mu             friction coefficient (default 0.25)\n"
@@ -27,6 +30,16 @@ void grasp_usage() {
               "  --edge-margin L  contacts stay L inside their faces (default 2% of the bounding-box diagonal)\n"
               "  --time-budget S  stop searching after S seconds; --max-face-sets N after N face sets\n"
               "  --json           one JSON document\n"
+              "  --svg FILE       also write a picture of the grasps: one panel per grasp, the object\n"
+              "                   shaded in an orthographic view, contacts numbered 1-4 as in --json,\n"
+              "                   arrows along the force directions into the object, lines of action\n"
+              "                   dashed, contacts on faces turned away hollow. The view is the one of\n"
+              "                   12 fixed directions (azimuth 35+60k deg about +z, elevation +-30 deg)\n"
+              "                   that shows the most contacts, then spreads them most (grasps on one\n"
+              "                   face set share it). With no grasp: the object and the reason. Its\n"
+              "                   data- attributes map the drawing back to file coordinates (README).\n"
+              "                   Written to FILE.tmp, then renamed; FILE is checked before planning;\n"
+              "                   '-' is refused (stdout has the report).\n"
               "  --progress       report the search's progress on stderr (the default when stderr is a terminal)\n"
               "  Ctrl-C stops the search early and prints the best grasps of the face sets examined so far\n"
               "  (\"complete\": false in the JSON); a second Ctrl-C kills the process.\n"
@@ -35,11 +48,16 @@ void grasp_usage() {
 
 int grasp_command(const std::vector<std::string> &args) {
     PlanArgs p;
-    bool progress = false;
-    auto extra = [&progress](const std::string &flag, const std::function<bool(std::string &)> &) {
-        if (flag != "--progress") return 0;
-        progress = true;
-        return 1;
+    std::string svg;
+    bool want_svg = false, progress = false;
+    const auto extra = [&](const std::string &flag, const std::function<bool(std::string &)> &value) {
+        if (flag == "--progress") {
+            progress = true;
+            return 1;
+        }
+        if (flag != "--svg") return 0;
+        want_svg = true;
+        return value(svg) ? 1 : -1;
     };
     switch (parse_plan_args("grasp", args, true, p, extra)) {
         case ArgsResult::kHelp: grasp_usage(); return kExitOk;
@@ -48,6 +66,7 @@ int grasp_command(const std::vector<std::string> &args) {
     }
     const std::string &mesh = p.mesh;
     const double mu = p.mu;
+    if (want_svg && !probe_output_file("grasp", svg)) return kExitBadInput;
     ObjectSource src;
     if (!load_object(mesh, src)) return kExitBadInput;
     fcg_plan_options o;
@@ -76,6 +95,12 @@ int grasp_command(const std::vector<std::string> &args) {
         return kExitBadInput;
     }
     const GraspReport rep = report_of_plan(src.name, mu, src.object, r);
+    // The picture first: when it cannot be written, nothing is printed as if all went well.
+    if (want_svg && !write_output_file("grasp", svg, grasp_svg(svg_object(src.name, src.object), rep))) {
+        fcg_plan_result_destroy(r);
+        fcg_object_destroy(src.object);
+        return kExitBadInput;
+    }
     if (p.json) print_report_json(rep);
     else print_report_human(rep);
     const size_t ng = rep.grasps.size();
