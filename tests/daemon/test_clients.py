@@ -43,6 +43,14 @@ def test_request_prints_what_grasp_prints(daemon, tmp_path):
     strip = lambda out: [line for line in out.splitlines() if not line.startswith("time:")]  # noqa: E731
     assert strip(human_remote.stdout) == strip(human_local.stdout)
     assert len(strip(human_remote.stdout)) > 5
+    # --svg: the same picture as fcg-tool grasp draws (no timings in it).
+    local_svg, remote_svg = tmp_path / "local.svg", tmp_path / "remote.svg"
+    assert run("grasp", cube, "--mu", "0.4", "--svg", str(local_svg)).returncode == 0
+    r = request(daemon, cube, "--mu", "0.4", "--svg", str(remote_svg))
+    assert r.returncode == 0, r.stderr
+    assert remote_svg.read_bytes() == local_svg.read_bytes() and b'class="contact' in local_svg.read_bytes()
+    r = request(daemon, cube, "--svg", str(tmp_path / "no-such-dir" / "x.svg"))
+    assert r.returncode == 2 and "cannot write" in r.stderr and r.stdout == ""  # refused before asking
 
 
 def test_request_no_grasp_and_error_answers(daemon, tmp_path):

@@ -17,7 +17,9 @@
 #include "fcgmsg_grasp_response_t.h"
 #include "grasp_report.h"
 #include "object_source.h"
+#include "output_file.h"
 #include "plan_args.h"
+#include "svg_writer.h"
 
 namespace fcg::tool {
 namespace {
@@ -128,12 +130,21 @@ bool fill_mesh(const std::string &mesh, bool send_inline, std::string &path, std
     return true;
 }
 
+// The answer as fcg-tool grasp --svg draws it.
+bool write_request_svg(const std::string &mesh, const GraspReport &rep, const std::string &file) {
+    ObjectSource src;
+    if (!load_object(mesh, src)) return false;
+    const std::string text = grasp_svg(svg_object(src.name, src.object), rep);
+    fcg_object_destroy(src.object);
+    return write_output_file("request", file, text);
+}
+
 }  // namespace
 
 void request_usage() {
     std::puts("usage: fcg-tool request [MESH] [--mu 0.25] [--types ...] [--max-grasps N] [--edge-margin L]\n"
               "                        [--time-budget S] [--max-face-sets N] [--inline] [--json]\n"
-              "                        [--lcm-url URL] [--channel-suffix S] [--timeout S] [--retry S]\n"
+              "                        [--lcm-url URL] [--channel-suffix S] [--timeout S] [--retry S] [--svg FILE]\n"
               "  Ask fcgd for grasps on MESH and print its answer like `fcg-tool grasp`. MESH is sent\n"
               "  as a path fcgd reads (made absolute), or with --inline as vertex and triangle arrays\n"
               "  (the built-in example always goes inline).\n"
@@ -142,6 +153,7 @@ void request_usage() {
               "  --channel-suffix S  the daemon's channel suffix\n"
               "  --timeout S      give up after S seconds (default 10)\n"
               "  --retry S        send the request again (same id) every S seconds until answered (default 1)\n"
+              "  --svg FILE       also write the picture `fcg-tool grasp --svg` draws (the mesh is loaded here)\n"
               "  Exit codes: 0 grasps, 3 no force-closure grasp, 2 bad input or an error answer,\n"
               "  4 no answer within --timeout.");
 }
@@ -151,7 +163,8 @@ int request_command(const std::vector<std::string> &args) {
     std::string url, suffix;
     double timeout = 10, retry = 1;
     uint64_t max_grasps = 0;
-    bool send_inline = false;
+    bool send_inline = false, want_svg = false;
+    std::string svg;
     const auto extra = [&](const std::string &flag, const std::function<bool(std::string &)> &value) -> int {
         std::string v;
         if (flag == "--inline") send_inline = true;
@@ -160,6 +173,7 @@ int request_command(const std::vector<std::string> &args) {
         else if (flag == "--timeout") return value(v) && parse_number("request", flag, v, timeout) ? 1 : -1;
         else if (flag == "--retry") return value(v) && parse_number("request", flag, v, retry) ? 1 : -1;
         else if (flag == "--max-grasps") return value(v) && parse_count("request", flag, v, 10000, max_grasps) ? 1 : -1;
+        else if (flag == "--svg") return (want_svg = true, value(svg)) ? 1 : -1;
         else return 0;
         return 1;
     };
@@ -172,6 +186,7 @@ int request_command(const std::vector<std::string> &args) {
         std::fprintf(stderr, "fcg-tool request: --timeout and --retry must be positive\n");
         return kExitBadInput;
     }
+    if (want_svg && !probe_output_file("request", svg)) return kExitBadInput;
     std::string path;
     std::vector<double> v;
     std::vector<int32_t> t;
@@ -245,11 +260,17 @@ int request_command(const std::vector<std::string> &args) {
         const std::string name = p.mesh.empty() ? std::string(kExampleName) : p.mesh;
         if (m.status == FCGMSG_GRASP_RESPONSE_T_OK || m.status == FCGMSG_GRASP_RESPONSE_T_NO_GRASP) {
             const GraspReport rep = report_of_response(name, p.mu, m);
-            if (p.json) print_report_json(rep);
-            else print_report_human(rep);
-            if (rep.grasps.empty() && p.json)
-                std::fprintf(stderr, "fcg-tool request: no force-closure grasp: %s\n", rep.reason.c_str());
-            exit_code = rep.grasps.empty() ? kExitNoGrasp : kExitOk;
+            // The picture draws the mesh as loaded here: the faces (and ids)
+            // fcgd found, since both load it with the library's defaults.
+            if (want_svg && !write_request_svg(p.mesh, rep, svg)) {
+                exit_code = kExitBadInput;
+            } else {
+                if (p.json) print_report_json(rep);
+                else print_report_human(rep);
+                if (rep.grasps.empty() && p.json)
+                    std::fprintf(stderr, "fcg-tool request: no force-closure grasp: %s\n", rep.reason.c_str());
+                exit_code = rep.grasps.empty() ? kExitNoGrasp : kExitOk;
+            }
         } else {
             std::fprintf(stderr, "fcg-tool request: fcgd answered %s: %s\n", status_name(m.status), m.status_message);
             exit_code = kExitBadInput;
