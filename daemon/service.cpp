@@ -242,11 +242,12 @@ bool Service::run() {
             if (now >= deadline && !cut_searches_.load()) {
                 // Grace is over: running searches stop where they are and
                 // are answered with what they found (complete = false); they
-                // notice within 0.05 s plus one face set. Whatever is not
-                // done after a last half second (a mesh still loading) is
-                // abandoned.
+                // notice within 0.05 s plus one face set, then rank, build
+                // and verify their grasps. Whatever is not done 0.8 s later
+                // (a mesh still loading, a long verification) is abandoned,
+                // within the documented bound of grace + 1 s.
                 cut_searches_.store(true);
-                deadline = now + std::chrono::milliseconds(500);
+                deadline = now + std::chrono::milliseconds(800);
                 log(LogLevel::kInfo, "grace period over: cutting %d running requests short", pool_->running());
             } else if (now >= deadline) {
                 publish_status();

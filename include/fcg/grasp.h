@@ -50,7 +50,8 @@ typedef struct fcg_plan_options {
     uint64_t max_face_sets;    /* stop after examining this many face sets; 0: no limit */
     fcg_progress_cb progress;  /* NULL (default): no progress reports */
     void *progress_payload;    /* passed to progress as is */
-    double progress_interval_s; /* seconds between reports, finite and > 0; default 0.25 */
+    double progress_interval_s; /* seconds between reports, finite and > 0 when progress is
+                                   set; default 0.25 */
 } fcg_plan_options;
 
 FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_size);

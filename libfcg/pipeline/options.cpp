@@ -28,7 +28,7 @@ Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions
     if (o.center_of_mass && !o.center_of_mass->allFinite()) bad("center_of_mass must be finite");
     if (!std::isfinite(o.time_budget_s) || o.time_budget_s < 0)
         bad("time_budget_s must be finite and >= 0 (0: no budget)");
-    if (!std::isfinite(o.progress_interval_s) || !(o.progress_interval_s > 0))
+    if (o.progress && (!std::isfinite(o.progress_interval_s) || !(o.progress_interval_s > 0)))
         bad("progress_interval_s must be finite and > 0 (seconds)");
     if (!(object.length_scale > 0) || !std::isfinite(object.length_scale))
         bad("object has no valid length scale");

@@ -38,7 +38,7 @@ struct PlanOptions {
     unsigned threads = 0;                 // 0: all cores; results identical for any count
     double time_budget_s = 0;             // 0: none
     uint64_t max_face_sets = 0;           // 0: no cap
-    // Called about every progress_interval_s (wall clock, > 0) while face
+    // Called about every progress_interval_s (wall clock, > 0 when set) while face
     // sets are examined, by one worker at a time; returning true stops the
     // search as a time budget would (incomplete, ranked over what was seen).
     std::function<bool(const SearchProgress &)> progress;

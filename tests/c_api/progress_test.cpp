@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <thread>
 #include <vector>
 
 #include "test_support.h"
@@ -22,6 +24,7 @@ struct Recorder {
     std::mutex m;
     std::vector<Report> reports;
     unsigned stop_at = 0;
+    unsigned sleep_us = 0;  // time each report takes
     std::atomic<int> inside{0}, most_inside{0};
 };
 
@@ -37,6 +40,7 @@ int record(uint64_t examined, uint64_t total, uint64_t valid, double elapsed_s, 
         rec->reports.push_back({examined, total, valid, elapsed_s});
         calls = rec->reports.size();
     }
+    if (rec->sleep_us) std::this_thread::sleep_for(std::chrono::microseconds(rec->sleep_us));
     --rec->inside;
     return rec->stop_at != 0 && calls >= rec->stop_at;
 }
@@ -101,13 +105,17 @@ TEST(Progress, ReportsAndStopsTheSearch) {
     fcg_object_destroy(obj);
 }
 
-TEST(Progress, ReportsChangeNothingWhenTheyLetTheSearchRun) {
-    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
+TEST(Progress, ReportsChangeNothingAndNeverOverlap) {
+    // 2,000 sets of the example on two workers, a report due before nearly
+    // every set and each report taking 100 us: without the one-at-a-time
+    // gate two reports would overlap many times over.
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::rhombicuboctahedron(1));
     ASSERT_NE(obj, nullptr);
     fcg_plan_options o;
     ASSERT_EQ(fcg_plan_options_init(&o, sizeof o), FCG_OK);
     o.mu = 0.25;
     o.threads = 2;
+    o.max_face_sets = 2000;
     fcg_plan_result *r = nullptr;
     ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
     const auto want = fcg::test::grasps_of(r);
@@ -115,21 +123,22 @@ TEST(Progress, ReportsChangeNothingWhenTheyLetTheSearchRun) {
     ASSERT_FALSE(want.empty());
 
     Recorder rec;
+    rec.sleep_us = 100;
     o.progress = record;
     o.progress_payload = &rec;
-    o.progress_interval_s = 1e-6;  // a report before nearly every set
+    o.progress_interval_s = 1e-6;
     ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
     const fcg_plan_stats s = stats_of(r);
-    EXPECT_EQ(s.complete, 1u);
-    EXPECT_FALSE(rec.reports.empty());
-    EXPECT_EQ(rec.most_inside.load(), 1);  // two workers, one report at a time
-    for (const Report &p : rec.reports) EXPECT_LT(p.examined, 15u);  // reports come before a set
+    EXPECT_EQ(s.face_sets_examined, 2000u);
+    EXPECT_GT(rec.reports.size(), 50u);
+    EXPECT_EQ(rec.most_inside.load(), 1);
+    for (const Report &p : rec.reports) EXPECT_LT(p.examined, 2000u);  // reports come before a set
     fcg::test::expect_same_grasps(fcg::test::grasps_of(r), want);
     fcg_plan_result_destroy(r);
     fcg_object_destroy(obj);
 }
 
-TEST(Progress, IntervalMustBeFiniteAndPositive) {
+TEST(Progress, IntervalMustBeFiniteAndPositiveWhenThereIsACallback) {
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
     ASSERT_NE(obj, nullptr);
     for (double bad : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
@@ -138,6 +147,12 @@ TEST(Progress, IntervalMustBeFiniteAndPositive) {
         o.mu = 0.25;
         o.progress_interval_s = bad;
         fcg_plan_result *r = nullptr;
+        EXPECT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK) << bad << ": no callback, nothing to time";
+        fcg_plan_result_destroy(r);
+        Recorder rec;
+        o.progress = record;
+        o.progress_payload = &rec;
+        r = nullptr;
         EXPECT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_E_INVALID_ARGUMENT) << bad;
         EXPECT_CONTAINS(fcg_last_error(), "progress_interval_s");
         EXPECT_EQ(r, nullptr);

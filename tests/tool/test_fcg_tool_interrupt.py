@@ -2,9 +2,11 @@
 on how to stop, and Ctrl-C (SIGINT) stopping the search with the best grasps
 of the sets examined so far, each checked independently."""
 import json
+import queue
 import re
 import signal
 import subprocess
+import threading
 
 from conftest import run
 from fcg_meshes import prism_obj
@@ -26,35 +28,49 @@ def prism(tmp_path):
 
 def test_progress_reports_on_request_and_silence_otherwise(tool, tmp_path):
     mesh = prism(tmp_path)
-    args = ["grasp", mesh, "--edge-margin", "0.002", "--threads", "1", "--max-face-sets", "3000"]
+    args = ["grasp", mesh, "--edge-margin", "0.002", "--threads", "1", "--max-face-sets", "600"]
     quiet = run(tool, *args)
     assert quiet.returncode == 0, quiet.stderr
     assert quiet.stderr == ""  # stderr is not a terminal: no reports unless asked
     loud = run(tool, *args, "--progress")
     assert loud.returncode == 0, loud.stderr
     lines = loud.stderr.splitlines()
-    assert lines, "no progress report in a search of about a second"
+    assert lines, "no progress report in a search of half a second or more"
     seen = [0, 0]
     for line in lines:
         m = PROGRESS.match(line)
         assert m, line  # no hint either: the search has a cap
         examined, total, valid = int(m.group(1)), int(m.group(2)), int(m.group(3))
-        assert total == SETS and valid <= examined < 3000
+        assert total == SETS and valid <= examined < 600
         assert examined >= seen[0] and valid >= seen[1]
         seen = [examined, valid]
     drop_time = lambda text: [l for l in text.splitlines() if not l.startswith("time:")]  # noqa: E731
     assert drop_time(loud.stdout) == drop_time(quiet.stdout)
 
 
+def first_stderr_line(p, timeout=60):
+    """p's first line on stderr, or None after timeout seconds."""
+    lines = queue.Queue()
+    threading.Thread(target=lambda: lines.put(p.stderr.readline()), daemon=True).start()
+    try:
+        return lines.get(timeout=timeout)
+    except queue.Empty:
+        return None
+
+
+def start_long_search(tool, mesh, preexec_fn=None):
+    return subprocess.Popen([tool, "grasp", mesh, "--edge-margin", "0.002", "--json", "--threads", "2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=preexec_fn)
+
+
 def test_ctrl_c_stops_the_search_and_prints_the_best_grasps_so_far(tool, tmp_path):
     mesh = prism(tmp_path)
-    p = subprocess.Popen([tool, "grasp", mesh, "--edge-margin", "0.002", "--json", "--threads", "2"],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    p = start_long_search(tool, mesh)
     try:
         # Without a cap or budget, a long search says once how to stop it.
-        hint = p.stderr.readline()
-        assert re.match(rf"^fcg-tool grasp: {SETS} face sets to examine, about .* left at this pace; "
-                        r"Ctrl-C stops the search", hint), hint
+        hint = first_stderr_line(p)
+        assert hint and re.match(rf"^fcg-tool grasp: {SETS} face sets to examine, about .* left at this pace; "
+                                 r"Ctrl-C stops the search", hint), hint
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=120)
     finally:
@@ -68,3 +84,22 @@ def test_ctrl_c_stops_the_search_and_prints_the_best_grasps_so_far(tool, tmp_pat
     assert s["complete"] is False
     assert s["face_sets"] == int(m.group(1)) and int(m.group(2)) == SETS and 0 < s["face_sets"] < SETS
     check_grasps(tool, mesh, doc)
+
+
+def test_an_ignored_sigint_stays_ignored(tool, tmp_path):
+    # A background job of a script starts with SIGINT ignored: Ctrl-C at the
+    # terminal must not stop it, and neither does a SIGINT sent to it.
+    mesh = prism(tmp_path)
+    p = start_long_search(tool, mesh, preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    try:
+        hint = first_stderr_line(p)
+        assert hint and "face sets to examine" in hint and "Ctrl-C" not in hint, hint
+        p.send_signal(signal.SIGINT)
+        try:
+            p.wait(timeout=2)
+        except subprocess.TimeoutExpired:
+            pass
+        assert p.poll() is None, "an ignored SIGINT stopped the search"
+    finally:
+        p.kill()
+        p.communicate()

@@ -238,15 +238,16 @@ def test_unwritable_svg_path(tool, tmp_path):
     # The path is checked before planning: a bad --mu is not reached.
     r = run(tool, "grasp", mesh, "--mu", "-1", "--svg", "/nonexistent-dir/x.svg")
     assert r.returncode == 2 and "/nonexistent-dir/x.svg" in r.stderr and "mu" not in r.stderr
-    # The temporary file can be made but not renamed over a directory: the
-    # failure comes after planning, still nothing is printed and no .tmp is left.
+    # A directory is refused before planning too, and nothing is left behind.
     target = tmp_path / "adir"
     target.mkdir()
-    r = run(tool, "grasp", mesh, "--svg", str(target))
-    assert r.returncode == 2 and r.stdout == "" and str(target) in r.stderr
-    assert target.is_dir() and not os.path.exists(str(target) + ".tmp")
-    r = run(tool, "faces", mesh, "--svg", str(target))
-    assert r.returncode == 2 and r.stdout == "" and not os.path.exists(str(target) + ".tmp")
+    for cmd in ("grasp", "faces"):
+        r = run(tool, cmd, mesh, "--svg", str(target))
+        assert r.returncode == 2 and r.stdout == "" and str(target) in r.stderr and "Is a directory" in r.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["adir", "cube.obj"]
+    # The next option is not taken as the file name.
+    r = run(tool, "grasp", mesh, "--svg", "--json")
+    assert r.returncode == 2 and r.stdout == "" and "needs a file name, got '--json'" in r.stderr
     # '-' is refused, as is a missing value.
     for cmd in ("grasp", "faces"):
         r = run(tool, cmd, mesh, "--svg", "-")
@@ -301,3 +302,48 @@ def test_faces_svg_of_the_example(tool, tmp_path):
         assert ids - unsure == seen
         labelled += ids
     assert sorted(labelled) == list(range(26))
+
+
+def test_temporary_files_are_private_and_cleaned_up(tool, tmp_path):
+    # The picture goes through a new temporary file (mkstemp): a file of the
+    # user's named like the old fixed temporary name, or a link there, is
+    # never touched, and only the picture is left.
+    mesh = write_mesh(tmp_path, "cube.obj")
+    keep = tmp_path / "keep.txt"
+    keep.write_text("mine")
+    (tmp_path / "out.svg.tmp").symlink_to(keep)
+    for cmd in ("grasp", "faces"):
+        r = run(tool, cmd, mesh, "--svg", str(tmp_path / "out.svg"))
+        assert r.returncode == 0, r.stderr
+        assert keep.read_text() == "mine"
+        assert sorted(p.name for p in tmp_path.iterdir()) == ["cube.obj", "keep.txt", "out.svg", "out.svg.tmp"]
+        ET.parse(tmp_path / "out.svg")
+        assert oct((tmp_path / "out.svg").stat().st_mode & 0o777) == oct(0o666 & ~current_umask())
+
+
+def current_umask():
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def test_mesh_names_are_escaped_in_the_picture_and_the_json(tool, tmp_path):
+    # Markup characters escaped; bytes that start no well-formed UTF-8
+    # sequence (a surrogate, an overlong form) and U+FFFE replaced by U+FFFD:
+    # both documents parse as strict UTF-8, whatever the file is called.
+    r4 = "\ufffd"
+    for raw, shown in ((b"a&b<c>\"d'.obj", "a&b<c>\"d'.obj"), (b"sur\xed\xa0\x80.obj", "sur" + 3 * r4 + ".obj"),
+                       (b"ov\xc0\xaf.obj", "ov" + 2 * r4 + ".obj"), (b"nc\xef\xbf\xbe.obj", "nc" + r4 + ".obj"),
+                       ("é✓😀.obj".encode(), "é✓😀.obj")):
+        mesh = os.path.join(os.fsencode(tmp_path), raw)
+        with open(mesh, "w") as f:
+            f.write(CUBE_OBJ)
+        svg = tmp_path / "named.svg"
+        r = subprocess.run([tool, "grasp", mesh, "--json", "--svg", str(svg)], capture_output=True, timeout=120)
+        assert r.returncode == 0, r.stderr
+        root = ET.fromstring(svg.read_bytes().decode("utf-8"))  # strict UTF-8, well-formed XML
+        assert root.get("data-mesh").endswith("/" + shown), (raw, root.get("data-mesh"))
+        captions = " ".join(t.text or "" for t in root.iter(SVG + "text"))
+        assert shown in captions, (raw, captions)
+        if raw != b"nc\xef\xbf\xbe.obj":  # U+FFFE is fine in JSON text
+            assert json.loads(r.stdout.decode("utf-8"))["mesh"].endswith("/" + shown), raw

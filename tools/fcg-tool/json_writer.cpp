@@ -3,27 +3,38 @@
 #include <cstdio>
 
 #include "number_text.h"
+#include "utf8.h"
 
 namespace fcg::tool {
 
+// JSON text is UTF-8: a byte that starts no well-formed sequence (a file
+// name is just bytes) becomes U+FFFD rather than invalid output.
 std::string json_escape(const std::string &s) {
     std::string out = "\"";
-    for (unsigned char c : s) {
-        switch (c) {
+    for (size_t i = 0; i < s.size();) {
+        uint32_t cp = 0;
+        const size_t len = utf8_sequence(s, i, cp);
+        if (len == 0) {
+            out += kReplacementCharacter;
+            ++i;
+            continue;
+        }
+        switch (cp) {
             case '"': out += "\\\""; break;
             case '\\': out += "\\\\"; break;
             case '\n': out += "\\n"; break;
             case '\r': out += "\\r"; break;
             case '\t': out += "\\t"; break;
             default:
-                if (c < 0x20) {
+                if (cp < 0x20) {
                     char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\u%04x", c);
+                    std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
                     out += buf;
                 } else {
-                    out += static_cast<char>(c);
+                    out.append(s, i, len);
                 }
         }
+        i += len;
     }
     return out + "\"";
 }

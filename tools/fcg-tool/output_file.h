@@ -1,6 +1,7 @@
 // Files fcg-tool writes besides stdout (the --svg pictures), written whole or
-// not at all: the text goes to PATH.tmp, which is then renamed to PATH (an
-// atomic replacement on POSIX file systems), and PATH.tmp is removed on any
+// not at all: the text goes to a new temporary file PATH.XXXXXX (mkstemp:
+// exclusive, never a link or a file of the user's), which is then renamed to
+// PATH (an atomic replacement on POSIX file systems) and removed on any
 // failure. Errors go to stderr as "fcg-tool CMD: cannot write PATH: reason".
 #pragma once
 
@@ -9,11 +10,11 @@
 namespace fcg::tool {
 
 // Checks, before any long work, that PATH can be written: refuses "-" and ""
-// (stdout carries the report), then creates PATH.tmp and removes it again, so
-// that an interrupted run leaves nothing behind.
+// (stdout carries the report) and a directory, then creates a temporary file
+// beside it and removes it again, so that an interrupted run leaves nothing.
 bool probe_output_file(const char *cmd, const std::string &path);
 
-// Writes text to PATH.tmp and renames it to PATH.
+// Writes text to a temporary file beside PATH and renames it to PATH.
 bool write_output_file(const char *cmd, const std::string &path, const std::string &text);
 
 }  // namespace fcg::tool

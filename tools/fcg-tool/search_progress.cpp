@@ -8,6 +8,8 @@
 
 #include <unistd.h>
 
+#include "number_text.h"
+
 namespace fcg::tool {
 
 namespace {
@@ -17,18 +19,17 @@ namespace {
 std::atomic<int> g_interrupted{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free flag");
 struct sigaction g_previous;
+bool g_installed = false;
 
 extern "C" void on_sigint(int) { g_interrupted.store(1); }
 
 // A duration for people: 0.4 s, 12 s, 3.5 min, 2.1 h, 4.0 days.
 std::string duration_text(double s) {
-    char buf[32];
-    if (s < 10) std::snprintf(buf, sizeof buf, "%.1f s", s);
-    else if (s < 120) std::snprintf(buf, sizeof buf, "%.0f s", s);
-    else if (s < 7200) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-    else if (s < 172800) std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
-    else std::snprintf(buf, sizeof buf, "%.1f days", s / 86400);
-    return buf;  // the tool never sets a locale: '.' is the decimal point
+    if (s < 10) return fixed_text(s, 1) + " s";
+    if (s < 120) return fixed_text(s, 0) + " s";
+    if (s < 7200) return fixed_text(s / 60, 1) + " min";
+    if (s < 172800) return fixed_text(s / 3600, 1) + " h";
+    return fixed_text(s / 86400, 1) + " days";
 }
 
 // Expected to take longer than this: say how to stop it.
@@ -44,14 +45,22 @@ SearchWatch::SearchWatch(const char *cmd, bool show, double interval_s, uint64_t
       cap_(max_face_sets),
       budget_s_(time_budget_s) {
     g_interrupted.store(0);
+    // A SIGINT ignored on entry (a background job of a script) stays ignored.
+    g_installed = sigaction(SIGINT, nullptr, &g_previous) == 0 && g_previous.sa_handler != SIG_IGN;
+    if (!g_installed) return;
     struct sigaction sa = {};
     sa.sa_handler = on_sigint;
     sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESETHAND;  // the second Ctrl-C gets the default action
-    sigaction(SIGINT, &sa, &g_previous);
+    // The second Ctrl-C gets the default action; the progress reports'
+    // writes are restarted rather than failing with EINTR.
+    sa.sa_flags = SA_RESETHAND | SA_RESTART;
+    sigaction(SIGINT, &sa, nullptr);
 }
 
-SearchWatch::~SearchWatch() { sigaction(SIGINT, &g_previous, nullptr); }
+SearchWatch::~SearchWatch() {
+    if (g_installed) sigaction(SIGINT, &g_previous, nullptr);
+    g_installed = false;
+}
 
 void SearchWatch::attach(fcg_plan_options &o) {
     o.progress = &SearchWatch::report;
@@ -73,16 +82,20 @@ int SearchWatch::report(uint64_t examined, uint64_t total, uint64_t valid, doubl
     const std::string eta = left >= 0 ? ", about " + duration_text(left) + " left" : "";
     if (!w->hinted_ && w->cap_ == 0 && w->budget_s_ == 0 && left > kLongSearchS) {
         w->hinted_ = true;
-        std::fprintf(stderr, "%sfcg-tool %s: %llu face sets to examine%s at this pace; Ctrl-C stops the search and "
-                     "prints the best grasps found so far (or use --time-budget S, --max-face-sets N)\n",
-                     w->line_open_ ? "\r\033[K" : "", w->cmd_, static_cast<unsigned long long>(total), eta.c_str());
+        const char *how = g_installed ? "Ctrl-C stops the search and prints the best grasps found so far (or use "
+                                        "--time-budget S, --max-face-sets N)"
+                                      : "--time-budget S or --max-face-sets N stop it early";
+        std::fprintf(stderr, "%sfcg-tool %s: %llu face sets to examine%s at this pace; %s\n",
+                     w->line_open_ ? "\r\033[K" : "", w->cmd_, static_cast<unsigned long long>(total), eta.c_str(),
+                     how);
         w->line_open_ = false;
     }
     if (w->show_) {
         const double pct = total ? 100.0 * static_cast<double>(examined) / static_cast<double>(total) : 100.0;
-        std::fprintf(stderr, "%sfcg-tool %s: %llu of %llu face sets (%.1f%%), %llu valid, %s%s%s",
+        std::fprintf(stderr, "%sfcg-tool %s: %llu of %llu face sets (%s%%), %llu valid, %s%s%s",
                      w->tty_ ? "\r\033[K" : "", w->cmd_, static_cast<unsigned long long>(examined),
-                     static_cast<unsigned long long>(total), pct, static_cast<unsigned long long>(valid),
+                     static_cast<unsigned long long>(total), fixed_text(pct, 1).c_str(),
+                     static_cast<unsigned long long>(valid),
                      duration_text(elapsed_s).c_str(), eta.c_str(), w->tty_ ? "" : "\n");
         w->line_open_ = w->tty_;
     }
@@ -99,6 +112,9 @@ void SearchWatch::finish(const fcg_plan_stats &stats) {
                      "examined\n",
                      cmd_, static_cast<unsigned long long>(stats.face_sets_examined),
                      static_cast<unsigned long long>(stats.face_sets_total));
+    else if (interrupted())  // after the last set (or before the first report): nothing was cut short
+        std::fprintf(stderr, "fcg-tool %s: Ctrl-C came when every face set had been examined: the results are "
+                     "complete\n", cmd_);
     std::fflush(stderr);
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "number_text.h"
+#include "xml_text.h"
 
 namespace fcg::tool {
 namespace {
@@ -42,33 +43,6 @@ std::string num(double d) {
 std::string xy(const Point2 &p) { return num(p.x) + "," + num(p.y); }
 std::string exact3(const double v[3]) {
     return shortest_text(v[0]) + " " + shortest_text(v[1]) + " " + shortest_text(v[2]);
-}
-
-// Text for XML content and attribute values: markup characters escaped,
-// control characters and bytes that are not UTF-8 replaced by '?'.
-std::string xml_text(const std::string &s) {
-    std::string out;
-    for (size_t i = 0; i < s.size();) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-        for (size_t k = 1; len && k < len; ++k)
-            if (i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) >> 6) != 2) len = 0;
-        if (len == 0 || (len == 1 && c < 0x20)) {
-            out += '?';
-            ++i;
-            continue;
-        }
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
-            default: out.append(s, i, len);
-        }
-        i += len;
-    }
-    return out;
 }
 
 std::string base_name(const std::string &path) {
