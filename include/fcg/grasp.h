@@ -23,10 +23,12 @@ typedef enum fcg_grasp_type {
  * examined so far of face_sets_total, how many of them are valid by
  * position, and wall-clock seconds since fcg_plan_grasps() started. Return 0
  * to go on, non-zero to stop the search now: it then ends as a time budget
- * would (complete = 0; grasps and Q from the sets examined). Called from one
- * of the search's threads, never from two at once, about every
- * progress_interval_s; a search shorter than that may never call it. It must
- * not throw (C++) or longjmp out, and should return quickly. */
+ * would (complete = 0; grasps and Q from the sets examined): it takes effect
+ * before the next face set, and the ranking, contacts and verification of the
+ * sets examined still run. Called from one of the search's threads, never
+ * from two at once, about every progress_interval_s while face sets are
+ * examined; a search shorter than that may never call it. It must not throw
+ * (C++) or longjmp out, and should return quickly. */
 typedef int (*fcg_progress_cb)(uint64_t face_sets_examined, uint64_t face_sets_total,
                                uint64_t face_sets_valid, double elapsed_s, void *payload);
 

@@ -26,7 +26,8 @@
 // segment, a point) and can be clipped further, intersected, projected.
 //
 // Values are immutable after construction; all functions are re-entrant and
-// hold no global state, so polytopes may be shared across threads.
+// share no state between threads (the clipper's working buffers are
+// per-thread), so polytopes may be shared across threads.
 #pragma once
 
 #include <optional>
