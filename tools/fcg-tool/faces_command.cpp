@@ -147,7 +147,8 @@ void faces_usage() {
               "  --svg FILE   also write a picture of the object with the id of each face seen,\n"
               "               from two opposite orthographic views (azimuth 35 deg about +z,\n"
               "               elevation 30 deg, and azimuth 215, elevation -30): the ids that\n"
-              "               fcg-tool grasp prints. Written to a new FILE.XXXXXX, then renamed; '-' is refused.");
+              "               fcg-tool grasp prints. Written to a new temporary file beside FILE, then\n"
+              "               renamed; '-' is refused.");
 }
 
 int faces_command(const std::vector<std::string> &args) {

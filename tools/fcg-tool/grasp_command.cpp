@@ -1,9 +1,9 @@
 // fcg-tool grasp: plan four-finger force-closure grasps and print them.
+#include <unistd.h>
+
 #include <cstdio>
 #include <functional>
 #include <string>
-
-#include <unistd.h>
 #include <vector>
 
 #include <fcg/fcg.h>
@@ -38,8 +38,8 @@ void grasp_usage() {
               "                   that shows the most contacts, then spreads them most (grasps on one\n"
               "                   face set share it). With no grasp: the object and the reason. Its\n"
               "                   data- attributes map the drawing back to file coordinates (README).\n"
-              "                   Written to a new FILE.XXXXXX, then renamed; FILE is checked before\n"
-              "                   planning; '-' is refused (stdout has the report).\n"
+              "                   Written to a new temporary file beside FILE, then renamed; FILE is\n"
+              "                   checked before planning; '-' is refused (stdout has the report).\n"
               "  --progress       report the search's progress on stderr (the default when stderr is a terminal)\n"
               "  Ctrl-C stops the search early and prints the best grasps of the face sets examined so far\n"
               "  (\"complete\": false in the JSON); a second Ctrl-C kills the process.\n"

@@ -1,5 +1,5 @@
 // Files fcg-tool writes besides stdout (the --svg pictures), written whole or
-// not at all: the text goes to a new temporary file PATH.XXXXXX (mkstemp:
+// not at all: the text goes to a new temporary file beside PATH (mkstemp:
 // exclusive, never a link or a file of the user's), which is then renamed to
 // PATH (an atomic replacement on POSIX file systems) and removed on any
 // failure. Errors go to stderr as "fcg-tool CMD: cannot write PATH: reason".
