@@ -41,6 +41,8 @@ struct Options {
     bool json = false;
     bool quick = false;
     bool first = true;   // measure the time to the first verified grasp
+    bool anytime = false;  // the best epsilon found after 1, 3, 10, ... face sets
+    uint64_t anytime_limit = 20000;  // only objects whose complete search is at most this many sets
     bool repeat_given = false;
 };
 
@@ -136,6 +138,16 @@ struct Row {
     std::string first_status;  // "found", "none" (no grasp within the caps), "skipped"
     double first_s = NAN;
     uint64_t first_cap = 0;
+    // --anytime: capped searches against the complete one (the last entry).
+    struct Anytime {
+        uint64_t cap = 0;           // 0: no cap (the complete search)
+        uint64_t examined = 0;
+        double total_s = NAN;       // median plan time
+        double top_epsilon = NAN;   // epsilon of the first grasp returned (the best by Q)
+        double best_epsilon = NAN;  // largest epsilon among the grasps returned
+    };
+    std::vector<Anytime> anytime;
+    std::string anytime_status;  // "", "done", "too-large", "none" (the complete search found no grasp)
 };
 
 bool plan_once(const fcg_object *obj, const Options &o, double margin, uint64_t cap, fcg_plan_stats *st,
@@ -166,6 +178,51 @@ bool plan_once(const fcg_object *obj, const Options &o, double margin, uint64_t 
         if (*count > 0) fcg_plan_result_grasp(best, res, 0);
     }
     fcg_plan_result_destroy(res);
+    return true;
+}
+
+// One plan with the given cap and no time budget: the epsilons of the
+// grasps returned (grasps for the best face set, fcg_plan_options' default).
+bool plan_anytime(const fcg_object *obj, const Options &o, double margin, uint64_t cap, Row::Anytime *a,
+                  std::string *err) {
+    fcg_plan_options po;
+    fcg_plan_options_init(&po, sizeof po);
+    po.mu = o.mu;
+    po.max_face_sets = cap;
+    po.edge_margin = margin;
+    po.time_budget_s = 0;
+    po.threads = o.threads;
+    std::vector<double> times;
+    for (int k = 0; k < o.repeat; ++k) {
+        fcg_plan_result *res = nullptr;
+        const fcg_status s = fcg_plan_grasps(&res, obj, &po);
+        if (s != FCG_OK || !res) {
+            *err = std::string("fcg_plan_grasps: ") + fcg_status_string(s) + ": " + fcg_last_error();
+            return false;
+        }
+        fcg_plan_stats st;
+        std::memset(&st, 0, sizeof st);
+        st.struct_size = sizeof st;
+        fcg_plan_result_stats(&st, res);
+        times.push_back(st.time_total_s);
+        if (k == 0) {
+            // Results do not depend on timing (no budget), so one run's grasps stand for all.
+            a->cap = cap;
+            a->examined = st.face_sets_examined;
+            size_t count = 0;
+            fcg_plan_result_grasp_count(&count, res);
+            for (size_t i = 0; i < count; ++i) {
+                fcg_grasp g;
+                std::memset(&g, 0, sizeof g);
+                g.struct_size = sizeof g;
+                fcg_plan_result_grasp(&g, res, i);
+                if (i == 0) a->top_epsilon = g.epsilon;
+                if (!(a->best_epsilon >= g.epsilon)) a->best_epsilon = g.epsilon;
+            }
+        }
+        fcg_plan_result_destroy(res);
+    }
+    a->total_s = median(times);
     return true;
 }
 
@@ -284,6 +341,32 @@ Row bench_one(const Item &it, const Options &o) {
             if (st.complete || st.face_sets_examined < c || c >= limit) break;
         }
     }
+
+    // How close a capped search gets to the complete one: caps 1, 3, 10, 30, ...
+    if (o.anytime) {
+        const uint64_t total = r.sets_searched_total;
+        if (total > o.anytime_limit) {
+            r.anytime_status = "too-large";
+        } else {
+            Row::Anytime full;
+            std::string err;
+            if (!plan_anytime(obj, o, it.edge_margin, 0, &full, &err)) {
+                r.anytime_status = "error: " + err;
+            } else if (std::isnan(full.best_epsilon)) {
+                r.anytime_status = "none";
+            } else {
+                r.anytime_status = "done";
+                for (uint64_t decade = 1; decade < total; decade *= 10)
+                    for (uint64_t cap : {decade, 3 * decade}) {
+                        if (cap >= total) break;
+                        Row::Anytime a;
+                        if (!plan_anytime(obj, o, it.edge_margin, cap, &a, &err)) break;
+                        r.anytime.push_back(a);
+                    }
+                r.anytime.push_back(full);
+            }
+        }
+    }
     fcg_object_destroy(obj);
     return r;
 }
@@ -319,6 +402,34 @@ unsigned core_count() {
     const long n = sysconf(_SC_NPROCESSORS_ONLN);
     if (n > 0) return unsigned(n);
     return std::thread::hardware_concurrency();
+}
+
+void print_anytime(const std::vector<Row> &rows, const Options &o) {
+    std::printf("\nanytime (searches capped at 1, 3, 10, 30, ... face sets against the complete search;"
+                " no time budget; grasps for the best face set)\n");
+    std::printf("%-20s %4s %8s %9s %10s %11s %12s %10s\n", "object", "F", "cap", "examined", "total ms",
+                "top eps", "best eps", "of complete");
+    for (const Row &r : rows) {
+        if (!r.error.empty()) continue;
+        if (r.anytime_status != "done") {
+            std::printf("%-20s %4llu %s\n", r.name.c_str(), (unsigned long long)r.faces,
+                        r.anytime_status == "too-large"
+                            ? ("skipped: " + std::to_string(r.sets_searched_total) + " face sets > --anytime-limit " +
+                               std::to_string(o.anytime_limit)).c_str()
+                            : r.anytime_status == "none" ? "the complete search finds no grasp"
+                                                         : r.anytime_status.c_str());
+            continue;
+        }
+        const double ref = r.anytime.back().best_epsilon;
+        for (const Row::Anytime &a : r.anytime)
+            std::printf("%-20s %4llu %8s %9llu %10s %11s %12s %10s\n", r.name.c_str(), (unsigned long long)r.faces,
+                        a.cap ? std::to_string(a.cap).c_str() : "all", (unsigned long long)a.examined,
+                        ms(a.total_s).c_str(), fmt("%.5f", a.top_epsilon).c_str(), fmt("%.5f", a.best_epsilon).c_str(),
+                        ref > 0 ? fmt("%.3f", a.best_epsilon / ref).c_str() : "-");
+    }
+    std::printf("top eps = epsilon of the first grasp returned (the best by Q among the sets examined);"
+                " best eps = the largest epsilon among the grasps returned; of complete = best eps / the"
+                " complete search's best eps. Q itself is not compared: it is relative to the sets examined.\n");
 }
 
 void print_table(const std::vector<Row> &rows, const Options &o) {
@@ -385,6 +496,7 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
                     fmt("%.2f", us).c_str(), fmt("%.4f", frac).c_str(),
                     fmt("%.3f", per_valid).c_str(), ms(r->t_wall).c_str());
     }
+    if (o.anytime) print_anytime(rows, o);
 }
 
 std::string jnum(double v) {
@@ -430,7 +542,7 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
                     "\"time_position_s\": %s, \"time_quality_s\": %s, \"time_contacts_s\": %s, "
                     "\"time_verification_s\": %s, \"time_total_s\": %s, \"time_wall_s\": %s, "
                     "\"face_sets_per_s\": %s,\n"
-                    "     \"first_grasp\": {\"status\": %s, \"time_s\": %s, \"face_set_cap\": %s}}",
+                    "     \"first_grasp\": {\"status\": %s, \"time_s\": %s, \"face_set_cap\": %s}",
                     (unsigned long long)r.faces, (unsigned long long)r.vertices,
                     (unsigned long long)r.triangles, (unsigned long long)r.faces_excluded,
                     (unsigned long long)r.sets_total, (unsigned long long)r.sets_searched_total,
@@ -448,6 +560,19 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
                     jnum(r.sets_per_s).c_str(), jstr(r.first_status).c_str(),
                     jnum(r.first_s).c_str(),
                     r.first_status == "found" ? std::to_string(r.first_cap).c_str() : "null");
+        if (o.anytime) {
+            std::printf(",\n     \"anytime\": {\"status\": %s, \"runs\": [", jstr(r.anytime_status).c_str());
+            for (size_t k = 0; k < r.anytime.size(); ++k) {
+                const Row::Anytime &a = r.anytime[k];
+                std::printf("%s{\"face_set_cap\": %s, \"face_sets_examined\": %llu, \"time_total_s\": %s, "
+                            "\"top_epsilon\": %s, \"best_epsilon\": %s}",
+                            k ? ", " : "", a.cap ? std::to_string(a.cap).c_str() : "null",
+                            (unsigned long long)a.examined, jnum(a.total_s).c_str(), jnum(a.top_epsilon).c_str(),
+                            jnum(a.best_epsilon).c_str());
+            }
+            std::printf("]}");
+        }
+        std::printf("}");
     }
     std::printf("\n  ]\n}\n");
 }
@@ -455,7 +580,7 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
 void usage(FILE *f) {
     std::fprintf(f,
                  "usage: fcg-bench [--repeat R] [--max-face-sets N] [--time-budget S] [--mu M]\n"
-                 "                 [--threads T] [--json] [--quick] [--no-first]\n"
+                 "                 [--threads T] [--json] [--quick] [--no-first] [--anytime [--anytime-limit N]]\n"
                  "  --repeat R         runs per object, medians reported (default 3; 1 with --quick)\n"
                  "  --max-face-sets N  cap on face sets examined per run, 0 = none (default 20000)\n"
                  "  --time-budget S    time budget per run in seconds, 0 = none (default 5)\n"
@@ -463,7 +588,10 @@ void usage(FILE *f) {
                  "  --threads T        fcg_plan_options.threads, 0 = all cores (default 0)\n"
                  "  --json             one JSON document instead of the table\n"
                  "  --quick            only objects up to 26 faces, 1 repeat (smoke run)\n"
-                 "  --no-first         do not measure the time to the first grasp\n");
+                 "  --no-first         do not measure the time to the first grasp\n"
+                 "  --anytime          also run searches capped at 1, 3, 10, 30, ... face sets and compare\n"
+                 "                     their grasps' epsilon with the complete search's (no time budget)\n"
+                 "  --anytime-limit N  ... on objects of at most N searchable face sets (default 20000)\n");
 }
 
 bool parse_args(int argc, char **argv, Options &o) {
@@ -482,6 +610,14 @@ bool parse_args(int argc, char **argv, Options &o) {
         if (a == "--json") o.json = true;
         else if (a == "--quick") o.quick = true;
         else if (a == "--no-first") o.first = false;
+        else if (a == "--anytime") o.anytime = true;
+        else if (a == "--anytime-limit") {
+            if (!value(v)) return false;
+            if (*v == '-') { std::fprintf(stderr, "fcg-bench: bad --anytime-limit %s\n", v); return false; }
+            const unsigned long long n = std::strtoull(v, &end, 10);
+            if (*end || !*v) { std::fprintf(stderr, "fcg-bench: bad --anytime-limit %s\n", v); return false; }
+            o.anytime_limit = n;
+        }
         else if (a == "-h" || a == "--help") { usage(stdout); std::exit(0); }
         else if (a == "--repeat") {
             if (!value(v)) return false;
