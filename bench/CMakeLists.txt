@@ -8,4 +8,4 @@ target_link_libraries(fcg-bench PRIVATE fcg fcg_shapes)
 # request done by the C API in-process. Run it inside a network namespace
 # (tools/in_netns.sh). Not a CTest test either.
 add_executable(fcgd-bench fcgd_bench.cpp)
-target_link_libraries(fcgd-bench PRIVATE fcg fcg_shapes fcgmsg Threads::Threads)
+target_link_libraries(fcgd-bench PRIVATE fcg fcg_shapes fcgmsg fcgmsg_decode Threads::Threads)

@@ -29,6 +29,7 @@
 #include "fcgmsg_daemon_status_t.h"
 #include "fcgmsg_grasp_request_t.h"
 #include "fcgmsg_grasp_response_t.h"
+#include "grasp_response_decode.h"
 #include "shapes.h"
 
 extern char **environ;
@@ -95,24 +96,32 @@ double plan_once(const fcg_object *obj, const fcg_plan_options &p) {
 
 struct Client {
     lcm_t *lcm = nullptr;
-    fcgmsg_grasp_response_t_subscription_t *sub = nullptr;
+    lcm_subscription_t *sub = nullptr;
     std::string reply, client_id;
     int64_t waiting = -1;
     int32_t status = -1;
-    static void on(const lcm_recv_buf_t *, const char *, const fcgmsg_grasp_response_t *m, void *u) {
+    // Replies decoded with every length checked; one that does not decode is
+    // said and ignored (the retry below asks again).
+    static void on(const lcm_recv_buf_t *rbuf, const char *channel, void *u) {
         auto *c = static_cast<Client *>(u);
-        if (m->request_id == c->waiting && c->client_id == m->client_id) {
-            c->status = m->status;
+        fcgmsg::GraspResponse m;
+        const fcgmsg::GraspResponseDecode d = fcgmsg::decode_grasp_response(rbuf->data, rbuf->data_size, &m);
+        if (!d.ok) {
+            std::fprintf(stderr, "fcgd-bench: ignored a message on %s: %s\n", channel, d.error.c_str());
+            return;
+        }
+        if (m.request_id == c->waiting && c->client_id == m.client_id) {
+            c->status = m.status;
             c->waiting = -1;
         }
     }
     Client(const Options &o, const std::string &name) : client_id(name) {
         lcm = lcm_create(o.url.c_str());
         reply = "BENCH_R_" + name;
-        sub = fcgmsg_grasp_response_t_subscribe(lcm, reply.c_str(), &Client::on, this);
+        sub = lcm_subscribe(lcm, reply.c_str(), &Client::on, this);
     }
     ~Client() {
-        fcgmsg_grasp_response_t_unsubscribe(lcm, sub);
+        lcm_unsubscribe(lcm, sub);
         lcm_destroy(lcm);
     }
     // One request, answered: its round-trip time.

@@ -3,7 +3,7 @@
 add_library(fcgd_core STATIC config.cpp request.cpp response.cpp plan_job.cpp mesh_loader.cpp mesh_cache.cpp
             worker_pool.cpp service.cpp)
 target_include_directories(fcgd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fcgd_core PUBLIC fcg fcgmsg PkgConfig::LCM Threads::Threads)
+target_link_libraries(fcgd_core PUBLIC fcg fcgmsg fcgmsg_decode PkgConfig::LCM Threads::Threads)
 
 add_executable(fcgd main.cpp)
 target_link_libraries(fcgd PRIVATE fcgd_core)

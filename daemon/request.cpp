@@ -1,90 +1,16 @@
 #include "request.h"
 
-#include <cstring>
-
 #include "fcgmsg_grasp_request_t.h"
+#include "lcm_wire_reader.h"
 
 namespace fcgd {
-namespace {
-
-// Big-endian reader over a bounded buffer (LCM's wire format).
-class Reader {
-public:
-    Reader(const uint8_t *p, std::size_t n) : p_(p), n_(n) {}
-    std::size_t left() const { return n_ - pos_; }
-    std::size_t pos() const { return pos_; }
-    bool u64(uint64_t *v) {
-        if (left() < 8) return false;
-        uint64_t x = 0;
-        for (int i = 0; i < 8; ++i) x = (x << 8) | p_[pos_ + i];
-        pos_ += 8;
-        *v = x;
-        return true;
-    }
-    bool i64(int64_t *v) {
-        uint64_t x;
-        if (!u64(&x)) return false;
-        std::memcpy(v, &x, 8);
-        return true;
-    }
-    bool f64(double *v) {
-        uint64_t x;
-        if (!u64(&x)) return false;
-        std::memcpy(v, &x, 8);
-        return true;
-    }
-    bool i32(int32_t *v) {
-        if (left() < 4) return false;
-        uint32_t x = 0;
-        for (int i = 0; i < 4; ++i) x = (x << 8) | p_[pos_ + i];
-        pos_ += 4;
-        std::memcpy(v, &x, 4);
-        return true;
-    }
-    bool i8(int8_t *v) {
-        if (left() < 1) return false;
-        std::memcpy(v, p_ + pos_++, 1);
-        return true;
-    }
-    // LCM string: int32 length counting a terminating NUL, the bytes, the NUL.
-    bool str(std::string *s, std::string *why) {
-        int32_t len;
-        if (!i32(&len)) return false;
-        if (len < 1 || static_cast<std::size_t>(len) > left()) {
-            *why = "string length " + std::to_string(len) + " does not fit the message";
-            return false;
-        }
-        const char *c = reinterpret_cast<const char *>(p_ + pos_);
-        if (c[len - 1] != '\0' || std::memchr(c, '\0', len - 1) != nullptr) {
-            *why = "string is not terminated where its length says";
-            return false;
-        }
-        s->assign(c, len - 1);
-        pos_ += len;
-        return true;
-    }
-
-private:
-    const uint8_t *p_;
-    std::size_t n_;
-    std::size_t pos_ = 0;
-};
-
-}  // namespace
 
 DecodeResult decode_request(const void *data, std::size_t size, Request *out) {
     DecodeResult r;
     *out = Request{};
-    Reader in(static_cast<const uint8_t *>(data), data ? size : 0);
-    uint64_t hash = 0;
-    if (!in.u64(&hash)) {
-        r.error = "message of " + std::to_string(size) + " bytes is too short for an LCM fingerprint";
+    fcgmsg::WireReader in(static_cast<const uint8_t *>(data), data ? size : 0);
+    if (!in.fingerprint(static_cast<uint64_t>(__fcgmsg_grasp_request_t_get_hash()), "grasp_request_t", &r.error))
         return r;
-    }
-    if (hash != static_cast<uint64_t>(__fcgmsg_grasp_request_t_get_hash())) {
-        r.error = "fingerprint does not match fcgmsg.grasp_request_t";
-        return r;
-    }
     if (!in.i64(&out->request_id)) {
         r.error = "message ends before request_id";
         return r;
@@ -92,8 +18,7 @@ DecodeResult decode_request(const void *data, std::size_t size, Request *out) {
     r.kind = DecodeResult::kMalformed;
     std::string why;
     auto fail = [&](const char *field) {
-        r.error = "malformed grasp_request_t: " + (why.empty() ? std::string("message ends") : why) + " at " +
-                  field + " (byte " + std::to_string(in.pos()) + " of " + std::to_string(size) + ")";
+        r.error = in.fault("grasp_request_t", why, field);
         return r;
     };
     if (!in.i64(&out->utime)) return fail("utime");

@@ -29,3 +29,11 @@ target_include_directories(fcgmsg PUBLIC ${_c_dir})
 target_link_libraries(fcgmsg PUBLIC PkgConfig::LCM)
 set_target_properties(fcgmsg PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(fcgmsg PRIVATE -w)  # generated code: not ours to warn about
+
+# Hand-written, not generated: LCM's wire format read with every length
+# checked (decode/lcm_wire_reader.h, also behind fcgd's request decoder) and a
+# decoder of grasp_response_t for our clients (fcg-tool request, fcgd-bench,
+# the daemon tests) in place of lcm-gen's, which trusts lengths.
+add_library(fcgmsg_decode STATIC decode/grasp_response_decode.cpp)
+target_include_directories(fcgmsg_decode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/decode)
+target_link_libraries(fcgmsg_decode PUBLIC fcgmsg)

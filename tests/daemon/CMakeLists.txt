@@ -7,6 +7,12 @@ target_compile_definitions(fcgd_memq_tests PRIVATE FCGD_LOADER="$<TARGET_FILE:fc
 add_dependencies(fcgd_memq_tests fcgd-load)
 gtest_discover_tests(fcgd_memq_tests TEST_PREFIX "daemon." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The clients' bounds-checked decoder of grasp_response_t (lcmtypes/decode),
+# on its own: no daemon, no LCM traffic.
+add_executable(fcgmsg_decode_tests response_decode_test.cpp)
+target_link_libraries(fcgmsg_decode_tests PRIVATE fcgmsg_decode GTest::gtest_main)
+gtest_discover_tests(fcgmsg_decode_tests TEST_PREFIX "daemon." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
 # The daemon as a process: every LCM packet stays inside the namespace that
 # in_netns.sh makes for this test.
 add_test(NAME daemon.lcm_cross_process

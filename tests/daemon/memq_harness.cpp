@@ -93,8 +93,9 @@ void MemqDaemon::on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void 
     r.channel = channel;
     const auto *p = static_cast<const uint8_t *>(rbuf->data);
     r.bytes.assign(p, p + rbuf->data_size);
-    fcgmsg_grasp_response_t m;
-    if (fcgmsg_grasp_response_t_decode(rbuf->data, 0, static_cast<int>(rbuf->data_size), &m) >= 0) {
+    fcgmsg::GraspResponse m;
+    const fcgmsg::GraspResponseDecode dec = fcgmsg::decode_grasp_response(rbuf->data, rbuf->data_size, &m);
+    if (dec.ok) {
         r.request_id = m.request_id;
         r.status = m.status;
         r.client_id = m.client_id;
@@ -103,9 +104,10 @@ void MemqDaemon::on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void 
         r.num_faces = m.num_faces;
         r.mesh_time_s = m.mesh_time_s;
         r.face_sets_examined = m.face_sets_examined;
-        r.search_complete = m.search_complete != 0;
-        r.grasps.assign(m.grasps, m.grasps + m.num_grasps);
-        fcgmsg_grasp_response_t_decode_cleanup(&m);
+        r.search_complete = m.search_complete;
+        r.grasps = std::move(m.grasps);
+    } else {
+        r.decode_error = dec.error;
     }
     std::lock_guard<std::mutex> lock(d->mu_);
     d->replies_.push_back(std::move(r));

@@ -16,15 +16,18 @@
 #include "fcgmsg_daemon_status_t.h"
 #include "fcgmsg_grasp_request_t.h"
 #include "fcgmsg_grasp_response_t.h"
+#include "grasp_response_decode.h"
 #include "service.h"
 #include "shapes.h"
 
 namespace fcgd::test {
 
-// A decoded response with its raw bytes.
+// A response, decoded with the clients' bounds-checked decoder, with its raw
+// bytes. A message that does not decode keeps the defaults and says why.
 struct Reply {
     std::string channel;
     std::vector<uint8_t> bytes;
+    std::string decode_error;  // empty when it decoded
     int64_t request_id = 0;
     int32_t status = -1;
     std::string client_id, status_message, no_grasp_reason;

@@ -1,13 +1,20 @@
 """The clients against a running fcgd (inside this test's network
 namespace): fcg-tool request prints `fcg-tool grasp`'s output for the same
 mesh, error answers and silence get their exit codes, retries reach a daemon
-that starts late; the README's C client gets grasps."""
+that starts late, garbage on the reply channel is reported and ignored; the
+README's C client gets grasps."""
 import json
 import os
+import random
+import struct
 import subprocess
+import threading
+import time
 
-from conftest import URL, Daemon
+import lcm
+from conftest import URL, WAIT_S, Daemon
 from fcgd_client import CUBE, TETRA, write_obj
+from fcgmsg import daemon_status_t, grasp_request_t, grasp_response_t, grasp_t
 
 
 def tool():
@@ -85,6 +92,112 @@ def test_retries_reach_a_daemon_that_starts_later(tmp_path):
     assert client.returncode == 0, err
     assert json.loads(out)["faces"] == 4
     assert rc == 0, derr
+
+
+def fake_answer(request_id, client_id, grasps=2):
+    """A well-formed grasp_response_t that fcgd did not send."""
+    r = grasp_response_t()
+    r.request_id = request_id
+    r.client_id = client_id
+    r.daemon_id = "impostor"
+    r.status = grasp_response_t.OK
+    r.num_faces = 6
+    r.grasps = []
+    for i in range(grasps):
+        g = grasp_t()
+        g.type = grasp_t.CONCURRENT
+        g.faces = [i, i + 1, i + 2, i + 3]
+        r.grasps.append(g)
+    r.num_grasps = len(r.grasps)
+    r.no_grasp_reason = "not from fcgd"
+    return r
+
+
+def malformed_answers(request_id, client_id):
+    """(bytes, carries request_id) pairs, none a well-formed grasp_response_t."""
+    r = fake_answer(request_id, client_id)
+    good = r.encode()
+    client_at = 8 + 8 + 8  # fingerprint, request_id, utime, then client_id's length
+    status_message_at = client_at + 4 + len(client_id.encode()) + 1 + 4 + len(r.daemon_id) + 1 + 4
+    num_grasps_at = status_message_at + 4 + 1 + 4 + 24 + 8 + 8
+
+    def patched(at, value, base=good):
+        return base[:at] + struct.pack(">i", value) + base[at + 4:]
+
+    assert struct.unpack(">i", good[num_grasps_at:num_grasps_at + 4])[0] == 2  # the map above is right
+    unterminated = bytearray(good)
+    unterminated[client_at + 4 + len(client_id.encode())] = ord("x")
+    ours = [good[:len(good) // 2], good + b"\0", patched(num_grasps_at, 2**31 - 1), patched(num_grasps_at, -1),
+            patched(num_grasps_at, 3), bytes(unterminated), patched(status_message_at, 2**31 - 1),
+            patched(client_at, 0)]
+    status = daemon_status_t()
+    rng = random.Random(7)
+    others = [status.encode(), good[:12], bytes(rng.randrange(256) for _ in range(300))]
+    # more than fcg-tool shows: the rest are only counted
+    cuts = [good[:rng.randrange(16, len(good))] for _ in range(14)]
+    return [(m, True) for m in ours] + [(m, False) for m in others] + [(m, True) for m in cuts]
+
+
+def test_request_ignores_garbage_on_its_reply_channel(tmp_path):
+    """A fake publisher answers on fcg-tool request's reply channel before fcgd
+    does: truncated and damaged answers (most with the request's own id), other
+    types, random bytes, and well-formed answers for another request id and for
+    another client. fcgd starts only once the tool has said what it ignored;
+    the tool then prints fcgd's answer, the one `fcg-tool grasp` prints."""
+    cube = write_obj(str(tmp_path / "cube.obj"), CUBE)
+    local = run("grasp", cube, "--mu", "0.4", "--json")
+    assert local.returncode == 0, local.stderr
+    suffix = f"_G{os.getpid()}"
+    lc = lcm.LCM(URL)
+    asked = []
+    lc.subscribe("FCG_GRASP_REQUEST" + suffix, lambda ch, data: asked.append(grasp_request_t.decode(data)))
+    client = subprocess.Popen([tool(), "request", cube, "--mu", "0.4", "--json", "--lcm-url", URL,
+                               "--channel-suffix", suffix, "--timeout", "120", "--retry", "0.2"],
+                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    err_lines = []
+    reader = threading.Thread(target=lambda: err_lines.extend(client.stderr), daemon=True)
+    reader.start()
+    d = None
+    try:
+        deadline = time.monotonic() + WAIT_S
+        while not asked and time.monotonic() < deadline:
+            lc.handle_timeout(50)
+        assert asked, "fcg-tool request sent nothing"
+        q = asked[0]
+        reply = q.reply_channel
+        garbage = malformed_answers(q.request_id, q.client_id)
+        for data, _ in garbage:
+            lc.publish(reply, data)
+            time.sleep(0.005)  # within LCM's 30-message queue of the tool's subscription
+        lc.publish(reply, fake_answer(q.request_id + 1, q.client_id).encode())  # another request's
+        lc.publish(reply, fake_answer(q.request_id, "someone else").encode())   # another client's
+        deadline = time.monotonic() + WAIT_S
+        while not any("only counted" in line for line in err_lines) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert client.poll() is None, "fcg-tool request stopped on garbage: " + "".join(err_lines)
+        time.sleep(0.5)  # the last, unreported ones
+        d = Daemon(suffix)
+        client.wait(timeout=150)  # its few kB of JSON fit the pipe
+        out = client.stdout.read()
+    finally:
+        if client.poll() is None:
+            client.kill()
+        if d is not None:
+            rc, derr = d.stop()
+            assert rc == 0, derr
+    reader.join(10)
+    err = "".join(err_lines)
+    assert client.returncode == 0, err
+    assert without_times(json.loads(out)) == without_times(json.loads(local.stdout))
+    shown = [line for line in err_lines if line.startswith(f"fcg-tool request: ignored a message on {reply}")]
+    assert len(shown) == 10, err
+    assert sum("with this request's id" in line for line in shown) == sum(ours for _, ours in garbage[:10]), err
+    assert all("grasp_response_t" in line for line in shown), err
+    for what in ("does not fit the message at num_grasps", "bytes left over", "not terminated where its length says",
+                 "is not fcgmsg.grasp_response_t's", "message ends"):
+        assert what in err, (what, err)
+    assert f"ignored {len(garbage)} messages on {reply} that did not decode as grasp_response_t" in err, err
+    assert "impostor" not in err and "someone else" not in err
 
 
 def test_c_example_client_gets_grasps(daemon, tmp_path):

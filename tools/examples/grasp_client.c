@@ -7,7 +7,16 @@
  * Each cycle sends one request (for MESH_PATH, a file fcgd reads, or an inline
  * unit cube) and keeps running its loop at 10 Hz while it waits; an
  * unanswered request is sent again with the same id, which fcgd answers once.
- * Exit 0 when every cycle got grasps, 1 otherwise. */
+ * Exit 0 when every cycle got grasps, 1 otherwise.
+ *
+ * It decodes answers with lcm-gen's typed subscription, to stay short. That
+ * decoder (lcm-gen 1.3.1) trusts the lengths in a message: a malformed or
+ * hostile message on the reply channel can crash this program or pass for an
+ * answer. It is fine where you trust every publisher on the LCM network. A
+ * client that must survive anything subscribes raw (lcm_subscribe) and checks
+ * the bytes before trusting them: fingerprint, every length and count against
+ * the bytes left, string terminators, nothing left over (daemon/README.md,
+ * "Decoding answers"; fcg-tool request does so). */
 #include <lcm/lcm.h>
 #include <stdio.h>
 #include <stdlib.h>

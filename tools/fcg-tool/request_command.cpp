@@ -16,6 +16,7 @@
 #include "fcgmsg_grasp_request_t.h"
 #include "fcgmsg_grasp_response_t.h"
 #include "grasp_report.h"
+#include "grasp_response_decode.h"
 #include "object_source.h"
 #include "output_file.h"
 #include "plan_args.h"
@@ -40,24 +41,40 @@ const char *status_name(int32_t s) {
     return "unknown status";
 }
 
+// Replies are decoded here with every length checked (not by lcm-gen's
+// decoder): a message on the reply channel that does not decode is reported,
+// counted and ignored, and the wait for the genuine answer goes on.
 struct Waiter {
     int64_t request_id = 0;
     std::string client_id;
     bool answered = false;
-    fcgmsg_grasp_response_t response{};
+    fcgmsg::GraspResponse response;
+    long undecodable = 0;
 };
 
-void on_response(const lcm_recv_buf_t *, const char *, const fcgmsg_grasp_response_t *msg, void *user) {
+constexpr long kUndecodableShown = 10;  // a flood gets a count, not a line each
+
+void on_response(const lcm_recv_buf_t *rbuf, const char *channel, void *user) {
     auto *w = static_cast<Waiter *>(user);
-    if (w->answered || msg->request_id != w->request_id || w->client_id != msg->client_id) return;
-    fcgmsg_grasp_response_t_decode_cleanup(&w->response);
-    fcgmsg_grasp_response_t *copy = fcgmsg_grasp_response_t_copy(msg);
-    w->response = *copy;
-    free(copy);  // the fields now belong to w->response
+    if (w->answered) return;
+    fcgmsg::GraspResponse m;
+    const fcgmsg::GraspResponseDecode d = fcgmsg::decode_grasp_response(rbuf->data, rbuf->data_size, &m);
+    if (!d.ok) {
+        if (++w->undecodable <= kUndecodableShown)
+            std::fprintf(stderr, "fcg-tool request: ignored a message on %s%s: %s\n", channel,
+                         d.have_request_id && m.request_id == w->request_id ? " with this request's id" : "",
+                         d.error.c_str());
+        if (w->undecodable == kUndecodableShown)
+            std::fprintf(stderr, "fcg-tool request: further messages on %s that do not decode are only counted\n",
+                         channel);
+        return;
+    }
+    if (m.request_id != w->request_id || m.client_id != w->client_id) return;
+    w->response = std::move(m);
     w->answered = true;
 }
 
-GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg_grasp_response_t &m) {
+GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg::GraspResponse &m) {
     GraspReport rep;
     rep.mesh = mesh;
     rep.mu = mu;
@@ -81,8 +98,7 @@ GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg_
     s.time_verification_s = m.stage_time_s[4];
     s.time_total_s = m.compute_time_s;
     rep.reason = m.no_grasp_reason;
-    for (int i = 0; i < m.num_grasps; ++i) {
-        const fcgmsg_grasp_t &g = m.grasps[i];
+    for (const fcgmsg_grasp_t &g : m.grasps) {
         fcg_grasp o{};
         o.struct_size = sizeof o;
         o.type = static_cast<uint32_t>(g.type);
@@ -154,6 +170,8 @@ void request_usage() {
               "  --timeout S      give up after S seconds (default 10)\n"
               "  --retry S        send the request again (same id) every S seconds until answered (default 1)\n"
               "  --svg FILE       also write the picture `fcg-tool grasp --svg` draws (the mesh is loaded here)\n"
+              "  A message on the reply channel that is not a well-formed grasp_response_t is ignored\n"
+              "  with a line on stderr (the first 10; then only counted), and the wait goes on.\n"
               "  Exit codes: 0 grasps, 3 no force-closure grasp, 2 bad input or an error answer,\n"
               "  4 no answer within --timeout.");
 }
@@ -204,7 +222,7 @@ int request_command(const std::vector<std::string> &args) {
     w.request_id = std::chrono::duration_cast<std::chrono::microseconds>(
                        std::chrono::system_clock::now().time_since_epoch()).count();
     const std::string reply = ("FCG_TOOL_REPLY_" + std::to_string(getpid()) + suffix).substr(0, 63);
-    fcgmsg_grasp_response_t_subscription_t *sub = fcgmsg_grasp_response_t_subscribe(lcm, reply.c_str(), on_response, &w);
+    lcm_subscription_t *sub = lcm_subscribe(lcm, reply.c_str(), on_response, &w);
 
     std::vector<double *> vrows;
     std::vector<int32_t *> trows;
@@ -272,12 +290,15 @@ int request_command(const std::vector<std::string> &args) {
                 exit_code = rep.grasps.empty() ? kExitNoGrasp : kExitOk;
             }
         } else {
-            std::fprintf(stderr, "fcg-tool request: fcgd answered %s: %s\n", status_name(m.status), m.status_message);
+            std::fprintf(stderr, "fcg-tool request: fcgd answered %s: %s\n", status_name(m.status),
+                         m.status_message.c_str());
             exit_code = kExitBadInput;
         }
     }
-    fcgmsg_grasp_response_t_unsubscribe(lcm, sub);
-    fcgmsg_grasp_response_t_decode_cleanup(&w.response);
+    if (w.undecodable > 0)
+        std::fprintf(stderr, "fcg-tool request: ignored %ld message%s on %s that did not decode as grasp_response_t\n",
+                     w.undecodable, w.undecodable == 1 ? "" : "s", reply.c_str());
+    lcm_unsubscribe(lcm, sub);
     lcm_destroy(lcm);
     return exit_code;
 }
