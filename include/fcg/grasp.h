@@ -42,8 +42,9 @@ typedef struct fcg_plan_options {
     uint32_t cone_edges;       /* edges of the inscribed friction cones used by the
                                   verification; 3..64, default 8 */
     double edge_margin;        /* absolute length: contacts stay this far inside
-                                  their faces. < 0: default, 2% of the bounding-box
-                                  diagonal */
+                                  their faces. < 0: default, 2% of twice the largest
+                                  distance from the volume centroid to a vertex
+                                  (a box's diagonal; does not change with the pose) */
     uint32_t has_center_of_mass; /* 1: use center_of_mass below instead of the volume centroid */
     uint32_t threads;          /* worker threads; 0: all cores. Results do not depend on
                                   it (a time budget aside) */

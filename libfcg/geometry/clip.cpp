@@ -25,15 +25,19 @@ void orientLoop(const std::vector<Eigen::Vector3d> &verts, IndexLoop &loop, cons
 Brep boxBrep(const Box &box) {
     Brep r;
     r.dim = 3;
-    for (int i = 0; i < 8; ++i)
-        r.verts.emplace_back(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
-                             i & 4 ? box.hi.z() : box.lo.z());
-    using V = Eigen::Vector3d;
-    // Loops counter-clockwise seen from outside.
+    const Eigen::Matrix3d &a = box.axes;
+    const bool aligned = a == Eigen::Matrix3d::Identity();  // exact corners, the common case
+    for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3d c(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
+                                i & 4 ? box.hi.z() : box.lo.z());
+        r.verts.push_back(aligned ? c : Eigen::Vector3d(a * c));
+    }
+    const Eigen::Vector3d ex = a.col(0), ey = a.col(1), ez = a.col(2);
+    // Loops counter-clockwise seen from outside (axes is a rotation).
     r.faces = {
-        Face{{0, 4, 6, 2}, Plane{V(-1, 0, 0), -box.lo.x()}}, Face{{1, 3, 7, 5}, Plane{V(1, 0, 0), box.hi.x()}},
-        Face{{0, 1, 5, 4}, Plane{V(0, -1, 0), -box.lo.y()}}, Face{{2, 6, 7, 3}, Plane{V(0, 1, 0), box.hi.y()}},
-        Face{{0, 2, 3, 1}, Plane{V(0, 0, -1), -box.lo.z()}}, Face{{4, 5, 7, 6}, Plane{V(0, 0, 1), box.hi.z()}},
+        Face{{0, 4, 6, 2}, Plane{-ex, -box.lo.x()}}, Face{{1, 3, 7, 5}, Plane{ex, box.hi.x()}},
+        Face{{0, 1, 5, 4}, Plane{-ey, -box.lo.y()}}, Face{{2, 6, 7, 3}, Plane{ey, box.hi.y()}},
+        Face{{0, 2, 3, 1}, Plane{-ez, -box.lo.z()}}, Face{{4, 5, 7, 6}, Plane{ez, box.hi.z()}},
     };
     return r;
 }

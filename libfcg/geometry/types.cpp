@@ -23,9 +23,10 @@ Plane Plane::through(const Eigen::Vector3d &point, const Eigen::Vector3d &normal
     return Plane{n, n.dot(point)};
 }
 
-Box Box::cube(const Eigen::Vector3d &centre, double half) {
+Box Box::cube(const Eigen::Vector3d &centre, double half, const Eigen::Matrix3d &axes) {
     const Eigen::Vector3d h = Eigen::Vector3d::Constant(half);
-    return Box{centre - h, centre + h};
+    const Eigen::Vector3d c = axes.transpose() * centre;
+    return Box{c - h, c + h, axes};
 }
 
 }  // namespace fcg::geometry

@@ -23,15 +23,19 @@ struct Plane {
     static Plane through(const Eigen::Vector3d &point, const Eigen::Vector3d &normal);
 };
 
-// An axis-aligned box [lo, hi]. Used as the starting cell of every clip, so
-// it must contain the set the caller cares about; it becomes part of the
-// result wherever the half-spaces leave the set unbounded.
+// A box {x : lo <= axes^T x <= hi}: axis-aligned unless `axes` (a rotation,
+// its columns the box's edge directions) says otherwise. Used as the starting
+// cell of every clip, so it must contain the set the caller cares about; it
+// becomes part of the result wherever the half-spaces leave the set
+// unbounded.
 struct Box {
     Eigen::Vector3d lo = Eigen::Vector3d::Zero();
     Eigen::Vector3d hi = Eigen::Vector3d::Ones();
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
 
-    // The cube of half-width `half` around `centre`.
-    static Box cube(const Eigen::Vector3d &centre, double half);
+    // The cube of half-width `half` around `centre`, edges along `axes`.
+    static Box cube(const Eigen::Vector3d &centre, double half,
+                    const Eigen::Matrix3d &axes = Eigen::Matrix3d::Identity());
 };
 
 // A closed parameter interval [t0, t1] on a line x = p + t d.

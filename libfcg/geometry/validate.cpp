@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <Eigen/LU>
+
 #include "common/error.h"
 
 namespace fcg::geometry {
@@ -30,6 +32,8 @@ Eigen::Vector3d unitDirection(const Eigen::Vector3d &d, const std::string &what)
 void validateBox(const Box &box, const Tolerance &tol) {
     requireFinite(box.lo, "box.lo");
     requireFinite(box.hi, "box.hi");
+    if (!box.axes.allFinite() || !(box.axes.transpose() * box.axes).isIdentity(1e-9) || !(box.axes.determinant() > 0))
+        fail(FCG_E_INVALID_ARGUMENT, "geometry: box axes are not a rotation");
     for (int k = 0; k < 3; ++k) {
         if (!(box.hi[k] - box.lo[k] > tol.eps()))
             fail(FCG_E_INVALID_ARGUMENT, "geometry: box is empty or thinner than the tolerance along axis " +

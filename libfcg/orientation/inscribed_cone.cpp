@@ -15,6 +15,8 @@ double inscribed_half_angle(const Vec3 &n, double alpha, const std::array<Vec3, 
 
 namespace {
 
+constexpr double kTie = 1e-12;  // rad
+
 struct Best {
     const Vec3 &n;
     double alpha;
@@ -26,7 +28,8 @@ struct Best {
         if (!(len > 1e-300)) return;
         const Vec3 v = u / len;
         const double beta = inscribed_half_angle(n, alpha, m, v);
-        if (beta > cone.half_angle) cone = {v, beta};
+        // Ties (symmetric T_i ∩ C_i) go to the first candidate, not to rounding.
+        if (beta > cone.half_angle + kTie) cone = {v, beta};
     }
 };
 

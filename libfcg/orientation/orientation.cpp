@@ -7,9 +7,56 @@
 
 namespace fcg::orientation {
 
+namespace {
+
+// A frame of the set's own: e1 = n_0, e2 towards the first normal not
+// parallel to it, e3 = e1 x e2. The stage works in these coordinates, so a
+// rotated set gives the rotated result: its numerical choices (which of the
+// LP's equal optima, which of equal inscribed cones) then see the same
+// numbers, not numbers that differ by the pose.
+Eigen::Matrix3d set_frame(const Quad &n) {
+    Eigen::Matrix3d f;
+    f.col(0) = n[0];
+    Vec3 e2 = Vec3::Zero();
+    for (int i = 1; i < 4 && e2.isZero(); ++i) {
+        const Vec3 t = n[i] - n[i].dot(n[0]) * n[0];
+        if (t.norm() > 1e-6) e2 = t.normalized();
+    }
+    if (e2.isZero()) e2 = any_orthogonal(n[0]);
+    f.col(1) = e2;
+    f.col(2) = n[0].cross(e2);
+    return f;
+}
+
+OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
+
+}  // namespace
+
 OrientationResult evaluate_orientation(const Quad &normals, double mu, const RepresentativeOptions &opt) {
     const double alpha = friction_half_angle(mu);
-    const Quad n = validated_normals(normals);
+    const Quad world = validated_normals(normals);
+    const Eigen::Matrix3d f = set_frame(world);
+    Quad local;
+    for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();
+    // Exact where the frame makes it so (n_0 is e1, n_1 has no e3 part).
+    local[0] = Vec3::UnitX();
+    local[1].z() = 0.0;
+    local[1].normalize();
+    OrientationResult r = evaluate_in_frame(local, alpha, opt);
+    // Back to the object's coordinates; lengths and angles are unchanged.
+    auto back = [&f](Vec3 &v) { v = f * v; };
+    back(r.cap_centre);
+    for (int i = 0; i < 4; ++i) {
+        back(r.n_star[i]);
+        back(r.n_f[i]);
+        for (Vec3 &plane : r.t_planes[i]) back(plane);
+    }
+    return r;
+}
+
+namespace {
+
+OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt) {
     OrientationResult r;
     // Eigen leaves vectors uninitialised: give rejected sets defined zeros,
     // so results are fully deterministic (and comparable) whatever the path.
@@ -52,5 +99,7 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     r.accepted = true;
     return r;
 }
+
+}  // namespace
 
 }  // namespace fcg::orientation

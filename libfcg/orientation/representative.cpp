@@ -22,9 +22,25 @@ const char *to_string(NStarPath p) {
 
 namespace {
 
-// Tangent basis at unit n (fixed choice, so results are reproducible).
-void tangent_basis(const Vec3 &n, Vec3 &u, Vec3 &w) {
-    u = any_orthogonal(n);
+// Tangent basis at unit n, taken from the set itself rather than from the
+// coordinate axes: u points from n towards the first of `refs` (the smallest
+// cap's centre, then the set's normals) that is not parallel to n. So the
+// inscribed cones' edges and the moves below turn with the object, and a
+// rotated mesh gets the rotated n* (with the axes, the LP's many equal optima
+// on symmetric sets, a box's for one, were picked by the pose). Only when
+// every reference is parallel to n are the axes used.
+void tangent_basis(const Vec3 &n, const Quad &refs, const Vec3 &centre, Vec3 &u, Vec3 &w) {
+    constexpr double kMinProjection = 1e-6;
+    u = Vec3::Zero();
+    for (int k = -1; k < 4; ++k) {
+        const Vec3 &r = k < 0 ? centre : refs[k];
+        const Vec3 t = r - r.dot(n) * n;
+        if (t.norm() > kMinProjection) {
+            u = t.normalized();
+            break;
+        }
+    }
+    if (u.isZero()) u = any_orthogonal(n);
     w = n.cross(u);
 }
 
@@ -32,7 +48,7 @@ void tangent_basis(const Vec3 &n, Vec3 &u, Vec3 &w) {
 // edges and half-angle `half` around each n_i; forces f_i = sum_k l_ik e_ik,
 // sum_i f_i = 0, sum l = 1, maximise t <= sum_k l_ik for every i. Returns
 // t (0 if infeasible) and the forces.
-double solve_balance_lp(const Quad &n, double half, int edges, Quad &f) {
+double solve_balance_lp(const Quad &n, const Vec3 &centre, double half, int edges, Quad &f) {
     const int nl = 4 * edges;
     const int nv = nl + 1 + 4;  // lambdas, t, slacks s_i
     const int t_col = nl;
@@ -42,7 +58,7 @@ double solve_balance_lp(const Quad &n, double half, int edges, Quad &f) {
     std::array<std::vector<Vec3>, 4> e;
     for (int i = 0; i < 4; ++i) {
         Vec3 u, w;
-        tangent_basis(n[i], u, w);
+        tangent_basis(n[i], n, centre, u, w);
         for (int k = 0; k < edges; ++k) {
             const double phi = 2 * M_PI * k / edges;
             const Vec3 ek = std::cos(half) * n[i] +
@@ -71,11 +87,15 @@ double solve_balance_lp(const Quad &n, double half, int edges, Quad &f) {
 // combination of vectors within < pi/2 of n_i, so |f_i| >= weight * cos).
 constexpr double kMinWeight = 1e-9;
 
-// Rotate unit p towards (t = +) or away from unit c by angle t; p = ±c gets
-// a fixed orthogonal direction.
-Vec3 push_away(const Vec3 &p, const Vec3 &c, double t) {
+// Rotate unit p away from unit c by angle t (towards it for t < 0); p = ±c
+// goes towards the first of the set's normals `refs` not parallel to c.
+Vec3 push_away(const Vec3 &p, const Vec3 &c, double t, const Quad &refs) {
     Vec3 w = p - p.dot(c) * c;
-    if (w.norm() < 1e-12) w = any_orthogonal(c);
+    if (w.norm() < 1e-12) {
+        Vec3 u, unused;
+        tangent_basis(c, refs, c, u, unused);
+        w = u;
+    }
     w.normalize();
     const double a = angle_between(c, p) + t;
     return std::cos(a) * c + std::sin(a) * w;
@@ -101,7 +121,9 @@ namespace {
 // through the origin, so the minimum cannot rise by a single move, but the
 // other distances can, and they unlock it on later moves.
 bool leximin_better(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    constexpr double kTie = 1e-15;
+    // Differences this small are rounding, not improvement: they must not
+    // decide (a rotated copy of the set would decide otherwise).
+    constexpr double kTie = 1e-12;
     for (int k = 0; k < 4; ++k) {
         if (a[k] > b[k] + kTie) return true;
         if (a[k] < b[k] - kTie) return false;
@@ -111,7 +133,7 @@ bool leximin_better(const std::array<double, 4> &a, const std::array<double, 4> 
 
 }  // namespace
 
-Quad raise_inradius(const Quad &n, double cap, Quad p) {
+Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
     // Pattern search: for each finger in turn try 16 compass moves of the
     // current step in its tangent plane and keep the leximin-best strict
     // improvement; halve the step when no finger improves. Deterministic;
@@ -136,7 +158,7 @@ Quad raise_inradius(const Quad &n, double cap, Quad p) {
         const double cos_step = std::cos(step), sin_step = std::sin(step);
         for (int i = 0; i < 4; ++i) {
             Vec3 u, w;
-            tangent_basis(p[i], u, w);
+            tangent_basis(p[i], n, centre, u, w);
             Vec3 best_p = p[i];
             for (int k = 0; k < kDirs; ++k) {
                 Quad q = p;
@@ -164,7 +186,10 @@ Representative representative_directions(const Quad &n, double alpha, const Span
     Representative r;
     if (!span.spans) return r;
     const double rho_n = origin_inradius(n);
-    if (rho_n > 0.0) {  // the paper's first criterion: n* = n
+    // The paper's first criterion, n* = n, when 0 is inside conv(n) by more
+    // than rounding: an opposite pair (a box's faces) leaves 0 on a facet, and
+    // rounding alone would decide the path and with it the grasps.
+    if (rho_n > opt.min_inradius) {
         r.path = NStarPath::kNormals;
         r.n_star = n;
         r.inradius = rho_n;
@@ -175,11 +200,12 @@ Representative representative_directions(const Quad &n, double alpha, const Span
     const double cap = opt.inner_factor * alpha;
 
     Quad f;
-    double t = solve_balance_lp(n, cap, opt.edges, f);
+    const Vec3 &centre = span.cap.centre;
+    double t = solve_balance_lp(n, centre, cap, opt.edges, f);
     NStarPath path = NStarPath::kLp;
     double cap_used = cap;
     if (t <= kMinWeight) {
-        t = solve_balance_lp(n, opt.fine_inner_factor * alpha, opt.fine_edges, f);
+        t = solve_balance_lp(n, centre, opt.fine_inner_factor * alpha, opt.fine_edges, f);
         path = NStarPath::kLpFine;
         cap_used = opt.fine_inner_factor * alpha;
     }
@@ -192,11 +218,11 @@ Representative representative_directions(const Quad &n, double alpha, const Span
         // the smallest cap's centre and let the moves find a solid one.
         path = NStarPath::kCapPush;
         cap_used = opt.fine_inner_factor * alpha;
-        for (int i = 0; i < 4; ++i) p[i] = push_away(n[i], span.cap.centre, cap_used);
+        for (int i = 0; i < 4; ++i) p[i] = push_away(n[i], centre, cap_used, n);
     }
     double rho = origin_inradius(p);
     if (rho < wanted) {
-        p = raise_inradius(n, cap_used, p);
+        p = raise_inradius(n, cap_used, p, centre);
         rho = origin_inradius(p);
         if (path == NStarPath::kLp) path = NStarPath::kLpImproved;
     }

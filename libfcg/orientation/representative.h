@@ -49,7 +49,8 @@ Representative representative_directions(const Quad &n, double alpha, const Span
 // Single-finger moves (deterministic pattern search, at most 4000 trial
 // moves) that raise origin_inradius(p), leximin on the four facet
 // distances so that flat starts can be left, keeping angle(p_i, n_i) <= cap.
-// A local method. Exposed for tests.
-Quad raise_inradius(const Quad &n, double cap, Quad p);
+// The moves' compass is oriented from `centre` (the smallest cap's centre of
+// n), so the result turns with the set. A local method. Exposed for tests.
+Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre);
 
 }  // namespace fcg::orientation

@@ -1,5 +1,6 @@
 #include "orientation/simplex.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -9,6 +10,7 @@ namespace {
 constexpr double kPivotTol = 1e-9;    // smallest usable pivot element
 constexpr double kCostTol = 1e-11;    // reduced cost counted as positive
 constexpr double kFeasTol = 1e-9;     // phase-1 residual accepted as feasible
+constexpr double kTieRel = 1e-12;     // reduced costs and ratios this close are ties
 
 // Tableau: rows 0..m-1 are constraints [A | I_art | b], row m the objective
 // row holding reduced costs (maximisation: a positive entry can enter).
@@ -35,12 +37,19 @@ struct Tableau {
         bool bland = false;
         for (int it = 0; it < max_iter; ++it) {
             int enter = -1;
-            double best_cost = kCostTol;
-            for (int j = 0; j < allowed_cols; ++j) {
-                if (t(m, j) > best_cost) {
-                    enter = j;
-                    if (bland) break;
-                    best_cost = t(m, j);
+            if (bland) {
+                for (int j = 0; j < allowed_cols && enter < 0; ++j)
+                    if (t(m, j) > kCostTol) enter = j;
+            } else {
+                // Dantzig, with costs within kTieRel of the largest taken as
+                // equal (the lowest index wins): on symmetric sets they are
+                // equal up to rounding, which must not choose the pivot.
+                double top = kCostTol;
+                for (int j = 0; j < allowed_cols; ++j) top = std::max(top, t(m, j));
+                if (top > kCostTol) {
+                    const double floor = std::max(kCostTol, top - kTieRel * std::max(1.0, top));
+                    for (int j = 0; j < allowed_cols && enter < 0; ++j)
+                        if (t(m, j) >= floor) enter = j;
                 }
             }
             if (enter < 0) return LpSolution::Status::kOptimal;
@@ -50,8 +59,8 @@ struct Tableau {
                 const double a = t(i, enter);
                 if (a <= kPivotTol) continue;
                 const double ratio = t(i, ncols) / a;
-                if (ratio < best - 1e-15 ||
-                    (std::abs(ratio - best) <= 1e-15 && leave >= 0 && basis[i] < basis[leave])) {
+                const double tie = kTieRel * std::max(1.0, std::abs(ratio));
+                if (ratio < best - tie || (std::abs(ratio - best) <= tie && leave >= 0 && basis[i] < basis[leave])) {
                     best = ratio;
                     leave = i;
                 }

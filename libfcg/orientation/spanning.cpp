@@ -22,9 +22,13 @@ struct Best {
     double cosine = -INFINITY;
 };
 
+// Candidates within this of the best so far are ties, kept by the first:
+// symmetric sets have several equal caps, and rounding must not pick one.
+constexpr double kTie = 1e-12;
+
 void consider(const Quad &n, const Vec3 &c, Best &best) {
     const double cs = cap_cosine_at(n, c);
-    if (cs > best.cosine) {
+    if (cs > best.cosine + kTie) {
         best.cosine = cs;
         best.centre = c;
     }
@@ -39,9 +43,6 @@ constexpr double kTinyDirection = 1e-14;
 Cap smallest_enclosing_cap(const Quad &n) {
     Best best;
     for (int i = 0; i < 4; ++i) consider(n, n[i], best);
-    // If all normals are +-n_0, every centre orthogonal to n_0 is optimal
-    // (r* = pi/2) and the pair/triple constructions below all degenerate.
-    consider(n, any_orthogonal(n[0]), best);
     for (int i = 0; i < 4; ++i) {
         for (int j = i + 1; j < 4; ++j) {
             const Vec3 mid = n[i] + n[j];
@@ -62,6 +63,11 @@ Cap smallest_enclosing_cap(const Quad &n) {
             }
         }
     }
+    // If all normals are +-n_0, every centre orthogonal to n_0 is optimal
+    // (r* = pi/2) and the pair/triple constructions above all degenerate.
+    // Last, so that it never wins a tie: it depends on the coordinate axes,
+    // the candidates above only on the normals.
+    consider(n, any_orthogonal(n[0]), best);
     Cap cap;
     cap.centre = best.centre;
     for (const Vec3 &v : n) cap.radius = std::max(cap.radius, angle_between(cap.centre, v));

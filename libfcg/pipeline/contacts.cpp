@@ -14,6 +14,23 @@ Eigen::Vector3d line_plane(const Eigen::Vector3d &x, const Eigen::Vector3d &dir,
 
 namespace {
 
+// P_I of the paper: the point of `region` on the segment from its centroid
+// c to c_m closest to c_m. When c_m lies outside, that point is on the
+// region's boundary, where the lines of action through it graze the prisms
+// (the contacts land on the edge of the shrunk faces, and L_n of a
+// flat-pencil grasp may miss a part) and rounding decides what is built. So
+// it is pulled towards c by kInward of the way: every point strictly
+// between the boundary and the centroid of a solid is interior, also in
+// projection.
+constexpr double kInward = 1e-5;
+
+std::optional<Eigen::Vector3d> construction_point(const geometry::ConvexPolytope &region, const Eigen::Vector3d &com) {
+    const Eigen::Vector3d c = region.centroid();
+    const auto p = region.closestOnSegment(c, com);
+    if (!p || *p == com) return p;
+    return Eigen::Vector3d(*p + kInward * (c - *p));
+}
+
 Grasp base(GraspType type, const Candidate &c, const std::array<const polyhedron::Face *, 4> &faces,
            const std::array<Eigen::Vector3d, 4> &through) {
     Grasp g;
@@ -37,8 +54,7 @@ std::optional<Grasp> concurrent_grasp(const SetGeometry &s, const Candidate &c,
                                       const std::array<const polyhedron::Face *, 4> &faces,
                                       const Geometry &g) {
     if (!s.DT) return std::nullopt;
-    const Eigen::Vector3d ct = s.DT->centroid();
-    const auto pi = s.DT->closestOnSegment(ct, g.com);
+    const auto pi = construction_point(*s.DT, g.com);
     if (!pi) return std::nullopt;
     return base(GraspType::kConcurrent, c, faces, {*pi, *pi, *pi, *pi});
 }
@@ -47,7 +63,7 @@ std::optional<Grasp> flat_pencil_grasp(const SetGeometry &s, const Candidate &c,
                                        const std::array<const polyhedron::Face *, 4> &faces,
                                        const Geometry &g, Eigen::Vector3d &p1, Eigen::Vector3d &p2) {
     if (s.pairing < 0 || !s.CD || !s.part_a || !s.part_b) return std::nullopt;
-    const auto pi = s.CD->closestOnSegment(s.CD->centroid(), g.com);
+    const auto pi = construction_point(*s.CD, g.com);
     if (!pi) return std::nullopt;
     // L_n through P_I along n_I crosses both parts (they share their projection along n_I).
     const auto ia = s.part_a->intersectLine(*pi, s.n_I);

@@ -75,10 +75,17 @@ bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vecto
 constexpr std::array<std::array<int, 4>, 3> kPairings{{{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}}};
 
 struct Geometry {
-    geometry::Box box;
+    double box_half;  // half-width of every set's work box (set_box)
     geometry::Tolerance tol;
     Eigen::Vector3d com;
 };
+// The box that bounds a set's prisms D_i: a cube of half-width box_half
+// around c_m with its edges along a frame of the set's own force directions
+// (n_f0; n_f1 made orthogonal to it; their cross product). Where pair
+// regions are unbounded (near-parallel n_f) the box shapes them, and so
+// V_c, d_c and every Q through V_cmax and d_cmax: a box fixed to the
+// coordinate axes made the grasps depend on the mesh's pose.
+geometry::Box set_box(const orientation::Quad &n_f, const Geometry &g);
 
 // Everything the position and quality stages build for one face set with a
 // chosen piece per face. Polytopes are optional only because they have no

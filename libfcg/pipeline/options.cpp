@@ -38,7 +38,12 @@ Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions
     r.types = o.grasp_types;
     r.k = o.max_face_sets_returned;
     r.cone_edges = o.cone_edges;
-    r.margin = o.edge_margin < 0 ? 0.02 * object.length_scale : o.edge_margin;
+    // The default margin is relative to a size that does not turn with the
+    // pose (the bounding-box diagonal does): twice the largest distance from
+    // the volume centroid to a vertex, the box diagonal again for a box.
+    double radius = 0;
+    for (const auto &v : object.vertices) radius = std::max(radius, (v - object.center_of_mass).norm());
+    r.margin = o.edge_margin >= 0 ? o.edge_margin : 0.02 * (radius > 0 ? 2 * radius : object.length_scale);
     r.com = o.center_of_mass ? *o.center_of_mass : object.center_of_mass;
     double ts = 0;
     for (const auto &v : object.vertices) ts = std::max(ts, (v - r.com).norm());

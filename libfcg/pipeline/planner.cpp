@@ -22,6 +22,7 @@
 #include <thread>
 
 #include "common/text.h"
+#include "orientation/canonical_order.h"
 #include "pipeline/internal.h"
 #include "pipeline/planner.h"
 
@@ -178,9 +179,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     st.center_of_mass = opt.com;
 
     const geometry::Tolerance tol(object.length_scale);
-    const Eigen::Vector3d centre = 0.5 * (object.bounds_min + object.bounds_max);
-    const double half = 1.5 * object.length_scale + (opt.com - centre).cwiseAbs().maxCoeff();
-    const detail::Geometry g{geometry::Box::cube(centre, half), tol, opt.com};
+    // Every set's box: around c_m, 3 times the largest distance from c_m to a
+    // vertex (the object's circumradius about it, which does not turn with the pose).
+    const detail::Geometry g{3.0 * opt.torque_scale, tol, opt.com};
 
     const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
@@ -225,9 +226,23 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             ++L.examined;
                             std::array<uint32_t, 4> slots{search_order[a], search_order[b], search_order[c],
                                                           search_order[d]};
-                            std::sort(slots.begin(), slots.end());  // each set evaluated in face order
+                            // Each set in an order of its own geometry (face order on ties).
+                            std::sort(slots.begin(), slots.end());
                             orientation::Quad normals;
                             for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                            {
+                                std::array<double, 4> area{}, offset{};
+                                for (int i = 0; i < 4; ++i) {
+                                    for (double x : shrunk[slots[i]].areas) area[i] += x;
+                                    const polyhedron::Face &f = object.faces[shrunk[slots[i]].face];
+                                    offset[i] = f.offset - f.normal.dot(opt.com);
+                                }
+                                const std::array<int, 4> perm =
+                                    orientation::canonical_order(normals, area, offset, object.length_scale);
+                                const std::array<uint32_t, 4> s0 = slots;
+                                const orientation::Quad n0 = normals;
+                                for (int i = 0; i < 4; ++i) slots[i] = s0[perm[i]], normals[i] = n0[perm[i]];
+                            }
                             auto t0 = Clock::now();
                             const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu);
                             L.t_orient += since(t0);
@@ -391,6 +406,17 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     st.time_contacts_s = t_cont;
     st.time_verification_s = t_ver;
 
+    // Contacts in ascending face id, whatever order the set was evaluated in.
+    for (Grasp &gr : result.grasps) {
+        std::array<int, 4> by_face{0, 1, 2, 3};
+        std::sort(by_face.begin(), by_face.end(), [&](int a, int b) { return gr.faces[a] < gr.faces[b]; });
+        const Grasp g0 = gr;
+        for (int i = 0; i < 4; ++i) {
+            gr.faces[i] = g0.faces[by_face[i]];
+            gr.contacts[i] = g0.contacts[by_face[i]];
+            gr.beta[i] = g0.beta[by_face[i]];
+        }
+    }
     std::stable_sort(result.grasps.begin(), result.grasps.end(), [](const Grasp &x, const Grasp &y) {
         if (x.quality != y.quality) return x.quality > y.quality;
         return unsigned(x.type) < unsigned(y.type);

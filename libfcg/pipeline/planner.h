@@ -33,7 +33,7 @@ struct PlanOptions {
     unsigned grasp_types = kAllGraspTypes;  // mask of GraspType; 0 or unknown bits: fcg::Error
     unsigned max_face_sets_returned = 1;  // grasps for the best K face sets (>= 1)
     int cone_edges = 8;                   // verification cone edges, 3..64
-    double edge_margin = -1;              // absolute; < 0: 2% of the bounding-box diagonal
+    double edge_margin = -1;              // absolute; < 0: 2% of the object's diameter about its centroid
     std::optional<Eigen::Vector3d> center_of_mass;  // default: the volume centroid
     unsigned threads = 0;                 // 0: all cores; results identical for any count
     double time_budget_s = 0;             // 0: none

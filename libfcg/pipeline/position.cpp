@@ -50,11 +50,26 @@ bool prisms_apart(const geometry::Polygon3 &a, const geometry::Polygon3 &b, cons
 
 }  // namespace
 
+geometry::Box set_box(const orientation::Quad &n_f, const Geometry &g) {
+    Eigen::Matrix3d axes;
+    axes.col(0) = n_f[0];
+    Eigen::Vector3d e2 = Eigen::Vector3d::Zero();
+    for (int i = 1; i < 4 && e2.isZero(); ++i) {
+        const Eigen::Vector3d t = n_f[i] - n_f[i].dot(n_f[0]) * n_f[0];
+        if (t.norm() > 1e-6) e2 = t.normalized();
+    }
+    if (e2.isZero()) return geometry::Box::cube(g.com, g.box_half);  // all parallel: no position to judge
+    axes.col(1) = e2;
+    axes.col(2) = n_f[0].cross(e2);
+    return geometry::Box::cube(g.com, g.box_half, axes);
+}
+
 bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
                        const orientation::Quad &n_f, const Geometry &g, SetGeometry &out,
                        double &time_quality_s, bool keep_regions, std::optional<int> only_pairing) {
     out = SetGeometry{};
-    for (int i = 0; i < 4; ++i) out.D[i] = geometry::prism(*pieces[i], n_f[i], g.box, g.tol);
+    const geometry::Box box = set_box(n_f, g);
+    for (int i = 0; i < 4; ++i) out.D[i] = geometry::prism(*pieces[i], n_f[i], box, g.tol);
     std::array<bool, 6> solid{};
     for (int a = 0; a < 4; ++a)
         for (int b = a + 1; b < 4; ++b) {

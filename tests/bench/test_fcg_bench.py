@@ -1,9 +1,10 @@
 """fcg-bench runs, prints one JSON document, and its --anytime runs are what
 they say: searches capped at 1, 3, 10, 30, ... face sets, then the complete
-search."""
+search, whose best epsilon fcg-tool finds too on the same solid."""
 import json
 import os
 import subprocess
+import tempfile
 from math import comb
 
 import pytest
@@ -52,3 +53,28 @@ def test_anytime_caps(bench_doc):
             assert 0 < r["top_epsilon"] <= r["best_epsilon"] < 1, (o["name"], r)
     assert done == 4  # tetrahedron, cube, octahedron, prism-4
 
+
+def test_complete_search_matches_fcg_tool(bench_doc):
+    # The grasps do not change under translation and scaling (torques are
+    # divided by the largest vertex distance, margins and boxes are relative)
+    # nor with the face numbering (pipeline.Invariance*), so fcg-tool on a
+    # moved, scaled, renumbered cube (exact in the floats assimp reads) finds
+    # the same best epsilon. Before sets were ordered by their own geometry
+    # this gave 0.0543 against 0.0735.
+    tool = os.environ.get("FCG_TOOL")
+    assert tool and os.path.exists(tool)
+    cube = next(o for o in bench_doc["objects"] if o["name"] == "cube")
+    v = [(x, y, z) for x in (0, 2) for y in (0, 2) for z in (0, 2)]
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "cube.obj")
+        with open(path, "w") as f:
+            f.writelines(f"v {x + 5} {y - 1} {z}\n" for x, y, z in v)
+            f.writelines(f"f {a + 1} {b + 1} {c + 1} {e + 1}\n" for a, b, c, e in quads)
+        r = subprocess.run([tool, "grasp", "--json", "--threads", "1", path], capture_output=True, text=True,
+                           timeout=120)
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["search"]["complete"] and doc["faces"] == 6
+    best = max(g["epsilon"] for g in doc["grasps"])
+    assert abs(cube["anytime"]["runs"][-1]["best_epsilon"] - best) < 1e-9

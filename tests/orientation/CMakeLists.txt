@@ -4,6 +4,7 @@
 # known sets, bad input.
 add_executable(orientation_tests
   test_simplex.cpp
+  test_canonical_order.cpp
   test_spanning.cpp
   test_proposition1.cpp
   test_representative.cpp

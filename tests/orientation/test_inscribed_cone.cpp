@@ -103,7 +103,8 @@ TEST(InscribedCone, MatchesReferenceOnPipelineRegions) {
             if (!r.accepted) continue;
             for (int i = 0; i < 4; ++i) {
                 expect_matches_reference(n[i], r.alpha, r.t_planes[i], compared);
-                EXPECT_NEAR(r.beta[i], largest_inscribed_cone(n[i], r.alpha, r.t_planes[i]).half_angle, 1e-14);
+                // The stage computes in the set's own frame; T_i comes back rotated, so to rounding.
+                EXPECT_NEAR(r.beta[i], largest_inscribed_cone(n[i], r.alpha, r.t_planes[i]).half_angle, 1e-12);
             }
         }
     }

@@ -4,6 +4,8 @@
 
 #include <thread>
 
+#include <Eigen/Geometry>
+
 #include "common/error.h"
 #include "orientation/orientation.h"
 #include "orientation/tetra.h"
@@ -42,7 +44,8 @@ TEST(Orientation, RegularTetrahedronWithoutFriction) {
     ASSERT_TRUE(r.accepted) << r.reason;
     EXPECT_EQ(r.path, NStarPath::kNormals);
     for (int i = 0; i < 4; ++i) {
-        EXPECT_EQ(r.n_star[i], kTetra[i]);
+        // n* = n, back from the set's own frame (so to rounding, not bit for bit).
+        EXPECT_LT((r.n_star[i] - kTetra[i]).norm(), 1e-15);
         EXPECT_NEAR((r.n_f[i] - kTetra[i]).norm(), 0.0, 1e-15);
         EXPECT_EQ(r.beta[i], 0.0);  // mu = 0: the friction cone is a ray
     }
@@ -140,6 +143,56 @@ TEST(Orientation, DeterministicAcrossThreads) {
             EXPECT_EQ(a[k].n_f[i], b[k].n_f[i]);
             EXPECT_EQ(a[k].beta[i], b[k].beta[i]);
         }
+    }
+}
+
+
+// The stage turns with the set: a rotated set gives the rotated n_f and the
+// same beta and q3, also on the symmetric sets whose LP has many equal
+// optima (which one the simplex picked used to depend on the coordinates).
+TEST(Orientation, RotatingTheSetRotatesTheResult) {
+    testing::Rng rng(20261215);
+    std::vector<Quad> sets = {kCubeSides,
+                              {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)},
+                              {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 0.6, 0.8), Vec3(0, 0.6, -0.8)}};
+    while (sets.size() < 40) {
+        const Quad n{rng.direction(), rng.direction(), rng.direction(), rng.direction()};
+        if (evaluate_orientation(n, 0.3).accepted) sets.push_back(n);
+    }
+    for (size_t s = 0; s < sets.size(); ++s) {
+        const OrientationResult base = evaluate_orientation(sets[s], 0.3);
+        ASSERT_TRUE(base.accepted) << "set " << s << ": " << base.reason;
+        for (int trial = 0; trial < 3; ++trial) {
+            const Eigen::Matrix3d R =
+                Eigen::AngleAxisd(rng.uniform(0, 2 * M_PI), rng.direction()).toRotationMatrix();
+            Quad m;
+            for (int i = 0; i < 4; ++i) m[i] = R * sets[s][i];
+            const OrientationResult r = evaluate_orientation(m, 0.3);
+            ASSERT_TRUE(r.accepted) << "set " << s << " rotated: " << r.reason;
+            EXPECT_EQ(r.path, base.path) << "set " << s;
+            EXPECT_NEAR(r.q3, base.q3, 1e-9) << "set " << s;
+            for (int i = 0; i < 4; ++i) {
+                EXPECT_NEAR(r.beta[i], base.beta[i], 1e-9) << "set " << s << " finger " << i;
+                EXPECT_LT((r.n_f[i] - R * base.n_f[i]).norm(), 1e-9) << "set " << s << " finger " << i;
+                EXPECT_LT((r.n_star[i] - R * base.n_star[i]).norm(), 1e-9) << "set " << s << " finger " << i;
+            }
+        }
+    }
+}
+
+// Near-ties are not left to rounding: perturbing the cube's side normals by
+// 1e-14 (as the face normals of a mesh are) changes nothing that matters.
+TEST(Orientation, RoundingDoesNotPickAmongEqualOptima) {
+    const OrientationResult base = evaluate_orientation(kCubeSides, 0.25);
+    testing::Rng rng(7);
+    for (int trial = 0; trial < 20; ++trial) {
+        Quad m;
+        for (int i = 0; i < 4; ++i) m[i] = (kCubeSides[i] + 1e-14 * rng.direction()).normalized();
+        const OrientationResult r = evaluate_orientation(m, 0.25);
+        ASSERT_TRUE(r.accepted);
+        EXPECT_EQ(r.path, base.path);
+        EXPECT_NEAR(r.q3, base.q3, 1e-9) << "trial " << trial;
+        for (int i = 0; i < 4; ++i) EXPECT_LT((r.n_f[i] - base.n_f[i]).norm(), 1e-9) << "trial " << trial;
     }
 }
 

@@ -65,7 +65,7 @@ TEST(Representative, CoplanarNormalsNeedMovesOrLp) {
 TEST(Representative, RaiseInradiusClimbsOutOfAFlatStart) {
     const Quad n{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)};
     const double cap = 0.2;
-    const Quad p = raise_inradius(n, cap, n);
+    const Quad p = raise_inradius(n, cap, n, Vec3(0, 0, 1));
     EXPECT_NEAR(origin_inradius(n), 0.0, 1e-15);
     // Tilting +x, -x up and +y, -y down by the full cap gives the inradius
     // sin(cap) cos(cap) / sqrt(1 + 3 sin^2(cap)) = 0.184. The search is

@@ -64,6 +64,7 @@ TEST(PlanOptions, TooSmallFacesGetAWorkableMargin) {
     const uint64_t faces = sphere.faces.size();
     auto o = test::opts(0.25);
     o.max_face_sets = 1;  // should faces be left, the search stays short
+    o.edge_margin = 0.07;  // 3.5% of the diameter: wider than any face of this sphere
     const auto r = pipeline::plan_grasps(sphere, o);
     ASSERT_TRUE(r.grasps.empty());
     ASSERT_GT(r.stats.faces_excluded, faces - 4);

@@ -27,7 +27,7 @@ void grasp_usage() {
               "  --mu             friction coefficient (default 0.25)\n"
               "  --types          grasp types wanted (default all)\n"
               "  --top K          grasps for the best K face sets (default 1)\n"
-              "  --edge-margin L  contacts stay L inside their faces (default 2% of the bounding-box diagonal)\n"
+              "  --edge-margin L  contacts stay L inside their faces (default 2% of the object's size: twice its largest centroid-vertex distance)\n"
               "  --time-budget S  stop searching after S seconds; --max-face-sets N after N face sets\n"
               "  --json           one JSON document\n"
               "  --svg FILE       also write a picture of the grasps: one panel per grasp, the object\n"

@@ -1,0 +1,27 @@
+// The order in which a set's four faces go through the pipeline, decided by
+// their normals' geometry alone, so that renumbering the faces of a mesh (or
+// exporting it from another program) does not change the grasps. Several
+// steps depend on the finger order (the LP's column order picks one of many
+// equal optima; the moves raise one finger after another).
+#pragma once
+
+#include <array>
+
+#include "orientation/sphere.h"
+
+namespace fcg::orientation {
+
+// A permutation of 0..3, greedy: next comes the normal whose cosines to the
+// normals already taken (in their order), then to the others (ascending),
+// are lexicographically smallest; on a tie, the face with the larger
+// `size[i]` and then the smaller `offset[i]` (the caller's pose-free
+// measures of the faces, e.g. area and distance from the centre of mass,
+// compared to 1e-9 of `scale`). Cosines are compared to 1e-9, so rounding
+// does not decide; only faces that none of this tells apart go by index.
+// So the order is the same for the set rotated or renumbered. (Not for
+// errors far above rounding: a mesh stored in floats is only a cube to
+// ~1e-7, and its sets are then ordered by those errors.)
+std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size = {},
+                                   const std::array<double, 4> &offset = {}, double scale = 1.0);
+
+}  // namespace fcg::orientation

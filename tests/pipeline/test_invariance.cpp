@@ -1,0 +1,105 @@
+// The grasps of an object do not depend on how its mesh numbers the faces,
+// nor (for exact coordinates) on its pose: each set goes through the
+// pipeline in an order of its own geometry, the orientation stage works in
+// a frame of the set's own, the work box turns with the set's force
+// directions, and rounding never breaks a tie. Checked on convex solids
+// whose face sets are the hard case, the symmetric ones with many equal LP
+// optima (cube, box, hexagonal prism), and on a generic hull.
+//
+// Not checked, because it does not hold: non-convex faces are split into
+// convex pieces by an ear clipper whose pieces depend on where the loop
+// starts and on the pose, so an L prism's Q moves by a few percent.
+#include <algorithm>
+#include <random>
+
+#include <Eigen/Geometry>
+
+#include "helpers.h"
+
+using namespace fcg;
+
+namespace {
+
+// Q of every grasp of the best `k` face sets, sorted, and the largest epsilon.
+struct Answer {
+    std::vector<double> q;
+    double best_eps = 0;
+};
+
+Answer plan(const shapes::Mesh &m, unsigned k) {
+    const auto obj = test::to_polyhedron(m);
+    // The default edge margin too (2% of a pose-free size).
+    const auto r = pipeline::plan_grasps(obj, test::opts(0.25, k));
+    Answer a;
+    for (const auto &g : r.grasps) {
+        test::expect_valid_grasp(obj, g, r.stats.edge_margin);
+        a.q.push_back(g.quality);
+        a.best_eps = std::max(a.best_eps, g.epsilon);
+    }
+    std::sort(a.q.begin(), a.q.end());
+    return a;
+}
+
+void expect_same(const Answer &a, const Answer &b, const std::string &what) {
+    ASSERT_EQ(a.q.size(), b.q.size()) << what;
+    ASSERT_FALSE(a.q.empty()) << what;
+    double dq = 0;
+    for (size_t i = 0; i < a.q.size(); ++i) dq = std::max(dq, std::abs(a.q[i] - b.q[i]));
+    EXPECT_LT(dq, 1e-9) << what << ": Q differs by " << dq << " (best " << a.q.back() << ")";
+    // Epsilon only to a few percent: its polyhedral friction cones are turned
+    // by the coordinate axes (verify::tangent_basis, part of the scoring
+    // contract), and of equal-Q symmetric copies of a set the one returned
+    // depends on the numbering.
+    EXPECT_NEAR(a.best_eps, b.best_eps, 0.05 * a.best_eps) << what << ": best epsilon";
+}
+
+// The triangles in another order (and each triangle's vertices rotated):
+// the same solid with its faces numbered differently.
+shapes::Mesh shuffled(shapes::Mesh m, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::shuffle(m.triangles.begin(), m.triangles.end(), rng);
+    for (auto &t : m.triangles) std::rotate(t.begin(), t.begin() + rng() % 3, t.end());
+    return m;
+}
+
+shapes::Mesh rotated(shapes::Mesh m, uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> gauss;
+    Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+    q.normalize();
+    const Eigen::Matrix3d R = q.toRotationMatrix();
+    for (auto &v : m.vertices) {
+        const Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + Eigen::Vector3d(0.3, -1.2, 2.5);
+        v = {x.x(), x.y(), x.z()};
+    }
+    return m;
+}
+
+std::vector<std::pair<std::string, shapes::Mesh>> solids() {
+    std::vector<std::array<double, 2>> hexagon;
+    for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3)});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<shapes::Point> pts;
+    for (int i = 0; i < 12; ++i) pts.push_back({u(rng), 0.7 * u(rng), 1.3 * u(rng)});
+    return {{"cube", shapes::cube(1)},
+            {"box", shapes::box({1, 2, 3}, {0, 0, 0})},
+            {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
+            {"random hull", shapes::convex_hull(pts)}};
+}
+
+}  // namespace
+
+TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
+    for (const auto &[name, m] : solids()) {
+        const Answer base = plan(m, 6);
+        for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), name + " renumbered");
+    }
+}
+
+TEST(Invariance, PoseDoesNotChangeTheGrasps) {
+    for (const auto &[name, m] : solids()) {
+        const Answer base = plan(m, 6);
+        for (uint32_t seed : {4u, 5u, 6u}) expect_same(base, plan(rotated(m, seed), 6), name + " rotated");
+    }
+}
