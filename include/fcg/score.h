@@ -16,7 +16,13 @@ FCG_BEGIN_DECLS
  * set mu (it has no default: _init sets NaN, and an unset mu is an error). */
 typedef struct fcg_score_options {
     uint32_t struct_size;       /* sizeof(fcg_score_options), set by _init() */
-    uint32_t cone_edges;        /* edges of the inscribed friction cones; 3..64, default 8 */
+    uint32_t cone_edges;        /* edges of the inscribed friction cones; 3..64, default 8.
+                                   Edge k of a contact at p with normal n is
+                                   n + mu (cos(2 pi k/m) u + sin(2 pi k/m) n x u), normalised,
+                                   u the unit part of (center_of_mass - p) orthogonal to n
+                                   (when that is shorter than 1e-6 torque_scale: n x a
+                                   normalised, a the axis with the smallest |n_i|),
+                                   so epsilon does not change when the grasp is moved */
     double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
     double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0) */
     double torque_scale;        /* > 0: torques are divided by it (a length); default 1 */

@@ -15,10 +15,27 @@ void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d
     v = n.cross(u);
 }
 
+void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
+                           Eigen::Vector3d &u, Eigen::Vector3d &v) {
+    const Eigen::Vector3d t = towards - towards.dot(n) * n;
+    const double len = t.norm();
+    if (!(len > min_length)) {
+        tangent_basis(n, u, v);
+        return;
+    }
+    u = t / len;
+    v = n.cross(u);
+}
+
 Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m) {
-    if (mu == 0.0) return n;
     Eigen::Vector3d u, v;
     tangent_basis(n, u, v);
+    return cone_edges(n, mu, m, u, v);
+}
+
+Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m, const Eigen::Vector3d &u,
+                            const Eigen::Vector3d &v) {
+    if (mu == 0.0) return n;
     Eigen::Matrix3Xd edges(3, m);
     const double pi = std::acos(-1.0);
     for (int k = 0; k < m; ++k) {
@@ -35,7 +52,10 @@ WrenchMatrix contact_wrenches(const std::vector<Contact> &contacts, const Wrench
     Eigen::Index col = 0;
     for (const Contact &c : contacts) {
         // Re-normalise: validate() allowed a slack of kNormalUnitSlack.
-        const Eigen::Matrix3Xd e = cone_edges(c.normal.normalized(), options.mu, per_contact);
+        const Eigen::Vector3d n = c.normal.normalized();
+        Eigen::Vector3d u, v;
+        tangent_basis_towards(n, options.center - c.point, kTowardsCentreMin * options.torque_scale, u, v);
+        const Eigen::Matrix3Xd e = cone_edges(n, options.mu, per_contact, u, v);
         const Eigen::Vector3d arm = (c.point - options.center) / options.torque_scale;
         for (Eigen::Index k = 0; k < e.cols(); ++k, ++col) {
             w.col(col).head<3>() = e.col(k);

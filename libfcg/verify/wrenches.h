@@ -11,18 +11,28 @@ namespace fcg::verify {
 using Wrench = Eigen::Matrix<double, 6, 1>;
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
-// The deterministic tangent basis (u, v) of a unit normal n, part of the
-// contract because the polyhedral cone's orientation (and so epsilon, by a
-// little) depends on it: a is the coordinate axis with the smallest |n_i|
-// (lowest index on ties), u = normalize(n x a), v = n x u.
-// Depends only on n, so translating or scaling a grasp leaves it unchanged.
+// The tangent basis (u, v) of a unit normal n from the coordinate axes: a is
+// the axis with the smallest |n_i| (lowest index on ties),
+// u = normalize(n x a), v = n x u.
 void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v);
+
+// The tangent basis the wrenches use, part of the contract because the
+// polyhedral cone's orientation (and so epsilon, by a little) depends on
+// it: u points from the contact towards the centre c, t = (c - p) minus its
+// part along n, u = t / |t|, v = n x u; when |t| <= kTowardsCentreMin * L
+// (the centre on the normal line) the axis rule above. So moving, turning
+// or scaling a grasp together with its centre leaves epsilon unchanged.
+constexpr double kTowardsCentreMin = 1e-6;
+void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
+                           Eigen::Vector3d &u, Eigen::Vector3d &v);
 
 // Unit edge directions of the friction cone of normal n, as columns:
 // e_k = normalize(n + mu (cos t_k u + sin t_k v)), t_k = 2 pi k / m,
-// k = 0..m-1. With mu == 0 a single column, n itself: m copies of one force
-// would only give qhull duplicate points.
+// k = 0..m-1, (u, v) the axis basis or the one given. With mu == 0 a single
+// column, n itself: m copies of one force would only give qhull duplicate points.
 Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m);
+Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m, const Eigen::Vector3d &u,
+                            const Eigen::Vector3d &v);
 
 // All contact wrenches, one column per cone edge, contact by contact:
 // w = (e, (p - c) x e / L). Validates its input first (see validate()).

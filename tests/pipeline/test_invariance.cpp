@@ -20,9 +20,10 @@ using namespace fcg;
 
 namespace {
 
-// Q of every grasp of the best `k` face sets, sorted, and the largest epsilon.
+// Q of every grasp of the best `k` face sets, epsilon of the concurrent
+// and flat-pencil ones, each sorted; the largest epsilon of all.
 struct Answer {
-    std::vector<double> q;
+    std::vector<double> q, eps;
     double best_eps = 0;
 };
 
@@ -34,23 +35,30 @@ Answer plan(const shapes::Mesh &m, unsigned k) {
     for (const auto &g : r.grasps) {
         test::expect_valid_grasp(obj, g, r.stats.edge_margin);
         a.q.push_back(g.quality);
+        if (g.type != pipeline::GraspType::kRegulus) a.eps.push_back(g.epsilon);
         a.best_eps = std::max(a.best_eps, g.epsilon);
     }
     std::sort(a.q.begin(), a.q.end());
+    std::sort(a.eps.begin(), a.eps.end());
     return a;
 }
 
 void expect_same(const Answer &a, const Answer &b, const std::string &what) {
     ASSERT_EQ(a.q.size(), b.q.size()) << what;
     ASSERT_FALSE(a.q.empty()) << what;
-    double dq = 0;
+    ASSERT_EQ(a.eps.size(), b.eps.size()) << what;
+    double dq = 0, de = 0;
     for (size_t i = 0; i < a.q.size(); ++i) dq = std::max(dq, std::abs(a.q[i] - b.q[i]));
+    for (size_t i = 0; i < a.eps.size(); ++i) de = std::max(de, std::abs(a.eps[i] - b.eps[i]) / a.eps[i]);
     EXPECT_LT(dq, 1e-9) << what << ": Q differs by " << dq << " (best " << a.q.back() << ")";
-    // Epsilon only to a few percent: its polyhedral friction cones are turned
-    // by the coordinate axes (verify::tangent_basis, part of the scoring
-    // contract), and of equal-Q symmetric copies of a set the one returned
-    // depends on the numbering.
-    EXPECT_NEAR(a.best_eps, b.best_eps, 0.05 * a.best_eps) << what << ": best epsilon";
+    // The best epsilon too: the friction cones' polygons are turned towards
+    // the centre of mass (verify::tangent_basis_towards), not by the axes.
+    EXPECT_NEAR(a.best_eps, b.best_eps, 1e-9) << what << ": best epsilon";
+    // The others to 10%: a contact straight in front of c_m has no direction
+    // towards it, and its cone falls back to the axes. (Regulus grasps are
+    // left out: among symmetric copies of a set the offset that first passes
+    // the check can differ, and epsilon with it.)
+    EXPECT_LT(de, 0.1) << what << ": an epsilon differs by this fraction";
 }
 
 // The triangles in another order (and each triangle's vertices rotated):

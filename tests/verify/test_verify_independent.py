@@ -34,9 +34,14 @@ def driver_path():
 
 # ---------------------------------------------------------------- wrenches --
 
-def tangent_basis(n):
-    # The rule stated in verify/wrenches.h: the axis with the smallest |n_i|
-    # (np.argmin takes the lowest index on ties), u = n x a / |n x a|, v = n x u.
+def tangent_basis(n, towards, min_length):
+    # The rule stated in verify/wrenches.h: u towards the centre, t = (c - p)
+    # minus its part along n, unless |t| <= 1e-6 L; then the axis with the
+    # smallest |n_i| (np.argmin takes the lowest index on ties), u = n x a / |n x a|.
+    t = towards - np.dot(towards, n) * n
+    if np.linalg.norm(t) > min_length:
+        u = t / np.linalg.norm(t)
+        return u, np.cross(n, u)
     a = np.zeros(3)
     a[int(np.argmin(np.abs(n)))] = 1.0
     u = np.cross(n, a)
@@ -50,7 +55,7 @@ def wrenches(s):
         if s["mu"] == 0.0:
             edges = n[None, :]
         else:
-            u, v = tangent_basis(n)
+            u, v = tangent_basis(n, s["c"] - p, 1e-6 * s["L"])
             th = 2.0 * np.pi * np.arange(s["m"]) / s["m"]
             edges = n + s["mu"] * (np.outer(np.cos(th), u) + np.outer(np.sin(th), v))
             edges = edges / np.linalg.norm(edges, axis=1, keepdims=True)

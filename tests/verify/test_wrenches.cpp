@@ -4,8 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <random>
 
 #include "grasps.h"
+#include "verify/wrench_check.h"
 #include "verify/wrenches.h"
 
 namespace fcg::verify {
@@ -77,6 +79,51 @@ TEST(VerifyWrenches, TorqueIsAboutCentreAndScaled) {
         const Eigen::Vector3d f = w.col(k).head<3>();
         EXPECT_TRUE(w.col(k).tail<3>().isApprox(arm.cross(f) / 4.0, 1e-14));
     }
+}
+
+TEST(VerifyWrenches, ConesAreTurnedTowardsTheCentre) {
+    Eigen::Vector3d u, v;
+    // Normal +z, the centre at (-2, 0, 1) from the contact: the tangential
+    // part of (c - p) is (-2, 0, 0), so u = -x and v = z x -x = -y.
+    tangent_basis_towards({0, 0, 1}, Eigen::Vector3d(-2, 0, 1), 1e-6, u, v);
+    EXPECT_TRUE(u.isApprox(Eigen::Vector3d(-1, 0, 0)));
+    EXPECT_TRUE(v.isApprox(Eigen::Vector3d(0, -1, 0)));
+    // The centre on the normal line: the axis rule.
+    Eigen::Vector3d ua, va;
+    tangent_basis({0, 0, 1}, ua, va);
+    tangent_basis_towards({0, 0, 1}, Eigen::Vector3d(0, 0, 3), 1e-6, u, v);
+    EXPECT_EQ(u, ua);
+    EXPECT_EQ(v, va);
+}
+
+TEST(VerifyWrenches, EpsilonDoesNotChangeWhenTheGraspIsTurned) {
+    // Turning the contacts and the centre together turns every wrench's
+    // force and torque, so the hull and its distance from 0 are the same.
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g;
+    auto dir = [&] { return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized(); };
+    int compared = 0;
+    for (int s = 0; s < 40; ++s) {
+        std::vector<Contact> cs;
+        for (int i = 0; i < 4; ++i) {
+            const Eigen::Vector3d p = dir();
+            cs.push_back({p, (-p + 0.3 * dir()).normalized()});  // roughly inward
+        }
+        WrenchOptions o = testing::options(0.4, 1.0);
+        o.center = Eigen::Vector3d(0.05, -0.1, 0.02);
+        const WrenchCheck base = check_wrench_space(cs, o);
+        const Eigen::Matrix3d R = Eigen::AngleAxisd(2.0 + s, dir()).toRotationMatrix();
+        const Eigen::Vector3d shift(3, -1, 2);
+        std::vector<Contact> turned;
+        for (const Contact &c : cs) turned.push_back({R * c.point + shift, R * c.normal});
+        WrenchOptions ot = o;
+        ot.center = R * o.center + shift;
+        const WrenchCheck t = check_wrench_space(turned, ot);
+        EXPECT_EQ(t.force_closure, base.force_closure) << s;
+        EXPECT_NEAR(t.epsilon, base.epsilon, 1e-9) << s;
+        ++compared;
+    }
+    EXPECT_EQ(compared, 40);
 }
 
 }  // namespace
