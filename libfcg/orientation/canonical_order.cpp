@@ -9,8 +9,8 @@ std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &s
                                    const std::array<double, 4> &offset, double scale) {
     const double unit = scale > 0 ? scale : 1.0;
     // Lexicographic, entries within kTie taken as equal (not rounded to a
-    // grid, whose steps rounding could straddle).
-    constexpr double kTie = 1e-9;
+    // grid, whose steps noise could straddle).
+    constexpr double kTie = 1e-6;
     // Per candidate: its cosines to the normals taken, then to the others
     // (ascending), always 3; then its size and offset.
     using Key = std::array<double, 5>;

@@ -16,11 +16,10 @@ namespace fcg::orientation {
 // are lexicographically smallest; on a tie, the face with the larger
 // `size[i]` and then the smaller `offset[i]` (the caller's pose-free
 // measures of the faces, e.g. area and distance from the centre of mass,
-// compared to 1e-9 of `scale`). Cosines are compared to 1e-9, so rounding
-// does not decide; only faces that none of this tells apart go by index.
-// So the order is the same for the set rotated or renumbered. (Not for
-// errors far above rounding: a mesh stored in floats is only a cube to
-// ~1e-7, and its sets are then ordered by those errors.)
+// compared to 1e-6 of `scale`). Cosines are compared to 1e-6, above the
+// ~1e-7 errors of a mesh stored in floats, so neither rounding nor those
+// errors decide; only faces that none of this tells apart go by index.
+// So the order is the same for the set rotated or renumbered.
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size = {},
                                    const std::array<double, 4> &offset = {}, double scale = 1.0);
 

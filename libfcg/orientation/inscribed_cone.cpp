@@ -15,7 +15,7 @@ double inscribed_half_angle(const Vec3 &n, double alpha, const std::array<Vec3, 
 
 namespace {
 
-constexpr double kTie = 1e-12;  // rad
+constexpr double kTie = 1e-7;  // rad
 
 struct Best {
     const Vec3 &n;

@@ -44,6 +44,13 @@ void tangent_basis(const Vec3 &n, const Quad &refs, const Vec3 &centre, Vec3 &u,
     w = n.cross(u);
 }
 
+// n* = n only when conv(n) holds 0 by more than a float mesh's rounding
+// (an opposite pair puts 0 on a facet, to within ~1e-7).
+constexpr double kNormalsInradius = 1e-6;
+
+// Weight of the tie-breaking reward against t (whose optimum is ~0.05-0.25).
+constexpr double kTieBreakReward = 1e-4;
+
 // The LP of ALGORITHM.md: edges e_ik of an inscribed cone with `edges`
 // edges and half-angle `half` around each n_i; forces f_i = sum_k l_ik e_ik,
 // sum_i f_i = 0, sum l = 1, maximise t <= sum_k l_ik for every i. Returns
@@ -74,6 +81,13 @@ double solve_balance_lp(const Quad &n, const Vec3 &centre, double half, int edge
     }
     b(3) = 1.0;
     c(t_col) = 1.0;
+    // A small, fixed, uneven reward per edge makes the optimum unique: the
+    // plain objective has a whole face of optima on symmetric sets (a box's
+    // opposite pairs), and which vertex the simplex ended on followed the
+    // rounding of the input (a mesh of floats is symmetric only to ~1e-7).
+    // Columns are numbered in the set's own order and frame, so the choice
+    // turns and renumbers with the object.
+    for (int col = 0; col < nl; ++col) c(col) = kTieBreakReward * (0.5 + 0.5 * std::sin(1.0 + 2.3 * col));
     const LpSolution s = solve_lp(A, b, c);
     if (s.status != LpSolution::Status::kOptimal) return 0.0;
     for (int i = 0; i < 4; ++i) {
@@ -121,9 +135,10 @@ namespace {
 // through the origin, so the minimum cannot rise by a single move, but the
 // other distances can, and they unlock it on later moves.
 bool leximin_better(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    // Differences this small are rounding, not improvement: they must not
-    // decide (a rotated copy of the set would decide otherwise).
-    constexpr double kTie = 1e-12;
+    // Differences this small are noise, not improvement: they must not
+    // decide (a rotated copy of the set, or its float-rounded mesh, would
+    // decide otherwise).
+    constexpr double kTie = 1e-7;
     for (int k = 0; k < 4; ++k) {
         if (a[k] > b[k] + kTie) return true;
         if (a[k] < b[k] - kTie) return false;
@@ -150,9 +165,9 @@ Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
     }
     std::array<double, 4> best = sorted_facet_distances(p);
     double step = std::max(cap, 1e-3) * 0.25;
-    const double min_step = 1e-7;
+    const double min_step = 1e-5;
     int evaluations = 0;
-    const int max_evaluations = 4000;
+    const int max_evaluations = 1500;
     while (step > min_step && evaluations < max_evaluations) {
         bool improved = false;
         const double cos_step = std::cos(step), sin_step = std::sin(step);
@@ -189,7 +204,7 @@ Representative representative_directions(const Quad &n, double alpha, const Span
     // The paper's first criterion, n* = n, when 0 is inside conv(n) by more
     // than rounding: an opposite pair (a box's faces) leaves 0 on a facet, and
     // rounding alone would decide the path and with it the grasps.
-    if (rho_n > opt.min_inradius) {
+    if (rho_n > std::max(opt.min_inradius, kNormalsInradius)) {
         r.path = NStarPath::kNormals;
         r.n_star = n;
         r.inradius = rho_n;
@@ -221,7 +236,12 @@ Representative representative_directions(const Quad &n, double alpha, const Span
         for (int i = 0; i < 4; ++i) p[i] = push_away(n[i], centre, cap_used, n);
     }
     double rho = origin_inradius(p);
-    if (rho < wanted) {
+    // 0 on the boundary of conv(n) (an opposite pair: a box, a prism) leaves
+    // the LP a whole face of optima; the tie-breaking reward picks one
+    // steadily, but not a good one, so such sets always get the moves, which
+    // climb from it to a local optimum that rounding does not move.
+    const bool degenerate = std::abs(rho_n) <= kNormalsInradius;
+    if (rho < wanted || degenerate) {
         p = raise_inradius(n, cap_used, p, centre);
         rho = origin_inradius(p);
         if (path == NStarPath::kLp) path = NStarPath::kLpImproved;

@@ -46,9 +46,11 @@ struct RepresentativeOptions {
 Representative representative_directions(const Quad &n, double alpha, const SpanningTest &span,
                                          const RepresentativeOptions &opt = {});
 
-// Single-finger moves (deterministic pattern search, at most 4000 trial
-// moves) that raise origin_inradius(p), leximin on the four facet
-// distances so that flat starts can be left, keeping angle(p_i, n_i) <= cap.
+// Single-finger moves (deterministic pattern search, at most 1500 trial
+// moves, steps down to 1e-5 rad) that raise origin_inradius(p), leximin on
+// the four facet distances (gains under 1e-7 do not count) so that flat
+// starts can be left, keeping angle(p_i, n_i) <= cap. Run when the LP's n*
+// is too flat, and always on sets with 0 on the boundary of conv(n).
 // The moves' compass is oriented from `centre` (the smallest cap's centre of
 // n), so the result turns with the set. A local method. Exposed for tests.
 Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre);

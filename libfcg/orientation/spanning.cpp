@@ -24,7 +24,7 @@ struct Best {
 
 // Candidates within this of the best so far are ties, kept by the first:
 // symmetric sets have several equal caps, and rounding must not pick one.
-constexpr double kTie = 1e-12;
+constexpr double kTie = 1e-9;
 
 void consider(const Quad &n, const Vec3 &c, Best &best) {
     const double cs = cap_cosine_at(n, c);
