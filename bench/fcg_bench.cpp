@@ -356,14 +356,19 @@ Row bench_one(const Item &it, const Options &o) {
                 r.anytime_status = "none";
             } else {
                 r.anytime_status = "done";
-                for (uint64_t decade = 1; decade < total; decade *= 10)
+                for (uint64_t decade = 1; decade < total && r.anytime_status == "done"; decade *= 10)
                     for (uint64_t cap : {decade, 3 * decade}) {
                         if (cap >= total) break;
                         Row::Anytime a;
-                        if (!plan_anytime(obj, o, it.edge_margin, cap, &a, &err)) break;
+                        if (!plan_anytime(obj, o, it.edge_margin, cap, &a, &err)) {
+                            // Reported, not dropped: the row says what failed and has no runs.
+                            r.anytime_status = "error: " + err;
+                            r.anytime.clear();
+                            break;
+                        }
                         r.anytime.push_back(a);
                     }
-                r.anytime.push_back(full);
+                if (r.anytime_status == "done") r.anytime.push_back(full);
             }
         }
     }

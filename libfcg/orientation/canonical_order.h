@@ -19,7 +19,8 @@ namespace fcg::orientation {
 // compared to 1e-6 of `scale`). Cosines are compared to 1e-6, above the
 // ~1e-7 errors of a mesh stored in floats, so neither rounding nor those
 // errors decide; only faces that none of this tells apart go by index.
-// So the order is the same for the set rotated or renumbered.
+// So the order is the same for the set rotated, and for it renumbered
+// unless two faces are told apart only by their index (mirror images).
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size = {},
                                    const std::array<double, 4> &offset = {}, double scale = 1.0);
 

@@ -14,13 +14,15 @@ namespace {
 // rotated set gives the rotated result: its numerical choices (which of the
 // LP's equal optima, which of equal inscribed cones) then see the same
 // numbers, not numbers that differ by the pose.
-Eigen::Matrix3d set_frame(const Quad &n) {
+// `from` is the normal e2 came from (-1: none, all parallel to n_0).
+Eigen::Matrix3d set_frame(const Quad &n, int &from) {
     Eigen::Matrix3d f;
     f.col(0) = n[0];
     Vec3 e2 = Vec3::Zero();
+    from = -1;
     for (int i = 1; i < 4 && e2.isZero(); ++i) {
         const Vec3 t = n[i] - n[i].dot(n[0]) * n[0];
-        if (t.norm() > 1e-6) e2 = t.normalized();
+        if (t.norm() > 1e-6) e2 = t.normalized(), from = i;
     }
     if (e2.isZero()) e2 = any_orthogonal(n[0]);
     f.col(1) = e2;
@@ -35,13 +37,17 @@ OrientationResult evaluate_in_frame(const Quad &n, double alpha, const Represent
 OrientationResult evaluate_orientation(const Quad &normals, double mu, const RepresentativeOptions &opt) {
     const double alpha = friction_half_angle(mu);
     const Quad world = validated_normals(normals);
-    const Eigen::Matrix3d f = set_frame(world);
+    int from = -1;
+    const Eigen::Matrix3d f = set_frame(world, from);
     Quad local;
     for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();
-    // Exact where the frame makes it so (n_0 is e1, n_1 has no e3 part).
+    // Exact where the frame makes it so: n_0 is e1, and the normal e2 came
+    // from has no e3 part (an opposite face in slot 1 is not that normal).
     local[0] = Vec3::UnitX();
-    local[1].z() = 0.0;
-    local[1].normalize();
+    if (from > 0) {
+        local[from].z() = 0.0;
+        local[from].normalize();
+    }
     OrientationResult r = evaluate_in_frame(local, alpha, opt);
     // Back to the object's coordinates; lengths and angles are unchanged.
     auto back = [&f](Vec3 &v) { v = f * v; };

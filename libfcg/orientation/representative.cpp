@@ -163,6 +163,7 @@ Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
         cos_phi[k] = std::cos(phi);
         sin_phi[k] = std::sin(phi);
     }
+    const Quad start = p;
     std::array<double, 4> best = sorted_facet_distances(p);
     double step = std::max(cap, 1e-3) * 0.25;
     const double min_step = 1e-5;
@@ -193,6 +194,9 @@ Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
         }
         if (!improved) step *= 0.5;
     }
+    // Moves that leximin calls ties may lower the smallest distance by up to
+    // kTie each; they must not add up to a worse start.
+    if (origin_inradius(p) < origin_inradius(start)) return start;
     return p;
 }
 

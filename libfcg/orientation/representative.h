@@ -12,7 +12,7 @@ namespace fcg::orientation {
 // can see which path handles what).
 enum class NStarPath {
     kNotSpanning,  // the cones do not span R^3: no n* exists
-    kNormals,      // 0 in int conv(n): n* = n (no friction needed)
+    kNormals,      // 0 in int conv(n), inradius > 1e-6: n* = n (no friction needed)
     kLp,           // LP over inscribed 16-edge cones of half-angle 0.95 alpha
     kLpImproved,   // LP result flat or nearly so; single-finger moves fixed it
     kLpFine,       // the 16-edge LP was infeasible; 64 edges at 0.995 alpha

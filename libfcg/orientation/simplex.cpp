@@ -53,16 +53,20 @@ struct Tableau {
                 }
             }
             if (enter < 0) return LpSolution::Status::kOptimal;
-            int leave = -1;
+            // Ratio test in two passes, so that ties do not chain: the
+            // smallest ratio, then the lowest basis index within kTieRel of it.
             double best = INFINITY;
             for (int i = 0; i < m; ++i) {
                 const double a = t(i, enter);
-                if (a <= kPivotTol) continue;
-                const double ratio = t(i, ncols) / a;
-                const double tie = kTieRel * std::max(1.0, std::abs(ratio));
-                if (ratio < best - tie || (std::abs(ratio - best) <= tie && leave >= 0 && basis[i] < basis[leave])) {
-                    best = ratio;
-                    leave = i;
+                if (a > kPivotTol) best = std::min(best, t(i, ncols) / a);
+            }
+            int leave = -1;
+            if (best < INFINITY) {
+                const double tie = kTieRel * std::max(1.0, std::abs(best));
+                for (int i = 0; i < m; ++i) {
+                    const double a = t(i, enter);
+                    if (a <= kPivotTol || t(i, ncols) / a > best + tie) continue;
+                    if (leave < 0 || basis[i] < basis[leave]) leave = i;
                 }
             }
             if (leave < 0) return LpSolution::Status::kUnbounded;

@@ -238,7 +238,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                     offset[i] = f.offset - f.normal.dot(opt.com);
                                 }
                                 const std::array<int, 4> perm =
-                                    orientation::canonical_order(normals, area, offset, object.length_scale);
+                                    orientation::canonical_order(normals, area, offset, opt.torque_scale);
                                 const std::array<uint32_t, 4> s0 = slots;
                                 const orientation::Quad n0 = normals;
                                 for (int i = 0; i < 4; ++i) slots[i] = s0[perm[i]], normals[i] = n0[perm[i]];

@@ -21,7 +21,8 @@ void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d
 // it: u points from the contact towards the centre c, t = (c - p) minus its
 // part along n, u = t / |t|, v = n x u; when |t| <= kTowardsCentreMin * L
 // (the centre on the normal line) the axis rule above. So moving, turning
-// or scaling a grasp together with its centre leaves epsilon unchanged.
+// or scaling a grasp together with its centre leaves epsilon unchanged,
+// except at a contact that falls back to the axes.
 constexpr double kTowardsCentreMin = 1e-6;
 void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
                            Eigen::Vector3d &u, Eigen::Vector3d &v);

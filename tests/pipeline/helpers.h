@@ -3,6 +3,7 @@
 // their faces and away from the edges).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -88,6 +89,7 @@ inline void expect_valid_grasp(const polyhedron::Polyhedron &obj, const pipeline
     const double tol = 1e-8 * obj.length_scale;
     EXPECT_TRUE(g.force_closure);
     EXPECT_GT(g.epsilon, 0.0);
+    EXPECT_TRUE(std::is_sorted(g.faces.begin(), g.faces.end())) << "contacts are returned in ascending face id";
     std::set<uint32_t> faces;
     std::array<Eigen::Vector3d, 4> p, d;
     for (int i = 0; i < 4; ++i) {

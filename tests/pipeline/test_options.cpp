@@ -39,7 +39,16 @@ TEST(PlanOptions, BadValuesThrow) {
 TEST(PlanOptions, DefaultsReported) {
     const auto cube = test::to_polyhedron(shapes::cube(2.0));
     const auto r = pipeline::plan_grasps(cube, test::opts(0.25));
-    EXPECT_NEAR(r.stats.edge_margin, 0.02 * cube.length_scale, 1e-15);
+    EXPECT_NEAR(r.stats.edge_margin, 0.02 * cube.length_scale, 1e-15);  // a cube: 2R is its diagonal
+    // Elsewhere the two differ: the default follows twice the largest
+    // centroid-vertex distance, not the bounding-box diagonal.
+    // A right prism over the triangle (0,0) (3,0) (0,3), height 1: centroid
+    // (1, 1, 0.5), farthest vertices (3,0,*) and (0,3,*) at sqrt(5.25); its
+    // bounding-box diagonal is sqrt(19).
+    const auto tri = test::to_polyhedron(shapes::prism({{0, 0}, {3, 0}, {0, 3}}, 0, 1));
+    const auto rt = pipeline::plan_grasps(tri, test::opts(0.25));
+    EXPECT_NEAR(rt.stats.edge_margin, 0.02 * 2 * std::sqrt(5.25), 1e-12);
+    EXPECT_NEAR(tri.length_scale, std::sqrt(19.0), 1e-12);
     EXPECT_NEAR(r.stats.torque_scale, std::sqrt(3.0), 1e-12);  // half-diagonal of the 2-cube
     EXPECT_TRUE(r.stats.center_of_mass.isApprox(cube.center_of_mass));
     EXPECT_TRUE(r.stats.complete);
