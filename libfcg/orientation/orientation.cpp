@@ -3,33 +3,17 @@
 #include <sstream>
 
 #include "orientation/input.h"
+#include "orientation/set_frame.h"
 #include "orientation/tetra.h"
 
 namespace fcg::orientation {
 
 namespace {
 
-// A frame of the set's own: e1 = n_0, e2 towards the first normal not
-// parallel to it, e3 = e1 x e2. The stage works in these coordinates, so a
-// rotated set gives the rotated result: its numerical choices (which of the
-// LP's equal optima, which of equal inscribed cones) then see the same
-// numbers, not numbers that differ by the pose.
-// `from` is the normal e2 came from (-1: none, all parallel to n_0).
-Eigen::Matrix3d set_frame(const Quad &n, int &from) {
-    Eigen::Matrix3d f;
-    f.col(0) = n[0];
-    Vec3 e2 = Vec3::Zero();
-    from = -1;
-    for (int i = 1; i < 4 && e2.isZero(); ++i) {
-        const Vec3 t = n[i] - n[i].dot(n[0]) * n[0];
-        if (t.norm() > 1e-6) e2 = t.normalized(), from = i;
-    }
-    if (e2.isZero()) e2 = any_orthogonal(n[0]);
-    f.col(1) = e2;
-    f.col(2) = n[0].cross(e2);
-    return f;
-}
-
+// The stage works in the set's own frame (set_frame), so a rotated set
+// gives the rotated result: its numerical choices (which of the LP's equal
+// optima, which of equal inscribed cones) then see the same numbers, not
+// numbers that differ by the pose.
 OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
 
 }  // namespace

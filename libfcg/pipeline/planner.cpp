@@ -186,6 +186,13 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
     const std::vector<uint32_t> search_order = spread_order(object, shrunk);
+    // Per face, for the order of each set's faces: shrunk area, plane offset from c_m.
+    std::vector<double> face_area(n, 0.0), face_offset(n);
+    for (uint32_t i = 0; i < n; ++i) {
+        for (double x : shrunk[i].areas) face_area[i] += x;
+        const polyhedron::Face &f = object.faces[shrunk[i].face];
+        face_offset[i] = f.offset - f.normal.dot(opt.com);
+    }
     st.face_sets_total = choose4(n);
 
     // ---- search, on `threads` workers: worker w takes the face sets whose
@@ -231,12 +238,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             orientation::Quad normals;
                             for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
                             {
-                                std::array<double, 4> area{}, offset{};
-                                for (int i = 0; i < 4; ++i) {
-                                    for (double x : shrunk[slots[i]].areas) area[i] += x;
-                                    const polyhedron::Face &f = object.faces[shrunk[slots[i]].face];
-                                    offset[i] = f.offset - f.normal.dot(opt.com);
-                                }
+                                std::array<double, 4> area, offset;
+                                for (int i = 0; i < 4; ++i) area[i] = face_area[slots[i]], offset[i] = face_offset[slots[i]];
                                 const std::array<int, 4> perm =
                                     orientation::canonical_order(normals, area, offset, opt.torque_scale);
                                 const std::array<uint32_t, 4> s0 = slots;

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "geometry/projection.h"
+#include "orientation/set_frame.h"
 #include "pipeline/internal.h"
 
 namespace fcg::pipeline::detail {
@@ -51,16 +52,9 @@ bool prisms_apart(const geometry::Polygon3 &a, const geometry::Polygon3 &b, cons
 }  // namespace
 
 geometry::Box set_box(const orientation::Quad &n_f, const Geometry &g) {
-    Eigen::Matrix3d axes;
-    axes.col(0) = n_f[0];
-    Eigen::Vector3d e2 = Eigen::Vector3d::Zero();
-    for (int i = 1; i < 4 && e2.isZero(); ++i) {
-        const Eigen::Vector3d t = n_f[i] - n_f[i].dot(n_f[0]) * n_f[0];
-        if (t.norm() > 1e-6) e2 = t.normalized();
-    }
-    if (e2.isZero()) return geometry::Box::cube(g.com, g.box_half);  // all parallel: no position to judge
-    axes.col(1) = e2;
-    axes.col(2) = n_f[0].cross(e2);
+    int from = -1;
+    const Eigen::Matrix3d axes = orientation::set_frame(n_f, from);
+    if (from < 0) return geometry::Box::cube(g.com, g.box_half);  // all parallel: no position to judge
     return geometry::Box::cube(g.com, g.box_half, axes);
 }
 

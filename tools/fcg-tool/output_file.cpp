@@ -23,7 +23,8 @@ bool fail(const char *cmd, const std::string &path, int err) {
 // Its mode becomes what a plain create would give (0666 & ~umask).
 int make_temp(const std::string &path, std::string &tmp) {
     std::vector<char> name(path.begin(), path.end());
-    for (char c : std::string(".XXXXXX")) name.push_back(c);  // mkstemp's template: six X it replaces
+    name.push_back('.');
+    name.insert(name.end(), 6, 'X');  // mkstemp replaces these six characters
     name.push_back('\0');
     const int fd = mkstemp(name.data());
     if (fd < 0) return -1;

@@ -1,0 +1,17 @@
+// A frame of a set's own, from its four directions: e1 = d_0, e2 towards the
+// first of d_1..d_3 not parallel to d_0 (1e-6), e3 = e1 x e2. It turns with
+// the set, so what is computed in it (the orientation stage) or bounded by it
+// (the position stage's work box) does not depend on the pose.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "orientation/sphere.h"
+
+namespace fcg::orientation {
+
+// Columns e1, e2, e3 (a rotation). `from`: the index e2 came from, or -1
+// when every direction is parallel to d_0 (e2 is then any_orthogonal(d_0)).
+Eigen::Matrix3d set_frame(const Quad &d, int &from);
+
+}  // namespace fcg::orientation
