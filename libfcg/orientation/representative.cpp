@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "orientation/cap_clamp.h"
 #include "orientation/simplex.h"
 #include "orientation/tetra.h"
 
@@ -115,15 +116,6 @@ Vec3 push_away(const Vec3 &p, const Vec3 &c, double t, const Quad &refs) {
     return std::cos(a) * c + std::sin(a) * w;
 }
 
-// Keep p within `cap` of n (clamp along the great circle through n).
-Vec3 clamp_to_cap(const Vec3 &n, double cap, const Vec3 &p) {
-    const double a = angle_between(n, p);
-    if (a <= cap) return p.normalized();
-    Vec3 w = p - p.dot(n) * n;
-    if (w.norm() < 1e-15) return n;  // p = -n: no preferred side
-    w.normalize();
-    return std::cos(cap) * n + std::sin(cap) * w;
-}
 
 }  // namespace
 
@@ -163,6 +155,7 @@ Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
         cos_phi[k] = std::cos(phi);
         sin_phi[k] = std::sin(phi);
     }
+    const CapClamp clamp(cap);
     const Quad start = p;
     std::array<double, 4> best = sorted_facet_distances(p);
     double step = std::max(cap, 1e-3) * 0.25;
@@ -176,11 +169,12 @@ Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
             Vec3 u, w;
             tangent_basis(p[i], n, centre, u, w);
             Vec3 best_p = p[i];
+            const MovedVertexDistances distances(p, i);
+            Quad q = p;
             for (int k = 0; k < kDirs; ++k) {
-                Quad q = p;
                 const Vec3 dir = cos_phi[k] * u + sin_phi[k] * w;
-                q[i] = clamp_to_cap(n[i], cap, Vec3(cos_step * p[i] + sin_step * dir));  // geodesic(p[i], dir, step)
-                const std::array<double, 4> d = sorted_facet_distances(q);
+                q[i] = clamp(n[i], Vec3(cos_step * p[i] + sin_step * dir));  // geodesic(p[i], dir, step)
+                const std::array<double, 4> d = distances(q);
                 ++evaluations;
                 if (leximin_better(d, best)) {
                     best = d;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace fcg::orientation {
 namespace {
@@ -20,30 +21,89 @@ constexpr double kFlatHeight = 1e-13;
 
 }  // namespace
 
+namespace {
+
+// Plane of the facet opposite vertex j: unit normal, not yet oriented, and
+// the facet's first vertex. False when the facet's vertices coincide.
+bool facet_plane(const Quad &p, int j, Vec3 &nrm, Vec3 &a) {
+    Vec3 b, c;
+    facet(p, j, a, b, c);
+    nrm = (b - a).cross(c - a);
+    const double len = nrm.norm();
+    if (len == 0.0) return false;
+    nrm /= len;
+    return true;
+}
+
+// The origin's signed distance to a facet plane, positive on the side away
+// from the opposite vertex `apex`; sets `flat` when the apex lies in the
+// plane. (-n).a is -(n.a) exactly, so the sign is applied last.
+double facet_distance(const Vec3 &nrm, const Vec3 &a, double nrm_dot_a, const Vec3 &apex, bool &flat) {
+    const double height = nrm.dot(apex - a);
+    if (std::abs(height) < kFlatHeight) flat = true;
+    return height > 0 ? -nrm_dot_a : nrm_dot_a;  // outward normal
+}
+
+// Flat sets have no inner side (see tetra.h); then sort increasingly with a
+// sorting network (four values, five compare-exchanges).
+std::array<double, 4> finish(std::array<double, 4> d, bool flat) {
+    if (flat)
+        for (double &x : d) x = -std::abs(x);
+    auto cx = [&d](int i, int j) {
+        if (d[j] < d[i]) std::swap(d[i], d[j]);
+    };
+    cx(0, 1);
+    cx(2, 3);
+    cx(0, 2);
+    cx(1, 3);
+    cx(1, 2);
+    return d;
+}
+
+}  // namespace
+
 std::array<double, 4> sorted_facet_distances(const Quad &p) {
     std::array<double, 4> dist{};
     bool flat = false;
     for (int j = 0; j < 4; ++j) {
-        Vec3 a, b, c;
-        facet(p, j, a, b, c);
-        Vec3 nrm = (b - a).cross(c - a);
-        const double len = nrm.norm();
-        if (len == 0.0) {  // coincident vertices: facet has no plane
+        Vec3 nrm, a;
+        if (!facet_plane(p, j, nrm, a)) {  // coincident vertices: facet has no plane
             flat = true;
             dist[j] = 0.0;
             continue;
         }
-        nrm /= len;
-        const double height = nrm.dot(p[j] - a);
-        if (std::abs(height) < kFlatHeight) flat = true;
-        if (height > 0) nrm = -nrm;  // make it outward
-        dist[j] = nrm.dot(a);        // > 0: origin on the inner side
+        dist[j] = facet_distance(nrm, a, nrm.dot(a), p[j], flat);
     }
-    if (flat) {
-        for (double &d : dist) d = -std::abs(d);
+    return finish(dist, flat);
+}
+
+MovedVertexDistances::MovedVertexDistances(const Quad &base, int i) : i_(i) {
+    none_ = !facet_plane(base, i, nrm_, a_);
+    nrm_dot_a_ = none_ ? 0.0 : nrm_.dot(a_);
+}
+
+std::array<double, 4> MovedVertexDistances::operator()(const Quad &q) const {
+    std::array<double, 4> dist{};
+    bool flat = false;
+    for (int j = 0; j < 4; ++j) {
+        if (j == i_) {
+            if (none_) {
+                flat = true;
+                dist[j] = 0.0;
+            } else {
+                dist[j] = facet_distance(nrm_, a_, nrm_dot_a_, q[j], flat);
+            }
+            continue;
+        }
+        Vec3 nrm, a;
+        if (!facet_plane(q, j, nrm, a)) {
+            flat = true;
+            dist[j] = 0.0;
+            continue;
+        }
+        dist[j] = facet_distance(nrm, a, nrm.dot(a), q[j], flat);
     }
-    std::sort(dist.begin(), dist.end());
-    return dist;
+    return finish(dist, flat);
 }
 
 double origin_inradius(const Quad &p) {

@@ -21,6 +21,23 @@ double origin_inradius(const Quad &p);
 // first; the rest let a search compare configurations leximin-wise.
 std::array<double, 4> sorted_facet_distances(const Quad &p);
 
+// sorted_facet_distances for quads that differ from one base quad only in
+// vertex i, as a local search evaluates them: the facet opposite vertex i
+// keeps its plane, so that plane is computed once. Gives exactly (bit for
+// bit) what sorted_facet_distances gives, with a quarter less work.
+class MovedVertexDistances {
+public:
+    MovedVertexDistances(const Quad &base, int i);
+    // q must equal the base quad except at vertex i.
+    std::array<double, 4> operator()(const Quad &q) const;
+
+private:
+    int i_;
+    bool none_;  // the fixed facet's vertices coincide: no plane
+    Vec3 nrm_, a_;
+    double nrm_dot_a_;
+};
+
 // Unit outward normals of the facets: m[j] is normal to the facet opposite
 // p_j and points away from p_j. Requires a non-flat tetrahedron.
 std::array<Vec3, 4> outward_facet_normals(const Quad &p);

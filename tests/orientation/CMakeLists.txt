@@ -8,6 +8,7 @@ add_executable(orientation_tests
   test_spanning.cpp
   test_proposition1.cpp
   test_representative.cpp
+  test_search_kernels.cpp
   test_inscribed_cone.cpp
   test_independent_cones.cpp
   test_orientation.cpp)
