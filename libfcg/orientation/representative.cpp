@@ -126,11 +126,12 @@ namespace {
 // cube's side normals): moving one tip leaves the facet of the other three
 // through the origin, so the minimum cannot rise by a single move, but the
 // other distances can, and they unlock it on later moves.
+// Differences this small are noise, not improvement: they must not decide
+// (a rotated copy of the set, or its float-rounded mesh, would decide
+// otherwise).
+constexpr double kTie = 1e-7;
+
 bool leximin_better(const std::array<double, 4> &a, const std::array<double, 4> &b) {
-    // Differences this small are noise, not improvement: they must not
-    // decide (a rotated copy of the set, or its float-rounded mesh, would
-    // decide otherwise).
-    constexpr double kTie = 1e-7;
     for (int k = 0; k < 4; ++k) {
         if (a[k] > b[k] + kTie) return true;
         if (a[k] < b[k] - kTie) return false;
@@ -174,8 +175,12 @@ Quad raise_inradius(const Quad &n, double cap, Quad p, const Vec3 &centre) {
             for (int k = 0; k < kDirs; ++k) {
                 const Vec3 dir = cos_phi[k] * u + sin_phi[k] * w;
                 q[i] = clamp(n[i], Vec3(cos_step * p[i] + sin_step * dir));  // geodesic(p[i], dir, step)
-                const std::array<double, 4> d = distances(q);
                 ++evaluations;
+                // A move with a facet below the smallest distance by more
+                // than kTie loses at the first rank: its other facets are
+                // not needed.
+                std::array<double, 4> d;
+                if (!distances.none_below(q, best[0] - kTie, d)) continue;
                 if (leximin_better(d, best)) {
                     best = d;
                     best_p = q[i];

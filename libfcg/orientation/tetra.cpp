@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace fcg::orientation {
 namespace {
 
 // The three vertices of the facet opposite vertex j, in a fixed order.
-void facet(const Quad &p, int j, Vec3 &a, Vec3 &b, Vec3 &c) {
+[[gnu::always_inline]] inline void facet(const Quad &p, int j, Vec3 &a, Vec3 &b, Vec3 &c) {
     const int i0 = (j + 1) % 4, i1 = (j + 2) % 4, i2 = (j + 3) % 4;
     a = p[i0];
     b = p[i1];
@@ -25,7 +26,7 @@ namespace {
 
 // Plane of the facet opposite vertex j: unit normal, not yet oriented, and
 // the facet's first vertex. False when the facet's vertices coincide.
-bool facet_plane(const Quad &p, int j, Vec3 &nrm, Vec3 &a) {
+[[gnu::always_inline]] inline bool facet_plane(const Quad &p, int j, Vec3 &nrm, Vec3 &a) {
     Vec3 b, c;
     facet(p, j, a, b, c);
     nrm = (b - a).cross(c - a);
@@ -38,7 +39,7 @@ bool facet_plane(const Quad &p, int j, Vec3 &nrm, Vec3 &a) {
 // The origin's signed distance to a facet plane, positive on the side away
 // from the opposite vertex `apex`; sets `flat` when the apex lies in the
 // plane. (-n).a is -(n.a) exactly, so the sign is applied last.
-double facet_distance(const Vec3 &nrm, const Vec3 &a, double nrm_dot_a, const Vec3 &apex, bool &flat) {
+[[gnu::always_inline]] inline double facet_distance(const Vec3 &nrm, const Vec3 &a, double nrm_dot_a, const Vec3 &apex, bool &flat) {
     const double height = nrm.dot(apex - a);
     if (std::abs(height) < kFlatHeight) flat = true;
     return height > 0 ? -nrm_dot_a : nrm_dot_a;  // outward normal
@@ -83,18 +84,23 @@ MovedVertexDistances::MovedVertexDistances(const Quad &base, int i) : i_(i) {
 }
 
 std::array<double, 4> MovedVertexDistances::operator()(const Quad &q) const {
+    std::array<double, 4> d;
+    none_below(q, -std::numeric_limits<double>::infinity(), d);
+    return d;
+}
+
+bool MovedVertexDistances::none_below(const Quad &q, double limit, std::array<double, 4> &out) const {
     std::array<double, 4> dist{};
     bool flat = false;
+    // The fixed facet first: it costs one dot product.
+    if (none_) {
+        flat = true;
+    } else {
+        dist[i_] = facet_distance(nrm_, a_, nrm_dot_a_, q[i_], flat);
+        if (dist[i_] < limit) return false;
+    }
     for (int j = 0; j < 4; ++j) {
-        if (j == i_) {
-            if (none_) {
-                flat = true;
-                dist[j] = 0.0;
-            } else {
-                dist[j] = facet_distance(nrm_, a_, nrm_dot_a_, q[j], flat);
-            }
-            continue;
-        }
+        if (j == i_) continue;
         Vec3 nrm, a;
         if (!facet_plane(q, j, nrm, a)) {
             flat = true;
@@ -102,8 +108,10 @@ std::array<double, 4> MovedVertexDistances::operator()(const Quad &q) const {
             continue;
         }
         dist[j] = facet_distance(nrm, a, nrm.dot(a), q[j], flat);
+        if (dist[j] < limit) return false;
     }
-    return finish(dist, flat);
+    out = finish(dist, flat);
+    return true;
 }
 
 double origin_inradius(const Quad &p) {

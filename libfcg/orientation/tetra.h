@@ -30,6 +30,10 @@ public:
     MovedVertexDistances(const Quad &base, int i);
     // q must equal the base quad except at vertex i.
     std::array<double, 4> operator()(const Quad &q) const;
+    // The same into `out`, unless some facet's raw distance is below
+    // `limit`: then false at once, and the smallest of the sorted distances
+    // is below `limit` too (a flat set's distances only get smaller).
+    bool none_below(const Quad &q, double limit, std::array<double, 4> &out) const;
 
 private:
     int i_;

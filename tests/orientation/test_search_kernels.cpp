@@ -26,7 +26,7 @@ void expect_same(const std::array<double, 4> &a, const std::array<double, 4> &b,
 
 TEST(SearchKernels, MovedVertexDistancesAreSortedFacetDistances) {
     testing::Rng rng(2024);
-    int flat_sets = 0;
+    int flat_sets = 0, early_exits = 0;
     for (int s = 0; s < 4000; ++s) {
         Quad base;
         for (Vec3 &v : base) v = rng.direction();
@@ -48,9 +48,21 @@ TEST(SearchKernels, MovedVertexDistancesAreSortedFacetDistances) {
             const std::array<double, 4> plain = sorted_facet_distances(q);
             if (plain[3] <= 0.0) ++flat_sets;
             expect_same(moved(q), plain, "moved", s);
+            // The early exit: false only when the smallest distance is
+            // below the limit, otherwise exactly the distances.
+            for (double limit : {plain[0] - 1e-9, plain[0], plain[0] + 1e-9, plain[1], plain[3] + 1.0}) {
+                std::array<double, 4> d{};
+                if (moved.none_below(q, limit, d)) {
+                    expect_same(d, plain, "none_below", s);
+                } else {
+                    EXPECT_LT(plain[0], limit) << "set " << s;
+                    ++early_exits;
+                }
+            }
         }
     }
     EXPECT_GT(flat_sets, 1000) << "the flat branch must be exercised";
+    EXPECT_GT(early_exits, 30000) << "the early exit must be exercised";
 }
 
 TEST(SearchKernels, CapClampIsTheAtan2Test) {
