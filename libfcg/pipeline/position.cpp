@@ -62,22 +62,31 @@ bool evaluate_position(const std::array<const geometry::Polygon3 *, 4> &pieces,
                        const orientation::Quad &n_f, const Geometry &g, SetGeometry &out,
                        double &time_quality_s, bool keep_regions, std::optional<int> only_pairing) {
     out = SetGeometry{};
+    // Rule 1: every D_j meets some other D_k. Checked on the pairs that
+    // may still meet, first by the 1-D test alone (no prism built yet),
+    // then after each face's last pair intersection.
+    std::array<bool, 6> solid{}, may_meet{};
+    auto rule1_fails_for = [&](int a, const std::array<bool, 6> &meets) {
+        for (int b = 0; b < 4; ++b)
+            if (b != a && meets[pair_index(a, b)]) return false;
+        return true;
+    };
+    for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b)
+            may_meet[pair_index(a, b)] = !prisms_apart(*pieces[a], *pieces[b], n_f[a], n_f[b], g.tol.eps());
+    for (int a = 0; a < 4; ++a)
+        if (rule1_fails_for(a, may_meet)) return false;
     const geometry::Box box = set_box(n_f, g);
     for (int i = 0; i < 4; ++i) out.D[i] = geometry::prism(*pieces[i], n_f[i], box, g.tol);
-    std::array<bool, 6> solid{};
-    for (int a = 0; a < 4; ++a)
+    for (int a = 0; a < 4; ++a) {
         for (int b = a + 1; b < 4; ++b) {
             const int p = pair_index(a, b);
-            if (prisms_apart(*pieces[a], *pieces[b], n_f[a], n_f[b], g.tol.eps())) continue;
+            if (!may_meet[p]) continue;
             out.pair[p] = geometry::intersect(*out.D[a], *out.D[b]);
             solid[p] = out.pair[p]->dimension() == 3;
         }
-    // Rule 1: every D_j meets some other D_k.
-    for (int a = 0; a < 4; ++a) {
-        bool any = false;
-        for (int b = 0; b < 4; ++b)
-            if (b != a && solid[pair_index(a, b)]) any = true;
-        if (!any) return false;
+        // Face a's pairs are all known now (those with lower faces earlier).
+        if (rule1_fails_for(a, solid)) return false;
     }
     if (solid[0] && solid[5]) {
         geometry::ConvexPolytope dt = geometry::intersect(*out.pair[0], *out.pair[5]);
