@@ -21,8 +21,12 @@ public:
             // |n x p| <= tan(cap) n.p. A relative 1e-12 is far above the
             // few ulps atan2 and tan may differ by.
             const double s = n.cross(p).norm(), c = n.dot(p);
-            if (c > 0.0 && s < tan_ * c * (1 - 1e-12)) return p.normalized();
-            if (c <= 0.0 || s > tan_ * c * (1 + 1e-12)) return outside(n, p);
+            if (c > 0.0) {
+                if (s < tan_ * c * (1 - 1e-12)) return p.normalized();
+                if (s > tan_ * c * (1 + 1e-12)) return outside(n, p);
+            } else if (c < 0.0 || s > 0.0) {
+                return outside(n, p);  // at least pi/2 away
+            }  // p = 0: atan2(0, 0) = 0 decides, as it always did
         }
         if (angle_between(n, p) <= cap_) return p.normalized();
         return outside(n, p);

@@ -38,8 +38,10 @@ namespace {
 
 // The origin's signed distance to a facet plane, positive on the side away
 // from the opposite vertex `apex`; sets `flat` when the apex lies in the
-// plane. (-n).a is -(n.a) exactly, so the sign is applied last.
-[[gnu::always_inline]] inline double facet_distance(const Vec3 &nrm, const Vec3 &a, double nrm_dot_a, const Vec3 &apex, bool &flat) {
+// plane. (-n).a is -(n.a) exactly (rounding is symmetric), but for the
+// sign of an exact zero, which no comparison sees; so the sign is applied last.
+[[gnu::always_inline]] inline double facet_distance(const Vec3 &nrm, const Vec3 &a, double nrm_dot_a, const Vec3 &apex,
+                                                    bool &flat) {
     const double height = nrm.dot(apex - a);
     if (std::abs(height) < kFlatHeight) flat = true;
     return height > 0 ? -nrm_dot_a : nrm_dot_a;  // outward normal
