@@ -35,8 +35,9 @@ struct WrenchOptions {
     // Edges of the friction cone inscribed in the circular one (edges lie on
     // the circular cone's boundary, so the test is conservative). 8 keeps
     // cos(pi/8) = 92% of the tangential reach in every direction, and 4
-    // contacts give 32 wrenches, a hull qhull builds in well under a
-    // millisecond.
+    // contacts give 32 wrenches: a 6-D hull of about 1,000 facets, which
+    // qhull builds in 1.2-1.5 ms (4 edges: ~200 facets, 0.2 ms; 12 edges:
+    // ~2,600 facets, 4 ms). That is most of a small object's plan time.
     int cone_edges = 8;
 
     // Torques are taken about this point (the object's centre of mass).
