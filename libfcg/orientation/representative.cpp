@@ -116,21 +116,16 @@ Vec3 push_away(const Vec3 &p, const Vec3 &c, double t, const Quad &refs) {
     return std::cos(a) * c + std::sin(a) * w;
 }
 
-
-}  // namespace
-
-namespace {
+// Differences between facet distances this small are noise, not
+// improvement: they must not decide (a rotated copy of the set, or its
+// float-rounded mesh, would decide otherwise).
+constexpr double kTie = 1e-7;
 
 // Leximin order on sorted facet distances: raise the smallest, and on a tie
 // the next one. A plain max-min search stalls on flat starts (e.g. the
 // cube's side normals): moving one tip leaves the facet of the other three
 // through the origin, so the minimum cannot rise by a single move, but the
 // other distances can, and they unlock it on later moves.
-// Differences this small are noise, not improvement: they must not decide
-// (a rotated copy of the set, or its float-rounded mesh, would decide
-// otherwise).
-constexpr double kTie = 1e-7;
-
 bool leximin_better(const std::array<double, 4> &a, const std::array<double, 4> &b) {
     for (int k = 0; k < 4; ++k) {
         if (a[k] > b[k] + kTie) return true;

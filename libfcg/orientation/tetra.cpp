@@ -20,10 +20,6 @@ namespace {
 // scale, which is <= 2 for unit vectors) counts as flat.
 constexpr double kFlatHeight = 1e-13;
 
-}  // namespace
-
-namespace {
-
 // Plane of the facet opposite vertex j: unit normal, not yet oriented, and
 // the facet's first vertex. False when the facet's vertices coincide.
 [[gnu::always_inline]] inline bool facet_plane(const Quad &p, int j, Vec3 &nrm, Vec3 &a) {

@@ -23,8 +23,8 @@ std::array<double, 4> sorted_facet_distances(const Quad &p);
 
 // sorted_facet_distances for quads that differ from one base quad only in
 // vertex i, as a local search evaluates them: the facet opposite vertex i
-// keeps its plane, so that plane is computed once. Gives exactly (bit for
-// bit) what sorted_facet_distances gives, with a quarter less work.
+// keeps its plane, so that plane is computed once. Gives exactly what
+// sorted_facet_distances gives (same operations), with a quarter less work.
 class MovedVertexDistances {
 public:
     MovedVertexDistances(const Quad &base, int i);
