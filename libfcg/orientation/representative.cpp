@@ -31,17 +31,9 @@ namespace {
 // on symmetric sets, a box's for one, were picked by the pose). Only when
 // every reference is parallel to n are the axes used.
 void tangent_basis(const Vec3 &n, const Quad &refs, const Vec3 &centre, Vec3 &u, Vec3 &w) {
-    constexpr double kMinProjection = 1e-6;
-    u = Vec3::Zero();
-    for (int k = -1; k < 4; ++k) {
-        const Vec3 &r = k < 0 ? centre : refs[k];
-        const Vec3 t = r - r.dot(n) * n;
-        if (t.norm() > kMinProjection) {
-            u = t.normalized();
-            break;
-        }
-    }
-    if (u.isZero()) u = any_orthogonal(n);
+    bool found = tangent_towards(n, centre, u);
+    for (int k = 0; k < 4 && !found; ++k) found = tangent_towards(n, refs[k], u);
+    if (!found) u = any_orthogonal(n);
     w = n.cross(u);
 }
 

@@ -65,8 +65,8 @@ Cap smallest_enclosing_cap(const Quad &n) {
     }
     // If all normals are +-n_0, every centre orthogonal to n_0 is optimal
     // (r* = pi/2) and the pair/triple constructions above all degenerate.
-    // Last, so that it never wins a tie: it depends on the coordinate axes,
-    // the candidates above only on the normals.
+    // Last, so that it never wins a tie against the candidates above, which
+    // depend only on the normals (this one on any_orthogonal's axis rule).
     consider(n, any_orthogonal(n[0]), best);
     Cap cap;
     cap.centre = best.centre;

@@ -29,6 +29,16 @@ inline Vec3 any_orthogonal(const Vec3 &n) {
     return n.cross(Vec3::Unit(k)).normalized();
 }
 
+// The unit direction from unit n towards r within n's tangent plane, when r
+// has a tangential part longer than 1e-6 (else false, u untouched): how the
+// stage's frames and tangent bases take their first axis from the set itself.
+inline bool tangent_towards(const Vec3 &n, const Vec3 &r, Vec3 &u) {
+    const Vec3 t = r - r.dot(n) * n;
+    if (!(t.norm() > 1e-6)) return false;
+    u = t.normalized();
+    return true;
+}
+
 // The point at angle t from unit n along the great circle towards unit
 // tangent w (w orthogonal to n).
 inline Vec3 geodesic(const Vec3 &n, const Vec3 &w, double t) {

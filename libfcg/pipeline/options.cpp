@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "pipeline/internal.h"
+#include "polyhedron/nearest_face.h"
 
 namespace fcg::pipeline::detail {
 
@@ -41,12 +42,10 @@ Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions
     // The default margin is relative to a size that does not turn with the
     // pose (the bounding-box diagonal does): twice the largest distance from
     // the volume centroid to a vertex, the box diagonal again for a box.
-    double radius = 0;
-    for (const auto &v : object.vertices) radius = std::max(radius, (v - object.center_of_mass).norm());
+    const double radius = polyhedron::largest_vertex_distance(object, object.center_of_mass);
     r.margin = o.edge_margin >= 0 ? o.edge_margin : 0.02 * (radius > 0 ? 2 * radius : object.length_scale);
     r.com = o.center_of_mass ? *o.center_of_mass : object.center_of_mass;
-    double ts = 0;
-    for (const auto &v : object.vertices) ts = std::max(ts, (v - r.com).norm());
+    const double ts = polyhedron::largest_vertex_distance(object, r.com);
     r.torque_scale = ts > 0 ? ts : object.length_scale;
     r.time_budget_s = o.time_budget_s;
     r.max_face_sets = o.max_face_sets;

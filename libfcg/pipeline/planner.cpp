@@ -243,8 +243,10 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 const std::array<int, 4> perm =
                                     orientation::canonical_order(normals, area, offset, opt.torque_scale);
                                 const std::array<uint32_t, 4> s0 = slots;
-                                const orientation::Quad n0 = normals;
-                                for (int i = 0; i < 4; ++i) slots[i] = s0[perm[i]], normals[i] = n0[perm[i]];
+                                for (int i = 0; i < 4; ++i) {
+                                    slots[i] = s0[perm[i]];
+                                    normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                                }
                             }
                             auto t0 = Clock::now();
                             const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu);
