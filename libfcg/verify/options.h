@@ -36,8 +36,10 @@ struct WrenchOptions {
     // the circular cone's boundary, so the test is conservative). 8 keeps
     // cos(pi/8) = 92% of the tangential reach in every direction, and 4
     // contacts give 32 wrenches: a 6-D hull of about 1,000 facets, which
-    // qhull builds in 1.2-1.5 ms (4 edges: ~200 facets, 0.2 ms; 12 edges:
-    // ~2,600 facets, 4 ms). That is most of a small object's plan time.
+    // qhull builds in 1.2-2 ms (4 edges: ~200 facets, 0.2-0.4 ms; 12 edges:
+    // ~2,600 facets, 4-6 ms). The nearest-facet search (origin_depth.h)
+    // usually needs only part of it: about half the time at 8 edges, a fifth
+    // at 12; none less on highly symmetric grasps, which need the whole hull.
     int cone_edges = 8;
 
     // Torques are taken about this point (the object's centre of mass).

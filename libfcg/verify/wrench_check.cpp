@@ -3,10 +3,16 @@
 #include <sstream>
 
 #include "verify/hull_margin.h"
+#include "verify/origin_depth.h"
 #include "verify/wrenches.h"
 
 namespace fcg::verify {
 namespace {
+
+// The fast path answers only when epsilon exceeds the tolerance by this
+// much more than its own accuracy (~1e-10 for O(1) wrenches), so the
+// force-closure decision near the boundary is always qhull's.
+constexpr double kFastPathSlack = 1e-9;
 
 std::string format_epsilon(double eps) {
     std::ostringstream s;
@@ -21,6 +27,17 @@ WrenchCheck check_wrench_space(const std::vector<Contact> &contacts, const Wrenc
     const WrenchMatrix w = contact_wrenches(contacts, options);  // validates
     WrenchCheck out;
     out.wrench_count = static_cast<int>(w.cols());
+
+    // Most grasps worth checking are well inside closure: the nearest facet
+    // alone, certified, gives epsilon at a fraction of the full hull's cost.
+    // A certified depth above the tolerance also means the wrenches span R^6
+    // (they hold a ball), so the flat test below could not have refused them.
+    if (const auto depth = certified_origin_depth(w, options.tolerance + kFastPathSlack)) {
+        out.force_closure = true;
+        out.epsilon = depth->depth;
+        out.facet_count = depth->facets;
+        return out;
+    }
 
     // The flat test uses the same tolerance as the margin test, so it only
     // rejects sets the margin test would reject anyway (see origin_margin()).

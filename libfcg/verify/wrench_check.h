@@ -28,7 +28,10 @@ struct WrenchCheck {
     // one sense, the origin sits on that facet.
     double epsilon = 0.0;
 
-    int facet_count = 0;   // facets of the 6-D hull, 0 when there is none
+    // Facets of the 6-D hull, 0 when there is none; when epsilon came from
+    // the nearest-facet search (origin_depth.h), the facets of its partial
+    // hull, fewer.
+    int facet_count = 0;
     int wrench_count = 0;  // contacts x cone edges (x 1 when mu == 0)
 
     // Empty when force_closure; otherwise why not, e.g. "wrenches do not span

@@ -3,6 +3,7 @@
 add_executable(verify_tests
   test_wrenches.cpp
   test_hull_margin.cpp
+  test_origin_depth.cpp
   test_force_closure.cpp
   test_epsilon.cpp
   test_bad_input.cpp)

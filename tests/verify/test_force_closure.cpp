@@ -131,7 +131,9 @@ TEST(VerifyForceClosure, ToleranceDecidesOnlyAtTheBoundary) {
     o.tolerance = eps * 1.01;
     const WrenchCheck r = check_wrench_space(contacts, o);
     EXPECT_FALSE(r.force_closure);
-    EXPECT_DOUBLE_EQ(r.epsilon, eps);
+    // Well inside closure epsilon comes from the nearest-facet search, at the
+    // boundary from qhull's full hull: the same plane, to round-off.
+    EXPECT_NEAR(r.epsilon, eps, 1e-14);
     EXPECT_NE(r.reason.find("tolerance"), std::string::npos) << r.reason;
 }
 
