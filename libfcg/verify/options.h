@@ -38,8 +38,9 @@ struct WrenchOptions {
     // contacts give 32 wrenches: a 6-D hull of about 1,000 facets, which
     // qhull builds in 1.2-2 ms (4 edges: ~200 facets, 0.2-0.4 ms; 12 edges:
     // ~2,600 facets, 4-6 ms). The nearest-facet search (origin_depth.h)
-    // usually needs only part of it: about half the time at 8 edges, a fifth
-    // at 12; none less on highly symmetric grasps, which need the whole hull.
+    // that answers first when the grasp is well inside closure takes about a
+    // sixth of that at 8 edges (0.3 ms) and a ninth at 12; a third on highly
+    // symmetric grasps, whose nearest facet needs nearly the whole hull.
     int cone_edges = 8;
 
     // Torques are taken about this point (the object's centre of mass).

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 namespace fcg::verify {
@@ -20,12 +22,16 @@ using Vec = std::array<double, kDim>;
 constexpr double kVisible = 1e-12;
 constexpr double kSupport = 1e-12;
 constexpr double kConvex = 1e-10;
-// A simplex whose smallest elimination pivot is below this (relative to the
-// largest edge) is too thin for its plane to be trusted.
+// A plane found from its neighbours' (pencil_plane) must pass this close to
+// its own vertices.
+constexpr double kOnPlane = 1e-13;
+// A simplex with an edge vector this short (relative to the longest) once
+// the previous edges' directions are taken out is too thin for plane() to
+// trust; an interior point this close to a plane does not orient it.
 constexpr double kThin = 1e-9;
 
 struct Facet {
-    std::array<int, kDim> v;   // vertices (indices into the points)
+    std::array<int, kDim> v;   // vertices (indices into the points), ascending
     std::array<int, kDim> nb;  // nb[k]: the facet across the ridge opposite v[k]
     Vec n;                     // unit outward normal
     double h;                  // n . x = h on the facet; the origin's distance when > 0
@@ -38,13 +44,14 @@ struct Facet {
 struct RidgeKey {
     uint64_t verts;
     int where;
-    bool operator<(const RidgeKey &o) const { return verts != o.verts ? verts < o.verts : where < o.where; }
 };
 
 struct Work {
     std::vector<Facet> facets;
     std::vector<int> stack, visible, in_hull;
     std::vector<RidgeKey> keys;
+    std::vector<int> table;  // indices into keys, -1 empty
+    std::vector<std::pair<double, int>> heap;  // (h, facet), nearest on top
 };
 
 double dot(const Vec &a, const double *b) {
@@ -67,6 +74,7 @@ private:
     const double *pt(int i) const { return p_ + static_cast<std::ptrdiff_t>(kDim) * i; }
     bool initial_simplex(std::array<int, kDim + 1> &s);
     bool plane(Facet &f) const;
+    bool pencil_plane(Facet &f, const Facet &seen, const Facet &unseen, const double *p) const;
     bool add_point(int facet, int point);
     bool certify(int nearest) const;
 
@@ -165,6 +173,28 @@ bool Expander::plane(Facet &f) const {
     return true;
 }
 
+// The new facet's plane holds the ridge it shares with `seen` (which sees
+// p) and `unseen` (which does not), so it lies in the pencil of those two
+// planes, and through p: (dV n_unseen - dN n_seen) . x = dV h_unseen - dN h_seen
+// with dV, dN the distances of p beyond them. A fifth of plane()'s work;
+// kept only when it passes through its six vertices to 1e-13, which fails
+// when the two planes are nearly the same and plane() takes over.
+bool Expander::pencil_plane(Facet &f, const Facet &seen, const Facet &unseen, const double *p) const {
+    const double dv = dot(seen.n, p) - seen.h, dn = dot(unseen.n, p) - unseen.h;
+    Vec n;
+    for (int i = 0; i < kDim; ++i) n[i] = dv * unseen.n[i] - dn * seen.n[i];
+    const double len = std::sqrt(dot(n, n.data()));
+    if (!(len > 0)) return false;
+    for (double &x : n) x /= len;
+    const double h = (dv * unseen.h - dn * seen.h) / len;
+    for (int k = 0; k < kDim; ++k)
+        if (std::abs(dot(n, pt(f.v[k])) - h) > kOnPlane * scale_) return false;
+    if (!(h - dot(n, interior_.data()) > kThin * scale_)) return false;
+    f.n = n;
+    f.h = h;
+    return true;
+}
+
 // Replaces the facets that `point` sees (found from `facet`, which sees it)
 // by the cone from `point` over their horizon.
 bool Expander::add_point(int facet, int point) {
@@ -192,14 +222,24 @@ bool Expander::add_point(int facet, int point) {
         for (int k = 0; k < kDim; ++k) {
             const int across = fs[f].nb[k];
             if (fs[across].mark == epoch_) continue;  // both sides removed
+            // The ridge (f's vertices but v[k], in ascending order) and
+            // `point` in its place in that order: vertices stay sorted, so
+            // every ridge's vertices come out sorted too.
             Facet nf;
-            nf.v = fs[f].v;
-            nf.v[k] = point;
+            int pos = 0, c = 0;
+            for (int q = 0; q < kDim; ++q) {
+                if (q == k) continue;
+                const int x = fs[f].v[q];
+                if (x < point) ++pos;
+                nf.v[c + (x < point ? 0 : 1)] = x;
+                ++c;
+            }
+            nf.v[pos] = point;
             nf.nb.fill(-1);
-            nf.nb[k] = across;
+            nf.nb[pos] = across;
             nf.alive = true;
             nf.mark = 0;
-            if (!plane(nf)) return false;
+            if (!pencil_plane(nf, fs[f], fs[across], p) && !plane(nf)) return false;
             const int id = static_cast<int>(fs.size());
             Facet &other = fs[across];
             int slot = -1;
@@ -208,30 +248,47 @@ bool Expander::add_point(int facet, int point) {
             if (slot < 0) return false;
             other.nb[slot] = id;
             for (int m = 0; m < kDim; ++m) {
-                if (m == k) continue;
-                std::array<int, kDim - 2> r;
-                int c = 0;
-                for (int q = 0; q < kDim; ++q)
-                    if (q != k && q != m) r[c++] = nf.v[q];
-                std::sort(r.begin(), r.end());
+                if (m == pos) continue;
                 uint64_t packed = 0;
-                for (const int x : r) packed = (packed << 16) | static_cast<uint64_t>(x);
+                for (int q = 0; q < kDim; ++q)
+                    if (q != pos && q != m) packed = (packed << 16) | static_cast<uint64_t>(nf.v[q]);
                 w_.keys.push_back({packed, id * kDim + m});
             }
             fs.push_back(nf);  // `other` and `fs[f]` may move: not used below
+            w_.heap.emplace_back(nf.h, id);
+            std::push_heap(w_.heap.begin(), w_.heap.end(), std::greater<>());
         }
     }
     for (const int f : w_.visible) fs[f].alive = false;
-    // The new facets meet across their ridges through `point` in pairs.
-    std::sort(w_.keys.begin(), w_.keys.end());
-    if (w_.keys.size() % 2) return false;
-    for (size_t i = 0; i < w_.keys.size(); i += 2) {
-        const RidgeKey &a = w_.keys[i], &b = w_.keys[i + 1];
-        if (a.verts != b.verts) return false;
-        if (i + 2 < w_.keys.size() && w_.keys[i + 2].verts == a.verts) return false;
-        fs[a.where / kDim].nb[a.where % kDim] = b.where / kDim;
-        fs[b.where / kDim].nb[b.where % kDim] = a.where / kDim;
+    // The new facets meet across their ridges through `point` in pairs: an
+    // open-addressing table on the packed vertices finds each partner.
+    const size_t n = w_.keys.size();
+    if (n % 2) return false;
+    size_t size = 16;
+    while (size < 2 * n) size *= 2;
+    w_.table.assign(size, -1);
+    for (size_t i = 0; i < n; ++i) {
+        const uint64_t key = w_.keys[i].verts;
+        size_t at = (key * 0x9E3779B97F4A7C15ull) >> 40 & (size - 1);
+        for (;; at = (at + 1) & (size - 1)) {
+            const int j = w_.table[at];
+            if (j < 0) {
+                w_.table[at] = static_cast<int>(i);
+                break;
+            }
+            if (w_.keys[j].verts != key) continue;
+            // A third facet on one ridge: not a hull.
+            if (w_.keys[j].where < 0) return false;
+            const int a = w_.keys[j].where, b = w_.keys[i].where;
+            fs[a / kDim].nb[a % kDim] = b / kDim;
+            fs[b / kDim].nb[b % kDim] = a / kDim;
+            w_.keys[j].where = -1;  // paired
+            w_.keys[i].where = -1;
+            break;
+        }
     }
+    for (size_t i = 0; i < n; ++i)
+        if (w_.keys[i].where >= 0) return false;  // a ridge with one facet
     w_.in_hull.push_back(point);
     return true;
 }
@@ -267,6 +324,7 @@ bool Expander::certify(int nearest) const {
 std::optional<OriginDepth> Expander::run(double min_depth) {
     std::array<int, kDim + 1> s;
     if (count_ < kDim + 1 || !initial_simplex(s)) return std::nullopt;
+    std::sort(s.begin(), s.end());  // facets keep their vertices in ascending order
     interior_.fill(0.0);
     for (const int j : s)
         for (int i = 0; i < kDim; ++i) interior_[i] += pt(j)[i] / (kDim + 1);
@@ -288,12 +346,20 @@ std::optional<OriginDepth> Expander::run(double min_depth) {
         if (!plane(f)) return std::nullopt;
         fs.push_back(f);
     }
+    w_.heap.clear();
+    for (int id = 0; id <= kDim; ++id) w_.heap.emplace_back(fs[id].h, id);
+    std::make_heap(w_.heap.begin(), w_.heap.end(), std::greater<>());
     epoch_ = 0;
     // Each step adds a point not yet used, so count_ steps always suffice.
     for (int step = 0; step <= count_; ++step) {
-        int nearest = -1;
-        for (int id = 0; id < static_cast<int>(fs.size()); ++id)
-            if (fs[id].alive && (nearest < 0 || fs[id].h < fs[nearest].h)) nearest = id;
+        // The nearest live facet (ties: the lower id); dead ones are dropped
+        // from the heap as they come up.
+        while (!w_.heap.empty() && !fs[w_.heap.front().second].alive) {
+            std::pop_heap(w_.heap.begin(), w_.heap.end(), std::greater<>());
+            w_.heap.pop_back();
+        }
+        if (w_.heap.empty()) return std::nullopt;
+        const int nearest = w_.heap.front().second;
         const Facet &f = fs[nearest];
         int far = -1;
         double reach = -INFINITY;
@@ -324,7 +390,11 @@ std::optional<OriginDepth> certified_origin_depth(const Eigen::MatrixXd &points,
     for (Eigen::Index i = 0; i < points.size(); ++i)
         if (!std::isfinite(points.data()[i])) return std::nullopt;
     thread_local Work work;
-    return Expander(points, work).run(min_depth);
+    auto out = Expander(points, work).run(min_depth);
+    // A 64-edge cone set can leave tens of MB here; give that back rather
+    // than keep it for the thread's lifetime.
+    if (work.facets.capacity() > (1u << 14)) work = Work();
+    return out;
 }
 
 }  // namespace fcg::verify
