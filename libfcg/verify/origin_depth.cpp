@@ -14,7 +14,8 @@ namespace {
 constexpr int kDim = 6;
 using Vec = std::array<double, kDim>;
 
-// Tolerances in units of the largest coordinate (the wrenches are O(1)).
+// Tolerances in units of scale_, the largest coordinate or 1 if that is
+// smaller (the wrenches are O(1)).
 // A point less than kVisible beyond a facet's plane counts as on it; a facet
 // whose plane has a point of the whole set less than kSupport beyond it
 // supports the set; the final check allows kConvex. Round-off of a facet
@@ -27,7 +28,9 @@ constexpr double kConvex = 1e-10;
 constexpr double kOnPlane = 1e-13;
 // A simplex with an edge vector this short (relative to the longest) once
 // the previous edges' directions are taken out is too thin for plane() to
-// trust; an interior point this close to a plane does not orient it.
+// trust. An interior point closer than this (times scale_) to a new plane
+// does not orient it: the search gives up, since the winding argument of
+// origin_depth.h rests on that orientation.
 constexpr double kThin = 1e-9;
 
 struct Facet {
@@ -84,6 +87,7 @@ private:
     double scale_;
     Vec interior_{};
     int epoch_ = 0;
+    int refits_ = 0;
 };
 
 // Seven points spanning R^6, each the farthest from the affine hull of the
@@ -163,7 +167,7 @@ bool Expander::plane(Facet &f) const {
     for (double &x : n) x /= len;
     double h = dot(n, o);
     const double inside = h - dot(n, interior_.data());
-    if (std::abs(inside) <= kThin * largest) return false;
+    if (std::abs(inside) <= kThin * scale_) return false;  // see kThin
     if (inside < 0) {
         for (double &x : n) x = -x;
         h = -h;
@@ -176,9 +180,13 @@ bool Expander::plane(Facet &f) const {
 // The new facet's plane holds the ridge it shares with `seen` (which sees
 // p) and `unseen` (which does not), so it lies in the pencil of those two
 // planes, and through p: (dV n_unseen - dN n_seen) . x = dV h_unseen - dN h_seen
-// with dV, dN the distances of p beyond them. A fifth of plane()'s work;
-// kept only when it passes through its six vertices to 1e-13, which fails
-// when the two planes are nearly the same and plane() takes over.
+// with dV, dN the distances of p beyond them (dV > 0 >= dN up to kVisible,
+// so the combination keeps the outward side). A fifth of plane()'s work.
+// It passes through the ridge and p exactly but for round-off, and more of
+// it when the two planes are nearly the same: it is kept only when it passes
+// within kOnPlane of all six vertices, else plane() takes over. Unlike
+// plane() it accepts thin simplices; their plane is as good as any other
+// through their vertices, and the final checks hold it to supporting Q.
 bool Expander::pencil_plane(Facet &f, const Facet &seen, const Facet &unseen, const double *p) const {
     const double dv = dot(seen.n, p) - seen.h, dn = dot(unseen.n, p) - unseen.h;
     Vec n;
@@ -189,7 +197,7 @@ bool Expander::pencil_plane(Facet &f, const Facet &seen, const Facet &unseen, co
     const double h = (dv * unseen.h - dn * seen.h) / len;
     for (int k = 0; k < kDim; ++k)
         if (std::abs(dot(n, pt(f.v[k])) - h) > kOnPlane * scale_) return false;
-    if (!(h - dot(n, interior_.data()) > kThin * scale_)) return false;
+    if (!(h - dot(n, interior_.data()) > kThin * scale_)) return false;  // see kThin
     f.n = n;
     f.h = h;
     return true;
@@ -239,7 +247,10 @@ bool Expander::add_point(int facet, int point) {
             nf.nb[pos] = across;
             nf.alive = true;
             nf.mark = 0;
-            if (!pencil_plane(nf, fs[f], fs[across], p) && !plane(nf)) return false;
+            if (!pencil_plane(nf, fs[f], fs[across], p)) {
+                if (!plane(nf)) return false;
+                ++refits_;
+            }
             const int id = static_cast<int>(fs.size());
             Facet &other = fs[across];
             int slot = -1;
@@ -298,7 +309,7 @@ bool Expander::certify(int nearest) const {
     for (int id = 0; id < static_cast<int>(fs.size()); ++id) {
         const Facet &f = fs[id];
         if (!f.alive) continue;
-        if (!(f.h >= fs[nearest].h)) return false;
+        if (!(f.h >= fs[nearest].h)) return false;  // belt and braces: the heap's minimum
         for (const int v : w_.in_hull) {
             const double off = dot(f.n, pt(v)) - f.h;
             if (off > kConvex * scale_) return false;
@@ -322,6 +333,10 @@ bool Expander::certify(int nearest) const {
 }
 
 std::optional<OriginDepth> Expander::run(double min_depth) {
+    if (!(min_depth >= 0)) return std::nullopt;  // an origin outside is not covered
+    // The answer is good to about 3 kConvex scale_ (the final checks): only a
+    // depth clear of min_depth by more than that is certain to exceed it.
+    const double clear = min_depth + 4 * kConvex * scale_;
     std::array<int, kDim + 1> s;
     if (count_ < kDim + 1 || !initial_simplex(s)) return std::nullopt;
     std::sort(s.begin(), s.end());  // facets keep their vertices in ascending order
@@ -369,10 +384,11 @@ std::optional<OriginDepth> Expander::run(double min_depth) {
         }
         if (reach - f.h <= kSupport * scale_) {
             // The nearest facet supports the whole set.
-            if (!(f.h > min_depth) || !certify(nearest)) return std::nullopt;
+            if (!(f.h > clear) || !certify(nearest)) return std::nullopt;
             OriginDepth out;
             out.depth = f.h;
             out.vertices = static_cast<int>(w_.in_hull.size());
+            out.refits = refits_;
             for (const Facet &g : fs) out.facets += g.alive;
             return out;
         }
@@ -391,9 +407,10 @@ std::optional<OriginDepth> certified_origin_depth(const Eigen::MatrixXd &points,
         if (!std::isfinite(points.data()[i])) return std::nullopt;
     thread_local Work work;
     auto out = Expander(points, work).run(min_depth);
-    // A 64-edge cone set can leave tens of MB here; give that back rather
-    // than keep it for the thread's lifetime.
-    if (work.facets.capacity() > (1u << 14)) work = Work();
+    // A default search creates about 2,000 facets (200 kB); 64-edge cones or
+    // many contacts can create far more. Give such buffers back rather than
+    // keep them for the thread's lifetime.
+    if (work.facets.capacity() > (1u << 12)) work = Work();
     return out;
 }
 

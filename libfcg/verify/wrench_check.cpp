@@ -10,8 +10,8 @@ namespace fcg::verify {
 namespace {
 
 // The fast path answers only when epsilon exceeds the tolerance by this
-// much more than its own accuracy (~1e-10 for O(1) wrenches), so the
-// force-closure decision near the boundary is always qhull's.
+// much (on top of the margin for its own accuracy that it adds itself), so
+// the force-closure decision near the boundary is always qhull's.
 constexpr double kFastPathSlack = 1e-9;
 
 std::string format_epsilon(double eps) {

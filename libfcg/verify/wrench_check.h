@@ -28,9 +28,9 @@ struct WrenchCheck {
     // one sense, the origin sits on that facet.
     double epsilon = 0.0;
 
-    // Facets of the 6-D hull, 0 when there is none; when epsilon came from
-    // the nearest-facet search (origin_depth.h), the facets of its partial
-    // hull, fewer.
+    // Facets of the 6-D hull, 0 when there is none. Diagnostic only: when
+    // epsilon came from the nearest-facet search (origin_depth.h) it counts
+    // that search's partial, triangulated hull instead of qhull's.
     int facet_count = 0;
     int wrench_count = 0;  // contacts x cone edges (x 1 when mu == 0)
 

@@ -110,8 +110,9 @@ TEST(VerifyEpsilon, DeterministicAndThreadSafe) {
     const auto contacts = testing::tetrahedron_face_centres();
     const auto o = options(0.4, testing::kTetrahedronL);
     const WrenchCheck ref = check_wrench_space(contacts, o);
-    // Each call owns its qhull state, so concurrent calls give bit-identical
-    // answers to a lone one.
+    // Each call owns its qhull state, and the nearest-facet search its
+    // thread's buffers, so concurrent calls give bit-identical answers to a
+    // lone one.
     std::vector<double> eps(2 * 20);
     std::vector<int> facets(eps.size());
     auto work = [&](std::size_t first) {

@@ -65,6 +65,7 @@ TEST(VerifyOriginDepth, AgreesWithQhullOnRandomWrenches) {
     const double mus[] = {0.2, 0.5, 1.0};
     const int edges[] = {3, 4, 8, 12};
     int inside = 0, answered = 0, outside = 0;
+    long facets = 0, refits = 0;
     for (int t = 0; t < 800; ++t) {
         WrenchOptions o;
         o.mu = mus[t % 3];
@@ -80,10 +81,15 @@ TEST(VerifyOriginDepth, AgreesWithQhullOnRandomWrenches) {
         ASSERT_TRUE(well_inside) << "set " << t << ": answered " << d->depth << ", qhull " << ref.margin;
         EXPECT_NEAR(d->depth, ref.margin, 1e-12) << "set " << t;
         EXPECT_LE(d->vertices, w.cols());
+        facets += d->facets;
+        refits += d->refits;
     }
     EXPECT_GT(inside, 200);
     EXPECT_GT(outside, 200);
     EXPECT_GE(answered, inside * 99 / 100) << answered << " of " << inside;
+    // The cheap plane formula gives nearly every new facet (speed, not
+    // correctness: the fallback gives the same planes).
+    EXPECT_LT(refits, facets / 20) << refits << " refits for " << facets << " facets";
 }
 
 // Symmetric grasps put many facets at one distance and many points on one
@@ -148,6 +154,7 @@ TEST(VerifyOriginDepth, DeclinesWhenNotSure) {
 // verdict and epsilon as the full hull (origin_margin) everywhere.
 TEST(VerifyOriginDepth, WrenchCheckAgreesWithFullHull) {
     std::mt19937 rng(23);
+    int closed = 0, fast = 0;
     for (int t = 0; t < 300; ++t) {
         WrenchOptions o;
         o.mu = t % 2 ? 0.3 : 0.8;
@@ -157,7 +164,89 @@ TEST(VerifyOriginDepth, WrenchCheckAgreesWithFullHull) {
         ASSERT_EQ(ref.status, HullMargin::Status::ok);
         EXPECT_EQ(r.force_closure, ref.margin > o.tolerance) << "set " << t;
         EXPECT_NEAR(r.epsilon, ref.margin, 1e-12) << "set " << t;
+        // Which path answered shows in the facet count: the partial hull has
+        // far fewer facets than qhull's whole one on these asymmetric sets.
+        if (r.force_closure) {
+            ++closed;
+            fast += r.facet_count < ref.facets;
+        }
     }
+    EXPECT_GT(closed, 50);
+    EXPECT_GE(fast, closed * 9 / 10) << fast << " of " << closed;
+}
+
+// Points just beyond a facet (between the visibility tolerance and the final
+// convexity check), far and tiny coordinates, duplicates, frictionless
+// contacts and 64-edge cones: answered right or not at all.
+TEST(VerifyOriginDepth, AwkwardInputAnsweredRightOrNotAtAll) {
+    auto check = [](const Eigen::MatrixXd &p, const char *what, double scale) {
+        const HullMargin ref = origin_margin(p, -1.0);
+        const auto d = certified_origin_depth(p, 1e-9 * scale);
+        if (!d) return false;
+        EXPECT_EQ(ref.status, HullMargin::Status::ok) << what;
+        EXPECT_NEAR(d->depth, ref.margin, 1e-10 * scale) << what;
+        return true;
+    };
+    // The cross-polytope with a point 5e-11 beyond the centre of every facet.
+    Eigen::MatrixXd bumped(6, 12 + 64);
+    bumped.leftCols(12) = cross_polytope6(1.0);
+    for (int f = 0; f < 64; ++f) {
+        Eigen::VectorXd c(6);
+        for (int i = 0; i < 6; ++i) c(i) = (f >> i & 1) ? 1.0 / 6 : -1.0 / 6;
+        bumped.col(12 + f) = c + 5e-11 * c.normalized();
+    }
+    check(bumped, "bumped cross-polytope", 1.0);
+    // Scaled far up and down.
+    for (const double k : {1e3, 1e-3}) EXPECT_TRUE(check(k * cross_polytope6(1.0), "scaled", k)) << k;
+    // Every wrench twice.
+    std::mt19937 rng(41);
+    WrenchOptions o;
+    o.mu = 0.7;
+    Eigen::MatrixXd w;
+    do w = contact_wrenches(random_contacts(rng), o);
+    while (origin_margin(w, 1e-9).margin < 1e-3);
+    Eigen::MatrixXd twice(6, 2 * w.cols());
+    twice << w, w;
+    EXPECT_TRUE(check(twice, "duplicates", 1.0));
+    // Frictionless: one wrench per contact, so it takes seven or more.
+    o.mu = 0.0;
+    int answered = 0;
+    for (int t = 0; t < 200; ++t) {
+        std::vector<Contact> c;
+        for (int k = 0; k < 3; ++k)
+            for (const Contact &x : random_contacts(rng)) c.push_back(x);
+        answered += check(contact_wrenches(c, o), "frictionless", 1.0);
+    }
+    EXPECT_GT(answered, 5);
+    // 64-edge cones: 256 wrenches, a partial hull big enough that its
+    // buffers are given back after (and used again) (qhull's whole hull would take seconds, so
+    // the reference is the 32-edge hull, whose wrenches are a subset: its
+    // epsilon is a lower bound, and every direction's support an upper one).
+    o.mu = 0.5;
+    o.cone_edges = 32;
+    // The symmetric tetrahedron grasp: its nearest facet needs nearly the
+    // whole hull.
+    const std::vector<Contact> wide = testing::tetrahedron_face_centres();
+    o.torque_scale = testing::kTetrahedronL;
+    const Eigen::MatrixXd w32 = contact_wrenches(wide, o);
+    o.cone_edges = 64;
+    const Eigen::MatrixXd w64 = contact_wrenches(wide, o);
+    const HullMargin ref32 = origin_margin(w32, 1e-9);
+    ASSERT_GT(ref32.margin, 1e-2);
+    const auto d64 = certified_origin_depth(w64, 1e-9);
+    ASSERT_TRUE(d64.has_value());
+    EXPECT_GE(d64->depth, ref32.margin - 1e-12);
+    std::normal_distribution<double> g;
+    for (int t = 0; t < 2000; ++t) {
+        Eigen::VectorXd u(6);
+        for (int i = 0; i < 6; ++i) u(i) = g(rng);
+        u.normalize();
+        EXPECT_GE((u.transpose() * w64).maxCoeff(), d64->depth - 1e-12);
+    }
+    EXPECT_GT(d64->facets, 3000);  // the buffers grew well past a default search's
+    EXPECT_TRUE(check(cross_polytope6(1.0), "after 64 edges", 1.0));
+    // A negative min_depth would let an origin outside through: refused.
+    EXPECT_FALSE(certified_origin_depth(cross_polytope6(1.0), -1.0).has_value());
 }
 
 // Its work buffers are per thread: threads running side by side get what
