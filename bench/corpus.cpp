@@ -1,0 +1,63 @@
+#include "corpus.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+namespace fcg::bench {
+namespace {
+
+using fcg::shapes::Point;
+
+// Deterministic points on the unit sphere: std::mt19937's output is fixed by
+// the standard (the distributions are not), so the corpus is the same
+// everywhere.
+std::vector<Point> sphere_points(int n, uint32_t seed) {
+    std::mt19937 rng(seed);
+    const double pi = std::acos(-1.0);
+    std::vector<Point> pts;
+    pts.reserve(n);
+    for (int i = 0; i < n; ++i) {
+        const double u = rng() / 4294967296.0, v = rng() / 4294967296.0;
+        const double z = 2 * u - 1, r = std::sqrt(std::max(0.0, 1 - z * z)), phi = 2 * pi * v;
+        pts.push_back({r * std::cos(phi), r * std::sin(phi), z});
+    }
+    return pts;
+}
+
+std::vector<std::array<double, 2>> regular_polygon(int n) {
+    const double pi = std::acos(-1.0);
+    std::vector<std::array<double, 2>> p;
+    for (int i = 0; i < n; ++i) p.push_back({std::cos(2 * pi * i / n), std::sin(2 * pi * i / n)});
+    return p;
+}
+
+}  // namespace
+
+std::vector<Item> corpus(bool quick) {
+    std::vector<Item> c;
+    c.push_back({"tetrahedron", fcg::shapes::tetrahedron(1)});
+    c.push_back({"cube", fcg::shapes::cube(1)});
+    c.push_back({"octahedron", fcg::shapes::octahedron(1)});
+    c.push_back({"prism-4", fcg::shapes::prism(regular_polygon(4), 0, 1)});  // 6 faces, not a cube
+    c.push_back({"dodecahedron", fcg::shapes::dodecahedron(1)});
+    c.push_back({"prism-10", fcg::shapes::prism(regular_polygon(10), 0, 1)});
+    c.push_back({"icosahedron", fcg::shapes::icosahedron(1)});
+    c.push_back({"rhombicuboctahedron", fcg::shapes::rhombicuboctahedron(1)});
+    if (quick) return c;
+    c.push_back({"prism-20", fcg::shapes::prism(regular_polygon(20), 0, 1)});
+    c.push_back({"prism-40", fcg::shapes::prism(regular_polygon(40), 0, 1)});
+    c.push_back({"prism-100", fcg::shapes::prism(regular_polygon(100), 0, 1)});
+    c.push_back({"sphere-hull-20", fcg::shapes::convex_hull(sphere_points(20, 20240601))});
+    c.push_back({"sphere-hull-50", fcg::shapes::convex_hull(sphere_points(50, 20240602))});
+    c.push_back({"sphere-hull-100", fcg::shapes::convex_hull(sphere_points(100, 20240603))});
+    // 500 and 1,000 faces: latitude-longitude spheres (planar trapezoids).
+    c.push_back({"uv-sphere-500", fcg::shapes::uv_sphere(20, 25), 0.005});
+    c.push_back({"uv-sphere-1000", fcg::shapes::uv_sphere(25, 40), 0.005});
+    return c;
+}
+
+
+}  // namespace fcg::bench
