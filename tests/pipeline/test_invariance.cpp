@@ -6,9 +6,14 @@
 // whose face sets are the hard case, the symmetric ones with many equal LP
 // optima (cube, box, hexagonal prism), and on a generic hull.
 //
-// Not checked, because it does not hold: non-convex faces are split into
-// convex pieces by an ear clipper whose pieces depend on where the loop
-// starts and on the pose, so an L prism's Q moves by a few percent.
+// Not checked, because it does not hold: an L prism's Q moves by up to 7%
+// with the pose. Its faces' convex pieces are the same in every pose (an
+// earlier note blamed them). What moves is the orientation stage on sets
+// with two faces of the same normal, as the L's two parallel sides have
+// (only a non-convex solid has such faces): its moves, a local search, end
+// at another optimum in some poses (one set rotated six ways: q3 0.22776
+// once, 0.22794 otherwise). That changes the set's n_f and V_c (2.8 to 1.2
+// for faces 0, 2, 4, 6), and through the largest V_c every grasp's Q.
 #include <algorithm>
 #include <random>
 
