@@ -20,14 +20,23 @@ namespace {
 // scale, which is <= 2 for unit vectors) counts as flat.
 constexpr double kFlatHeight = 1e-13;
 
+// A facet whose cross product is shorter than this (twice its area; the
+// vertices are unit vectors) has vertices that coincide or are collinear up
+// to rounding: its plane would be noise, a direction that a rotated copy of
+// the set gets differently (two faces with one normal, as a non-convex
+// solid's parallel sides have, give two equal tips). It has no plane, as
+// when the vertices coincide exactly. Moves change tips by >= 1e-5 rad, so
+// no real facet of the search is this thin.
+constexpr double kNoPlane = 1e-12;
+
 // Plane of the facet opposite vertex j: unit normal, not yet oriented, and
-// the facet's first vertex. False when the facet's vertices coincide.
+// the facet's first vertex. False when the facet has no plane (kNoPlane).
 [[gnu::always_inline]] inline bool facet_plane(const Quad &p, int j, Vec3 &nrm, Vec3 &a) {
     Vec3 b, c;
     facet(p, j, a, b, c);
     nrm = (b - a).cross(c - a);
     const double len = nrm.norm();
-    if (len == 0.0) return false;
+    if (!(len >= kNoPlane)) return false;
     nrm /= len;
     return true;
 }

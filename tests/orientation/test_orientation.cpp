@@ -2,6 +2,8 @@
 // factor V_e, bad input, determinism.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <thread>
 
 #include <Eigen/Geometry>
@@ -176,6 +178,41 @@ TEST(Orientation, RotatingTheSetRotatesTheResult) {
                 EXPECT_LT((r.n_f[i] - R * base.n_f[i]).norm(), 1e-9) << "set " << s << " finger " << i;
                 EXPECT_LT((r.n_star[i] - R * base.n_star[i]).norm(), 1e-9) << "set " << s << " finger " << i;
             }
+        }
+    }
+}
+
+// Two faces with one normal (a non-convex solid's parallel sides, e.g. an L
+// prism's) give the LP two equal tips. Exactly equal they leave a facet
+// with no plane; equal up to a rotation's rounding they used to give it a
+// plane of noise, and the moves then ended elsewhere in some poses.
+TEST(Orientation, TwoFacesWithOneNormalTurnWithTheSet) {
+    testing::Rng rng(20261216);
+    std::vector<Quad> sets = {{Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, -1, 0), Vec3(0, 0, -1)},
+                              {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 0.6, 0.8)}};
+    while (sets.size() < 12) {
+        const Vec3 d = rng.direction();
+        const Quad n{d, d, rng.direction(), rng.direction()};
+        if (evaluate_orientation(n, 0.25).accepted) sets.push_back(n);
+    }
+    for (size_t s = 0; s < sets.size(); ++s) {
+        const OrientationResult base = evaluate_orientation(sets[s], 0.25);
+        ASSERT_TRUE(base.accepted) << "set " << s << ": " << base.reason;
+        // Rotations from random unit quaternions, as the pipeline's pose
+        // test makes them: the first set's fourth one used to end elsewhere.
+        std::mt19937 qrng(5);
+        std::normal_distribution<double> gauss;
+        for (int trial = 0; trial < 30; ++trial) {
+            Eigen::Quaterniond q(gauss(qrng), gauss(qrng), gauss(qrng), gauss(qrng));
+            q.normalize();
+            const Eigen::Matrix3d R = q.toRotationMatrix();
+            Quad m;
+            for (int i = 0; i < 4; ++i) m[i] = R * sets[s][i];
+            const OrientationResult r = evaluate_orientation(m, 0.25);
+            ASSERT_TRUE(r.accepted) << "set " << s << " rotated: " << r.reason;
+            EXPECT_NEAR(r.q3, base.q3, 1e-9) << "set " << s << " trial " << trial;
+            for (int i = 0; i < 4; ++i)
+                EXPECT_LT((r.n_f[i] - R * base.n_f[i]).norm(), 1e-9) << "set " << s << " finger " << i;
         }
     }
 }

@@ -17,7 +17,9 @@ namespace {
 
 // The original sorted_facet_distances (before the kernels), kept as the
 // reference: normal flipped before the dot product, std::sort. `flat`
-// reports whether its flat rule fired.
+// reports whether its flat rule fired. Its one later change: a facet with a
+// cross product below 1e-12 has no plane (tetra.cpp kNoPlane), not only an
+// exactly zero one.
 std::array<double, 4> original_distances(const Quad &p, bool &flat) {
     std::array<double, 4> dist{};
     flat = false;
@@ -25,7 +27,7 @@ std::array<double, 4> original_distances(const Quad &p, bool &flat) {
         const Vec3 a = p[(j + 1) % 4], b = p[(j + 2) % 4], c = p[(j + 3) % 4];
         Vec3 nrm = (b - a).cross(c - a);
         const double len = nrm.norm();
-        if (len == 0.0) {
+        if (!(len >= 1e-12)) {
             flat = true;
             dist[j] = 0.0;
             continue;
@@ -66,13 +68,15 @@ TEST(SearchKernels, FacetDistancesAreTheOriginalOnes) {
         const int i = static_cast<int>(rng.next() % 4);  // the moved vertex
         // A third of the bases flat (all four in one plane through 0, as
         // the cube's side normals); one in ten with two coincident vertices,
-        // the moved one or two of the fixed facet's.
+        // the moved one or two of the fixed facet's; one in ten with two
+        // equal up to rounding (a rotated copy of two equal tips).
         Vec3 axis = rng.direction();
         const bool coplanar = s % 3 == 1;
         if (coplanar)
             for (Vec3 &v : base) v = (v - v.dot(axis) * axis).normalized();
         if (s % 10 == 3) base[(i + 1) % 4] = base[(i + 2) % 4];
         if (s % 10 == 7) base[i] = base[(i + 3) % 4];
+        if (s % 10 == 9) base[(i + 1) % 4] = (base[(i + 3) % 4] + 1e-15 * rng.direction()).normalized();
         bool flat = false;
         expect_same(sorted_facet_distances(base), original_distances(base, flat), "sorted", s);
         const MovedVertexDistances moved(base, i);

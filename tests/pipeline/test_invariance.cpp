@@ -6,14 +6,14 @@
 // whose face sets are the hard case, the symmetric ones with many equal LP
 // optima (cube, box, hexagonal prism), and on a generic hull.
 //
-// Not checked, because it does not hold: an L prism's Q moves by up to 7%
-// with the pose. Its faces' convex pieces are the same in every pose (an
-// earlier note blamed them). What moves is the orientation stage on sets
-// with two faces of the same normal, as the L's two parallel sides have
-// (only a non-convex solid has such faces): its moves, a local search, end
-// at another optimum in some poses (one set rotated six ways: q3 0.22776
-// once, 0.22794 otherwise). That changes the set's n_f and V_c (2.8 to 1.2
-// for faces 0, 2, 4, 6), and through the largest V_c every grasp's Q.
+// Also on an L prism, whose two parallel sides give sets with two equal
+// normals (only a non-convex solid has such faces): their equal LP tips
+// used to leave a facet plane of rounding noise, and the orientation moves
+// ended elsewhere in some poses (Q moved by up to 7%; tetra.cpp kNoPlane).
+//
+// Not checked, because it does not hold yet: a T prism renumbered (Q moves
+// by 0.03) and a U prism rotated (by 0.016). Not investigated; candidates are
+// their convex pieces (two reflex corners each) and symmetric ties.
 #include <algorithm>
 #include <random>
 
@@ -102,7 +102,8 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
     return {{"cube", shapes::cube(1)},
             {"box", shapes::box({1, 2, 3}, {0, 0, 0})},
             {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
-            {"random hull", shapes::convex_hull(pts)}};
+            {"random hull", shapes::convex_hull(pts)},
+            {"L prism", shapes::prism(shapes::l_shape(), 0, 1)}};
 }
 
 }  // namespace
