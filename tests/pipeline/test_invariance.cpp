@@ -12,8 +12,11 @@
 // ended elsewhere in some poses (Q moved by up to 7%; tetra.cpp kNoPlane).
 //
 // Not checked, because it does not hold yet: a T prism renumbered (Q moves
-// by 0.03) and a U prism rotated (by 0.016). Not investigated; candidates are
-// their convex pieces (two reflex corners each) and symmetric ties.
+// by 0.03; not investigated) and a U prism rotated (by 0.016). In the U, the
+// set of its four walls facing +-x (normals on one line, two pairs equal) is
+// the best set, Q 0.156, in one of four poses and not among the best six in
+// the others: its force directions are nearly parallel, so n_I, a cross
+// product of cross products of them, is left to rounding.
 #include <algorithm>
 #include <random>
 
