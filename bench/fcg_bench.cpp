@@ -10,6 +10,7 @@
 #include <fcg/fcg.h>
 
 #include "corpus.h"
+#include "stats.h"
 
 #include <algorithm>
 #include <chrono>
@@ -19,7 +20,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <random>
 #include <string>
 #include <thread>
 #include <vector>
@@ -30,6 +30,7 @@ namespace {
 
 using fcg::bench::Item;
 using fcg::bench::corpus;
+using fcg::bench::median;
 using Clock = std::chrono::steady_clock;
 
 struct Options {
@@ -45,13 +46,6 @@ struct Options {
     uint64_t anytime_limit = 20000;  // only objects whose complete search is at most this many sets
     bool repeat_given = false;
 };
-
-double median(std::vector<double> v) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 uint64_t choose4(uint64_t f) {
     return f < 4 ? 0 : f * (f - 1) / 2 * (f - 2) / 3 * (f - 3) / 4;

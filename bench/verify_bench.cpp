@@ -10,6 +10,7 @@
 #include <fcg/fcg.h>
 
 #include "corpus.h"
+#include "stats.h"
 #include "verify/hull_margin.h"
 #include "verify/origin_depth.h"
 #include "verify/wrench_check.h"
@@ -28,6 +29,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 namespace verify = fcg::verify;
+using fcg::bench::median;
 
 struct Grasps {
     std::vector<std::vector<verify::Contact>> contacts;
@@ -89,13 +91,6 @@ double min_time(int repeat, F &&f) {
         best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
     }
     return best;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 void usage() {

@@ -37,7 +37,7 @@ public:
 
 private:
     int i_;
-    bool none_;  // the fixed facet's vertices coincide: no plane
+    bool none_;  // the fixed facet has no plane (its vertices coincide up to rounding)
     Vec3 nrm_, a_;
     double nrm_dot_a_;
 };
