@@ -11,6 +11,11 @@
 // (piece_counts). Both are conservative (they may miss sets the union would
 // accept), never unsound: the contacts lie in the chosen pieces.
 //
+// Faces with one normal in a set (a non-convex solid's parallel sides) are
+// placed in their slots both ways (equal_normal_assignments), since the
+// orientation result cannot tell them apart; the better placement wins as
+// a piece combination does. Convex solids never have such sets.
+//
 // Threads: the face sets are shared out by their lexicographic number and
 // the candidates merged back in that order, so any thread count gives the
 // same grasps (a time budget or a progress callback that stops it aside).
@@ -167,6 +172,60 @@ bool better(const detail::SetGeometry &a, const detail::SetGeometry &b) {
     return a.V_c > b.V_c;
 }
 
+// One way to place a set's faces in the slots of an orientation result,
+// with the pieces and the geometry it gives.
+struct SetChoice {
+    std::array<uint32_t, 4> slots{};
+    std::array<int, 4> piece{};
+    orientation::Quad n_f;
+    std::array<double, 4> beta{};
+    double q3 = 0;
+    detail::SetGeometry geometry;
+};
+
+// The position stage over the piece combinations of the faces in `slots`
+// (piece_counts), with the force directions of `o`: the best combination
+// (better()), or nothing when none is valid.
+std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
+                                     const orientation::OrientationResult &o, const detail::Geometry &g, double &tq) {
+    const std::array<int, 4> counts = piece_counts(shrunk, slots);
+    const int combos = counts[0] * counts[1] * counts[2] * counts[3];
+    std::optional<SetChoice> best;
+    for (int k = 0; k < combos; ++k) {
+        std::array<int, 4> piece;
+        int rest = k;
+        for (int i = 3; i >= 0; --i) piece[i] = rest % counts[i], rest /= counts[i];
+        std::array<const geometry::Polygon3 *, 4> polys;
+        for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
+        detail::SetGeometry sg;
+        if (!detail::evaluate_position(polys, o.n_f, g, sg, tq, false)) continue;
+        if (!best || better(sg, best->geometry)) best = SetChoice{slots, piece, o.n_f, o.beta, o.q3, std::move(sg)};
+    }
+    return best;
+}
+
+// Below this 1 - cos two normals count as one (canonical_order's tie).
+constexpr double kSameNormal = 1e-6;
+
+// `slots` first, then every other placement of the same faces that only
+// permutes faces of one normal among their slots (a pair, or two pairs:
+// three faces of one normal cannot span R^3 with a fourth).
+std::vector<std::array<uint32_t, 4>> equal_normal_assignments(const std::array<uint32_t, 4> &slots,
+                                                              const orientation::Quad &normals) {
+    std::vector<std::array<uint32_t, 4>> out{slots};
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) {
+            if (!(normals[i].dot(normals[j]) > 1.0 - kSameNormal)) continue;
+            const size_t have = out.size();  // swap i, j in every placement so far
+            for (size_t k = 0; k < have; ++k) {
+                std::array<uint32_t, 4> a = out[k];
+                std::swap(a[i], a[j]);
+                if (std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+            }
+        }
+    return out;
+}
+
 }  // namespace
 
 PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
@@ -254,37 +313,47 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             if (!o.accepted) continue;
                             ++L.orientation_ok;
 
-                            t0 = Clock::now();
-                            double tq = 0;
-                            const std::array<int, 4> counts = piece_counts(shrunk, slots);
-                            const int combos = counts[0] * counts[1] * counts[2] * counts[3];
-                            std::optional<detail::SetGeometry> best;
-                            std::array<int, 4> best_piece{};
-                            for (int k = 0; k < combos; ++k) {
-                                std::array<int, 4> piece;
-                                int rest = k;
-                                for (int i = 3; i >= 0; --i) piece[i] = rest % counts[i], rest /= counts[i];
-                                std::array<const geometry::Polygon3 *, 4> polys;
-                                for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
-                                detail::SetGeometry sg;
-                                if (!detail::evaluate_position(polys, o.n_f, g, sg, tq, false)) continue;
-                                if (!best || better(sg, *best)) best = std::move(sg), best_piece = piece;
+                            // Two faces with one normal (parallel sides of a
+                            // non-convex solid) get the force directions of
+                            // their slots whichever comes first, and nothing
+                            // about the normals can say which face should take
+                            // which: every such assignment is tried.
+                            std::optional<SetChoice> best;
+                            for (const std::array<uint32_t, 4> &alt : equal_normal_assignments(slots, normals)) {
+                                std::optional<orientation::OrientationResult> o_alt;
+                                const orientation::OrientationResult *oa = &o;
+                                if (alt != slots) {
+                                    // Bit-equal normals give the same orientation result.
+                                    orientation::Quad na;
+                                    for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
+                                    if (na != normals) {
+                                        t0 = Clock::now();
+                                        o_alt = orientation::evaluate_orientation(na, opt.mu);
+                                        L.t_orient += since(t0);
+                                        if (!o_alt->accepted) continue;
+                                        oa = &*o_alt;
+                                    }
+                                }
+                                t0 = Clock::now();
+                                double tq = 0;
+                                std::optional<SetChoice> c = best_pieces(shrunk, alt, *oa, g, tq);
+                                L.t_pos += since(t0) - tq;
+                                L.t_qual += tq;
+                                if (c && (!best || better(c->geometry, best->geometry))) best = std::move(c);
                             }
-                            L.t_pos += since(t0) - tq;
-                            L.t_qual += tq;
                             if (!best) continue;
                             ++L.position_ok;
-                            if (best->concurrent) ++L.concurrent_ok;
+                            if (best->geometry.concurrent) ++L.concurrent_ok;
                             detail::Candidate cand;
-                            cand.slots = slots;
-                            cand.piece = best_piece;
-                            cand.n_f = o.n_f;
-                            cand.beta = o.beta;
-                            cand.q3 = o.q3;
-                            cand.concurrent = best->concurrent;
-                            cand.pairing = best->pairing;
-                            cand.V_c = best->V_c;
-                            cand.d_c = best->d_c;
+                            cand.slots = best->slots;
+                            cand.piece = best->piece;
+                            cand.n_f = best->n_f;
+                            cand.beta = best->beta;
+                            cand.q3 = best->q3;
+                            cand.concurrent = best->geometry.concurrent;
+                            cand.pairing = best->geometry.pairing;
+                            cand.V_c = best->geometry.V_c;
+                            cand.d_c = best->geometry.d_c;
                             cand.order = order;
                             L.candidates.push_back(cand);
                         }

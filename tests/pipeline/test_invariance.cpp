@@ -11,8 +11,15 @@
 // used to leave a facet plane of rounding noise, and the orientation moves
 // ended elsewhere in some poses (Q moved by up to 7%; tetra.cpp kNoPlane).
 //
-// Not checked, because it does not hold yet: a T prism renumbered (Q moves
-// by 0.03; not investigated) and a U prism rotated (by 0.016). In the U, the
+// A T prism renumbered: two faces with one normal (the undersides of its
+// bar, its two walls facing -x) take either slot of the set's force
+// directions, and which face took which used to go by face number (Q moved
+// by 0.03, through the largest V_c); now both placements are tried.
+//
+// Not checked, because it does not hold yet: the T prism to better than
+// 1.3e-3 (its set of the bar's undersides, top and bottom is mirror
+// symmetric, and the mirror images of its order, its top and bottom
+// swapped, end 0.5% apart in V_c), and a U prism rotated (by 0.016). In the U, the
 // set of its four walls facing +-x (normals on one line, two pairs equal) is
 // the best set, Q 0.156, in one of four poses and not among the best six in
 // the others: its force directions are nearly parallel, so n_I, a cross
@@ -116,6 +123,12 @@ TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
         const Answer base = plan(m, 6);
         for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), name + " renumbered", 1e-3);
     }
+}
+
+TEST(Invariance, FacesOfOneNormalTakeEitherSlot) {
+    const shapes::Mesh m = shapes::prism(shapes::t_shape(), 0, 1);
+    const Answer base = plan(m, 6);
+    for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), "T prism renumbered", 2e-3);
 }
 
 TEST(Invariance, PoseDoesNotChangeTheGrasps) {
