@@ -12,7 +12,7 @@
 // accept), never unsound: the contacts lie in the chosen pieces.
 //
 // Faces with one normal in a set (a non-convex solid's parallel sides) are
-// placed in their slots both ways (equal_normal_assignments), since the
+// placed in their slots every way (equal_normal_placements), since the
 // orientation result cannot tell them apart; the better placement wins as
 // a piece combination does. Convex solids never have such sets.
 //
@@ -204,26 +204,34 @@ std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shru
     return best;
 }
 
-// Below this 1 - cos two normals count as one (canonical_order's tie).
+// Faces whose normals are closer than this (rad) count as having one normal:
+// above the ~1e-7 of a mesh stored in floats, far below the 1e-3 within
+// which the mesh reader merges coplanar triangles into one face, so a
+// convex solid has no two such faces.
 constexpr double kSameNormal = 1e-6;
 
-// `slots` first, then every other placement of the same faces that only
-// permutes faces of one normal among their slots (a pair, or two pairs:
-// three faces of one normal cannot span R^3 with a fourth).
-std::vector<std::array<uint32_t, 4>> equal_normal_assignments(const std::array<uint32_t, 4> &slots,
-                                                              const orientation::Quad &normals) {
-    std::vector<std::array<uint32_t, 4>> out{slots};
+// The placements of a set's faces to try: `slots` first, then those that
+// permute faces of one normal among their slots (two or three faces of one
+// normal, or two such pairs: at most 6 placements).
+struct Placements {
+    std::array<std::array<uint32_t, 4>, 6> slots;
+    int count = 1;
+};
+Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const orientation::Quad &normals) {
+    Placements p;
+    p.slots[0] = slots;
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {
-            if (!(normals[i].dot(normals[j]) > 1.0 - kSameNormal)) continue;
-            const size_t have = out.size();  // swap i, j in every placement so far
-            for (size_t k = 0; k < have; ++k) {
-                std::array<uint32_t, 4> a = out[k];
+            if (!((normals[i] - normals[j]).norm() < kSameNormal)) continue;
+            const int have = p.count;  // swap i, j in every placement so far
+            for (int k = 0; k < have && p.count < 6; ++k) {
+                std::array<uint32_t, 4> a = p.slots[k];
                 std::swap(a[i], a[j]);
-                if (std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+                if (std::find(p.slots.begin(), p.slots.begin() + p.count, a) == p.slots.begin() + p.count)
+                    p.slots[p.count++] = a;
             }
         }
-    return out;
+    return p;
 }
 
 }  // namespace
@@ -313,13 +321,15 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             if (!o.accepted) continue;
                             ++L.orientation_ok;
 
-                            // Two faces with one normal (parallel sides of a
-                            // non-convex solid) get the force directions of
-                            // their slots whichever comes first, and nothing
-                            // about the normals can say which face should take
-                            // which: every such assignment is tried.
+                            // Faces of one normal (parallel sides of a
+                            // non-convex solid) take the force directions of
+                            // their slots in whatever order they came; the
+                            // normals cannot say which face should take which,
+                            // so every placement is tried.
                             std::optional<SetChoice> best;
-                            for (const std::array<uint32_t, 4> &alt : equal_normal_assignments(slots, normals)) {
+                            const Placements placements = equal_normal_placements(slots, normals);
+                            for (int pi = 0; pi < placements.count; ++pi) {
+                                const std::array<uint32_t, 4> &alt = placements.slots[pi];
                                 std::optional<orientation::OrientationResult> o_alt;
                                 const orientation::OrientationResult *oa = &o;
                                 if (alt != slots) {

@@ -11,10 +11,11 @@
 // used to leave a facet plane of rounding noise, and the orientation moves
 // ended elsewhere in some poses (Q moved by up to 7%; tetra.cpp kNoPlane).
 //
-// A T prism renumbered: two faces with one normal (the undersides of its
-// bar, its two walls facing -x) take either slot of the set's force
-// directions, and which face took which used to go by face number (Q moved
-// by 0.03, through the largest V_c); now both placements are tried.
+// A T prism renumbered: faces of one normal in a set (the undersides of its
+// bar and of its stem, its two walls facing -x) take any of their slots'
+// force directions, and which face took which went by the set's order, for
+// the bar's two undersides (equal in size) by face number: Q moved by 0.03,
+// through the largest V_c. Now every placement is tried.
 //
 // Not checked, because it does not hold yet: the T prism to better than
 // 1.3e-3 (its set of the bar's undersides, top and bottom is mirror
@@ -125,10 +126,16 @@ TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
     }
 }
 
+// 2e-3: the T prism's remaining 1.3e-3 (see the top of this file). Rotated
+// as well, the normals of parallel faces differ in their last bits, and each
+// placement gets its own orientation result.
 TEST(Invariance, FacesOfOneNormalTakeEitherSlot) {
     const shapes::Mesh m = shapes::prism(shapes::t_shape(), 0, 1);
     const Answer base = plan(m, 6);
-    for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), "T prism renumbered", 2e-3);
+    for (uint32_t seed : {1u, 2u, 3u}) {
+        expect_same(base, plan(shuffled(m, seed), 6), "T prism renumbered", 2e-3);
+        expect_same(base, plan(rotated(shuffled(m, seed), seed + 3), 6), "T prism renumbered and rotated", 2e-3);
+    }
 }
 
 TEST(Invariance, PoseDoesNotChangeTheGrasps) {
