@@ -18,19 +18,23 @@ OrientationResult evaluate_in_frame(const Quad &n, double alpha, const Represent
 
 }  // namespace
 
-OrientationResult evaluate_orientation(const Quad &normals, double mu, const RepresentativeOptions &opt) {
+OrientationResult evaluate_orientation(const Quad &normals, double mu, const RepresentativeOptions &opt,
+                                       const Quad *positions) {
     const double alpha = friction_half_angle(mu);
     const Quad world = validated_normals(normals);
     int from = -1;
-    const Eigen::Matrix3d f = set_frame(world, from);
+    const Eigen::Matrix3d f = set_frame(world, from, positions);
     Quad local;
     for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();
     // Exact where the frame makes it so: n_0 is e1, and the normal e2 came
-    // from has no e3 part (an opposite face in slot 1 is not that normal).
+    // from has no e3 part (an opposite face in slot 1 is not that normal);
+    // normals on one line are +-e1, so that the pose's rounding is gone.
     local[0] = Vec3::UnitX();
     if (from > 0) {
         local[from].z() = 0.0;
         local[from].normalize();
+    } else {
+        for (int i = 1; i < 4; ++i) local[i] = local[i].x() > 0 ? Vec3::UnitX() : Vec3(-Vec3::UnitX());
     }
     OrientationResult r = evaluate_in_frame(local, alpha, opt);
     // Back to the object's coordinates; lengths and angles are unchanged.

@@ -31,7 +31,14 @@ struct OrientationResult {
 // Throws fcg::Error for non-unit or non-finite normals and for mu < 0, NaN
 // or infinite. A set is accepted iff the cones span R^3 (exact test) and a
 // valid n* was built (always, in practice, when margin > ~0.005 rad).
+//
+// `positions` (optional): where each face lies, e.g. its centroid minus the
+// centre of mass over the object's size. Used only when the four normals lie
+// on one line: any rotation about it fits the normals alike, and the stage's
+// frame then turns towards the first position off that line (set_frame), so
+// that such a set's result turns with the object instead of following an
+// axis rule of the pose.
 OrientationResult evaluate_orientation(const Quad &normals, double mu,
-                                       const RepresentativeOptions &opt = {});
+                                       const RepresentativeOptions &opt = {}, const Quad *positions = nullptr);
 
 }  // namespace fcg::orientation

@@ -163,6 +163,21 @@ private:
     std::mutex mutex_;
 };
 
+// Area centroid of a shrunk face (its pieces together).
+Eigen::Vector3d shrunk_centroid(const detail::ShrunkFace &f) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double area = 0;
+    for (const geometry::Polygon3 &piece : f.pieces) {
+        const auto &p = piece.points;
+        for (size_t k = 1; k + 1 < p.size(); ++k) {
+            const double a = 0.5 * (p[k] - p[0]).cross(p[k + 1] - p[0]).norm();
+            sum += a * (p[0] + p[k] + p[k + 1]) / 3.0;
+            area += a;
+        }
+    }
+    return area > 0 ? Eigen::Vector3d(sum / area) : f.pieces.front().points.front();
+}
+
 uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
 
 // Better combination of pieces for one face set.
@@ -253,12 +268,16 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
     const std::vector<uint32_t> search_order = spread_order(object, shrunk);
-    // Per face, for the order of each set's faces: shrunk area, plane offset from c_m.
+    // Per face, for the order of each set's faces: shrunk area, plane offset
+    // from c_m; and for the frame of a set whose normals lie on one line,
+    // where the face lies (its centroid from c_m, over the object's size).
     std::vector<double> face_area(n, 0.0), face_offset(n);
+    std::vector<Eigen::Vector3d> face_position(n);
     for (uint32_t i = 0; i < n; ++i) {
         for (double x : shrunk[i].areas) face_area[i] += x;
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
+        face_position[i] = (shrunk_centroid(shrunk[i]) - opt.com) / opt.torque_scale;
     }
     st.face_sets_total = choose4(n);
 
@@ -315,8 +334,11 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                     normals[i] = object.faces[shrunk[slots[i]].face].normal;
                                 }
                             }
+                            orientation::Quad positions;
+                            for (int i = 0; i < 4; ++i) positions[i] = face_position[slots[i]];
                             auto t0 = Clock::now();
-                            const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu);
+                            const orientation::OrientationResult o =
+                                orientation::evaluate_orientation(normals, opt.mu, {}, &positions);
                             L.t_orient += since(t0);
                             if (!o.accepted) continue;
                             ++L.orientation_ok;
@@ -334,11 +356,14 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 const orientation::OrientationResult *oa = &o;
                                 if (alt != slots) {
                                     // Bit-equal normals give the same orientation result.
+                                    // Otherwise it is computed again, with the positions
+                                    // in the first placement's order: normals on one
+                                    // line then get its frame, as bit-equal ones do.
                                     orientation::Quad na;
                                     for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
                                     if (na != normals) {
                                         t0 = Clock::now();
-                                        o_alt = orientation::evaluate_orientation(na, opt.mu);
+                                        o_alt = orientation::evaluate_orientation(na, opt.mu, {}, &positions);
                                         L.t_orient += since(t0);
                                         if (!o_alt->accepted) continue;
                                         oa = &*o_alt;

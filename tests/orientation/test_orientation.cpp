@@ -217,6 +217,39 @@ TEST(Orientation, TwoFacesWithOneNormalTurnWithTheSet) {
     }
 }
 
+// Normals on one line (a U channel's four walls) fit every rotation about
+// it alike; with the faces' positions the stage's frame takes its second
+// axis from them, so the result turns with the set. Without positions it
+// follows an axis rule of the pose, which is what this test must not see.
+TEST(Orientation, NormalsOnOneLineTurnWithTheFacesPositions) {
+    const Quad n{Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(-1, 0, 0)};
+    const Quad p{Vec3(-0.5, 0.1, 0), Vec3(0.2, 0.2, 0), Vec3(-0.2, 0.2, 0), Vec3(0.5, 0.1, 0)};
+    const OrientationResult base = evaluate_orientation(n, 0.25, {}, &p);
+    ASSERT_TRUE(base.accepted) << base.reason;
+    std::mt19937 qrng(5);
+    std::normal_distribution<double> gauss;
+    double moved_without = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        Eigen::Quaterniond q(gauss(qrng), gauss(qrng), gauss(qrng), gauss(qrng));
+        q.normalize();
+        const Eigen::Matrix3d R = q.toRotationMatrix();
+        Quad m, mp;
+        for (int i = 0; i < 4; ++i) m[i] = R * n[i], mp[i] = R * p[i];
+        const OrientationResult r = evaluate_orientation(m, 0.25, {}, &mp);
+        ASSERT_TRUE(r.accepted) << "trial " << trial << ": " << r.reason;
+        EXPECT_NEAR(r.q3, base.q3, 1e-12) << "trial " << trial;
+        for (int i = 0; i < 4; ++i)
+            EXPECT_LT((r.n_f[i] - R * base.n_f[i]).norm(), 1e-12) << "trial " << trial << " finger " << i;
+        const OrientationResult blind = evaluate_orientation(m, 0.25);
+        for (int i = 0; i < 4; ++i) moved_without = std::max(moved_without, (blind.n_f[i] - R * base.n_f[i]).norm());
+    }
+    EXPECT_GT(moved_without, 1e-3) << "without positions the poses should differ, or this test shows nothing";
+    // Positions on the line itself say nothing either: the axis rule again,
+    // and still a valid result.
+    const Quad on_line{Vec3(-0.5, 0, 0), Vec3(0.2, 0, 0), Vec3(-0.2, 0, 0), Vec3(0.5, 0, 0)};
+    EXPECT_TRUE(evaluate_orientation(n, 0.25, {}, &on_line).accepted);
+}
+
 // Near-ties are not left to rounding: perturbing the cube's side normals by
 // 1e-14 (as the face normals of a mesh are) changes nothing that matters.
 TEST(Orientation, RoundingDoesNotPickAmongEqualOptima) {

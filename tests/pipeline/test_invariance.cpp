@@ -17,14 +17,18 @@
 // the bar's two undersides (equal in size) by face number: Q moved by 0.03,
 // through the largest V_c. Now every placement is tried.
 //
+// A U prism, rotated: its four walls facing +-x (normals on one line, two
+// pairs equal) are its best set, and normals on one line fit any rotation
+// about it, so the orientation stage's frame followed an axis rule of the
+// pose (Q moved by 0.016, the set was the best in one pose of four). The
+// faces' positions now turn the frame (set_frame).
+//
 // Not checked, because it does not hold yet: the T prism to better than
-// 1.3e-3 (its set of the bar's undersides, top and bottom is mirror
-// symmetric, and the mirror images of its order, its top and bottom
-// swapped, end 0.5% apart in V_c), and a U prism rotated (by 0.016). In the U, the
-// set of its four walls facing +-x (normals on one line, two pairs equal) is
-// the best set, Q 0.156, in one of four poses and not among the best six in
-// the others: its force directions are nearly parallel, so n_I, a cross
-// product of cross products of them, is left to rounding.
+// 1.3e-3. The set of its bar's undersides, top and bottom has the largest
+// V_c, and that differs by 0.5% between the axis-aligned pose (and two of
+// three renumberings) and the rotated poses (and the third), which agree.
+// Its orientation result turns with the set exactly and its convex pieces
+// are the same, so the difference arises in the position stage; not found.
 #include <algorithm>
 #include <random>
 
@@ -114,7 +118,8 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
             {"box", shapes::box({1, 2, 3}, {0, 0, 0})},
             {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
             {"random hull", shapes::convex_hull(pts)},
-            {"L prism", shapes::prism(shapes::l_shape(), 0, 1)}};
+            {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
+            {"U prism", shapes::prism(shapes::u_shape(), 0, 1)}};
 }
 
 }  // namespace
