@@ -91,17 +91,24 @@ std::vector<int> hullIndices(const std::vector<V2> &points, double eps) {
         return i < j;
     });
     if (n == 0) return {};
+    // The chains test turns without tolerance: with one, a point within eps
+    // of the line through its neighbours in the sort is dropped, and along a
+    // nearly vertical edge the sort (by x) visits the points out of order
+    // along the edge, so the dropped one can be the edge's far end, a corner
+    // (a long edge's end then moved inwards by far more than eps). Points
+    // within eps of the hull's edges go in the cyclic pass below, which sees
+    // them in order along the boundary.
     std::vector<int> h;
     h.reserve(2 * n);
     for (int k = 0; k < n; ++k) {  // lower chain
         const int i = order[k];
-        while (h.size() >= 2 && notLeft(points[h[h.size() - 2]], points[h.back()], points[i], eps)) h.pop_back();
+        while (h.size() >= 2 && notLeft(points[h[h.size() - 2]], points[h.back()], points[i], 0.0)) h.pop_back();
         h.push_back(i);
     }
     const size_t lower = h.size() + 1;
     for (int k = n - 2; k >= 0; --k) {  // upper chain
         const int i = order[k];
-        while (h.size() >= lower && notLeft(points[h[h.size() - 2]], points[h.back()], points[i], eps)) h.pop_back();
+        while (h.size() >= lower && notLeft(points[h[h.size() - 2]], points[h.back()], points[i], 0.0)) h.pop_back();
         h.push_back(i);
     }
     if (h.size() > 1) h.pop_back();  // the first point again

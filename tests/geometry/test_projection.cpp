@@ -1,5 +1,6 @@
 // Projections along a direction, 2-D overlap / intersection, and sweeps
 // (D' and D'' of the position stage).
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -80,6 +81,48 @@ TEST(Polygon2, HullIsCanonical) {
     EXPECT_EQ(ConvexPolygon2::hull({{0, 0}, {1, 1}, {2, 2 + 1e-12}}, kTol).dimension(), 1);
     EXPECT_EQ(ConvexPolygon2::hull({{3, 3}, {3, 3 + 1e-12}}, kTol).dimension(), 0);
     EXPECT_EQ(ConvexPolygon2::hull({}, kTol).dimension(), -1);
+}
+
+// How far p lies outside the convex polygon (0 inside).
+double outside(const ConvexPolygon2 &poly, const Vector2d &p) {
+    double worst = 0;
+    for (const HalfPlane &h : poly.halfplanes()) worst = std::max(worst, h.normal.dot(p) - h.offset);
+    return worst;
+}
+
+// Points on two nearly vertical edges, their x apart by less than eps: the
+// lexicographic sort visits each edge's points out of order along it, and a
+// chain test with eps used to drop a corner. This is the projection of a T
+// prism's pair region along n_I in its axis-aligned pose (eps 4.36e-9),
+// whose hull lost the corner (1.9189, -4.8886).
+TEST(Polygon2, HullKeepsTheCornersOfEdgesTheSortCrossesOutOfOrder) {
+    const std::vector<Vector2d> pts = {{1.9189074602301721, -0.50000000000000178}, {1.081092539691878, -0.50000000000000089},
+                                       {1.9189074593468716, 3.8886166908212596},  {1.0810925388085779, 3.8886166908212614},
+                                       {1.9189074602301723, -4.8886166908212614}, {1.0810925396918782, -4.8886166908212614},
+                                       {1.9189074593468716, -0.5},                {1.0810925388085777, -0.49999999999999911}};
+    const Tolerance tol(4.36);
+    const ConvexPolygon2 h = ConvexPolygon2::hull(pts, tol);
+    EXPECT_EQ(h.vertices().size(), 4u);
+    EXPECT_NEAR(h.area(), (1.9189074602301721 - 1.081092539691878) * 2 * 4.3886166908212614, 1e-7);
+    for (const Vector2d &p : pts) EXPECT_LE(outside(h, p), 2 * tol.eps()) << p.transpose();
+    // Random boxes, long and thin, each edge's points jittered across it by
+    // less than eps, in random order: every point stays within 2 eps.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int trial = 0; trial < 2000; ++trial) {
+        const double w = std::pow(10.0, 3 * u(rng)), len = 10 * (1 + u(rng) * 0.9);
+        const double c = std::cos(trial * 0.37), sn = std::sin(trial * 0.37);
+        std::vector<Vector2d> q;
+        for (int k = 0; k < 12; ++k) {
+            const double x = (k % 2 ? w : 0.0) + 0.9 * kTol.eps() * u(rng);
+            const double y = (k % 3 == 0 ? -len : (k % 3 == 1 ? len : len * u(rng)));
+            q.emplace_back(c * x - sn * y, sn * x + c * y);
+        }
+        std::shuffle(q.begin(), q.end(), rng);
+        const ConvexPolygon2 hq = ConvexPolygon2::hull(q, kTol);
+        for (const Vector2d &p : q) ASSERT_LE(outside(hq, p), 2 * kTol.eps()) << "trial " << trial;
+        EXPECT_NEAR(hq.area(), w * 2 * len, 4 * len * kTol.eps() + 1e-12) << "trial " << trial;
+    }
 }
 
 TEST(Polygon2, SeparationAndOverlap) {

@@ -23,12 +23,10 @@
 // pose (Q moved by 0.016, the set was the best in one pose of four). The
 // faces' positions now turn the frame (set_frame).
 //
-// Not checked, because it does not hold yet: the T prism to better than
-// 1.3e-3. The set of its bar's undersides, top and bottom has the largest
-// V_c, and that differs by 0.5% between the axis-aligned pose (and two of
-// three renumberings) and the rotated poses (and the third), which agree.
-// Its orientation result turns with the set exactly and its convex pieces
-// are the same, so the difference arises in the position stage; not found.
+// The T prism in its axis-aligned pose also lost 0.5% of its largest V_c:
+// a pair region projected along n_I exactly, its vertical edges' points
+// within eps of each other in x, and the 2-D hull dropped a corner
+// (polygon2.cpp, hullIndices).
 #include <algorithm>
 #include <random>
 
@@ -119,7 +117,8 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
             {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
             {"random hull", shapes::convex_hull(pts)},
             {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
-            {"U prism", shapes::prism(shapes::u_shape(), 0, 1)}};
+            {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
+            {"T prism", shapes::prism(shapes::t_shape(), 0, 1)}};
 }
 
 }  // namespace
@@ -131,15 +130,14 @@ TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
     }
 }
 
-// 2e-3: the T prism's remaining 1.3e-3 (see the top of this file). Rotated
-// as well, the normals of parallel faces differ in their last bits, and each
-// placement gets its own orientation result.
+// Rotated as well, the normals of parallel faces differ in their last bits,
+// and each placement gets its own orientation result.
 TEST(Invariance, FacesOfOneNormalTakeEitherSlot) {
     const shapes::Mesh m = shapes::prism(shapes::t_shape(), 0, 1);
     const Answer base = plan(m, 6);
     for (uint32_t seed : {1u, 2u, 3u}) {
-        expect_same(base, plan(shuffled(m, seed), 6), "T prism renumbered", 2e-3);
-        expect_same(base, plan(rotated(shuffled(m, seed), seed + 3), 6), "T prism renumbered and rotated", 2e-3);
+        expect_same(base, plan(shuffled(m, seed), 6), "T prism renumbered", 1e-9);
+        expect_same(base, plan(rotated(shuffled(m, seed), seed + 3), 6), "T prism renumbered and rotated", 1e-9);
     }
 }
 
