@@ -144,7 +144,8 @@ struct Candidate {
     uint64_t order = 0;  // rank of the set in the search order (tie-break)
 };
 // q1, q2, Q from the maxima over all candidates; sorts best first (Q, then order).
-void score_and_rank(std::vector<Candidate> &candidates);
+// eps: the length below which every d_c counts as 0 (q1 = 1).
+void score_and_rank(std::vector<Candidate> &candidates, double eps);
 
 // ---- contacts.cpp
 struct Built {

@@ -269,8 +269,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
     const std::vector<uint32_t> search_order = spread_order(object, shrunk);
     // Per face, for the order of each set's faces: shrunk area, plane offset
-    // from c_m; and for the frame of a set whose normals lie on one line,
-    // where the face lies (its centroid from c_m, over the object's size).
+    // from c_m, and where the face lies (its centroid from c_m, over the
+    // object's size), which also turns the frame of a set whose normals lie
+    // on one line.
     std::vector<double> face_area(n, 0.0), face_offset(n);
     std::vector<Eigen::Vector3d> face_position(n);
     for (uint32_t i = 0; i < n; ++i) {
@@ -325,9 +326,13 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
                             {
                                 std::array<double, 4> area, offset;
-                                for (int i = 0; i < 4; ++i) area[i] = face_area[slots[i]], offset[i] = face_offset[slots[i]];
+                                orientation::Quad where;
+                                for (int i = 0; i < 4; ++i) {
+                                    area[i] = face_area[slots[i]], offset[i] = face_offset[slots[i]];
+                                    where[i] = face_position[slots[i]];
+                                }
                                 const std::array<int, 4> perm =
-                                    orientation::canonical_order(normals, area, offset, opt.torque_scale);
+                                    orientation::canonical_order(normals, area, offset, opt.torque_scale, &where);
                                 const std::array<uint32_t, 4> s0 = slots;
                                 for (int i = 0; i < 4; ++i) {
                                     slots[i] = s0[perm[i]];
@@ -425,7 +430,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     st.complete = !stopped;
     {
         const auto t0 = Clock::now();
-        detail::score_and_rank(candidates);
+        detail::score_and_rank(candidates, tol.eps());
         t_qual += since(t0);
     }
     st.time_orientation_s = t_orient;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <Eigen/Geometry>
 
@@ -53,6 +54,44 @@ TEST(CanonicalOrder, EqualCosinesGoBySizeThenOffset) {
     Quad m = n;
     m[3] = Vec3(1e-15, -1, 0).normalized();
     EXPECT_EQ(canonical_order(m)[0], 0);
+}
+
+// A hexagonal prism's top and bottom with two sides 120 degrees apart: the
+// normals, sizes and offsets cannot tell top from bottom nor one side from
+// the other, and the orders they leave are mirror images of each other in
+// pairs. The positions choose the same physical order (of the two orders
+// that are turned copies of each other, either) for every input order and
+// pose; by index alone, mirror images come out.
+TEST(CanonicalOrder, PositionsChooseAmongMirrorImageOrders) {
+    const double c = std::cos(2 * M_PI / 3), sn = std::sin(2 * M_PI / 3);
+    const Quad n{Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(0, 1, 0), Vec3(c, sn, 0)};
+    Quad pos;
+    pos[0] = Vec3(0, 0, -0.5);
+    pos[1] = Vec3(0, 0, 0.5);
+    pos[2] = -0.87 * n[2] + Vec3(0, 0, 0.02);  // a little off the mid-plane: a generic place
+    pos[3] = -0.87 * n[3] + Vec3(0, 0, 0.02);
+    const std::array<double, 4> size{2.6, 2.6, 1.5, 1.5}, offset{0.75, 0.75, 0.87, 0.87};
+    auto volume = [&pos](const std::array<int, 4> &o) {
+        return (pos[o[1]] - pos[o[0]]).dot((pos[o[2]] - pos[o[0]]).cross(pos[o[3]] - pos[o[0]]));
+    };
+    testing::Rng rng(3);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(rng.uniform(0, 6.3), rng.direction()).toRotationMatrix();
+    double chosen_volume = 0;
+    bool index_gave_a_mirror_image = false;
+    std::array<int, 4> p{0, 1, 2, 3};
+    do {
+        Quad m, mp;
+        std::array<double, 4> sz, off;
+        for (int i = 0; i < 4; ++i) m[i] = R * n[p[i]], mp[i] = R * pos[p[i]], sz[i] = size[p[i]], off[i] = offset[p[i]];
+        std::array<int, 4> got = canonical_order(m, sz, off, 1.0, &mp), by_index = canonical_order(m, sz, off);
+        for (int i = 0; i < 4; ++i) got[i] = p[got[i]], by_index[i] = p[by_index[i]];  // back to the faces
+        const double v = volume(got);
+        EXPECT_GT(v, 0.1);
+        if (chosen_volume == 0) chosen_volume = v;
+        EXPECT_NEAR(v, chosen_volume, 1e-12) << "the same order up to a turn";
+        index_gave_a_mirror_image |= volume(by_index) < 0;
+    } while (std::next_permutation(p.begin(), p.end()));
+    EXPECT_TRUE(index_gave_a_mirror_image) << "the index alone should leave mirror images, or this shows nothing";
 }
 
 }  // namespace

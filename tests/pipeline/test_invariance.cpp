@@ -4,7 +4,8 @@
 // a frame of the set's own, the work box turns with the set's force
 // directions, and rounding never breaks a tie. Checked on convex solids
 // whose face sets are the hard case, the symmetric ones with many equal LP
-// optima (cube, box, hexagonal prism), and on a generic hull.
+// optima (cube, box, hexagonal prism, octahedron, flat box), the regular
+// tetrahedron, and on a generic hull.
 //
 // Also on an L prism, whose two parallel sides give sets with two equal
 // normals (only a non-convex solid has such faces): their equal LP tips
@@ -23,10 +24,27 @@
 // pose (Q moved by 0.016, the set was the best in one pose of four). The
 // faces' positions now turn the frame (set_frame).
 //
+// Renumbered, faces that the normals, sizes and offsets do not tell apart
+// (mirror images in a set: a hexagonal prism's top and bottom with two of
+// its sides) went through the set in face-id order, and mirror-image
+// orders end a little apart (the LP's tie-breaking reward, fixed per
+// position, is not mirror-symmetric): Q moved by up to 1e-3. The faces'
+// positions now choose among such orders (canonical_order).
+//
+// A regular tetrahedron's one set has c_d at c_m up to rounding, and q1 =
+// (d_max - d_c) / d_max was 0 or 1 by the pose; such distances are 0 now.
+//
 // The T prism in its axis-aligned pose also lost 0.5% of its largest V_c:
 // a pair region projected along n_I exactly, its vertical edges' points
 // within eps of each other in x, and the 2-D hull dropped a corner
 // (polygon2.cpp, hullIndices).
+//
+// Not checked, because it does not hold yet: a star prism renumbered (a
+// set returns one grasp type more or less: its caps' convex pieces, equal
+// in size, are ordered by the decomposition), a square frame rotated (Q by
+// 0.012; its caps have a hole), the best epsilon of an icosahedron
+// renumbered (0.4%: sets of equal Q, symmetric copies, whose flat-pencil
+// grasps differ; which copies are among the best six goes by face number).
 #include <algorithm>
 #include <random>
 
@@ -61,10 +79,7 @@ Answer plan(const shapes::Mesh &m, unsigned k) {
     return a;
 }
 
-// q_tol: absolute on Q. Renumbering gets 1e-3: faces that nothing about
-// their geometry tells apart (mirror images in a set) go through the set
-// in face-id order, and the LP's tie-breaking reward, fixed per position in
-// that order, is not mirror-symmetric, so the moves can end a little apart.
+// q_tol: absolute on Q.
 void expect_same(const Answer &a, const Answer &b, const std::string &what, double q_tol = 1e-9) {
     ASSERT_EQ(a.q.size(), b.q.size()) << what;
     ASSERT_FALSE(a.q.empty()) << what;
@@ -118,7 +133,10 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
             {"random hull", shapes::convex_hull(pts)},
             {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
             {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
-            {"T prism", shapes::prism(shapes::t_shape(), 0, 1)}};
+            {"T prism", shapes::prism(shapes::t_shape(), 0, 1)},
+            {"regular tetrahedron", shapes::tetrahedron(1)},
+            {"octahedron", shapes::octahedron(1)},
+            {"flat box", shapes::box({4, 4, 0.5}, {0, 0, 0})}};
 }
 
 }  // namespace
@@ -126,7 +144,7 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
 TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
     for (const auto &[name, m] : solids()) {
         const Answer base = plan(m, 6);
-        for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), name + " renumbered", 1e-3);
+        for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), name + " renumbered");
     }
 }
 
