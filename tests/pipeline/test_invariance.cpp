@@ -43,8 +43,10 @@
 // set returns one grasp type more or less: its caps' convex pieces, equal
 // in size, are ordered by the decomposition), a square frame rotated (Q by
 // 0.012; its caps have a hole), the best epsilon of an icosahedron
-// renumbered (0.4%: sets of equal Q, symmetric copies, whose flat-pencil
-// grasps differ; which copies are among the best six goes by face number).
+// renumbered (0.4%: two kinds of face set, one of them four faces whose
+// normals form a regular tetrahedron, tie in Q to 12 digits and differ in
+// epsilon, concurrent 0.1335 against 0.1310; which kind is among the best
+// six follows the search order, and so the face numbers).
 #include <algorithm>
 #include <random>
 
