@@ -17,11 +17,9 @@ double cross(const V2 &o, const V2 &a, const V2 &b) {
     return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-// Whether a is NOT more than eps to the left of the directed line o -> b
-// (so a can be dropped from a counter-clockwise chain o, a, b).
-bool notLeft(const V2 &o, const V2 &a, const V2 &b, double eps) {
-    return cross(o, a, b) <= eps * (b - o).norm();
-}
+// Whether a is not to the left of the directed line o -> b (so a can be
+// dropped from a counter-clockwise chain o, a, b).
+bool notLeft(const V2 &o, const V2 &a, const V2 &b) { return cross(o, a, b) <= 0.0; }
 
 double pointSegmentDistance(const V2 &p, const V2 &a, const V2 &b) {
     const V2 ab = b - a;
@@ -102,13 +100,13 @@ std::vector<int> hullIndices(const std::vector<V2> &points, double eps) {
     h.reserve(2 * n);
     for (int k = 0; k < n; ++k) {  // lower chain
         const int i = order[k];
-        while (h.size() >= 2 && notLeft(points[h[h.size() - 2]], points[h.back()], points[i], 0.0)) h.pop_back();
+        while (h.size() >= 2 && notLeft(points[h[h.size() - 2]], points[h.back()], points[i])) h.pop_back();
         h.push_back(i);
     }
     const size_t lower = h.size() + 1;
     for (int k = n - 2; k >= 0; --k) {  // upper chain
         const int i = order[k];
-        while (h.size() >= lower && notLeft(points[h[h.size() - 2]], points[h.back()], points[i], 0.0)) h.pop_back();
+        while (h.size() >= lower && notLeft(points[h[h.size() - 2]], points[h.back()], points[i])) h.pop_back();
         h.push_back(i);
     }
     if (h.size() > 1) h.pop_back();  // the first point again
@@ -120,8 +118,9 @@ std::vector<int> hullIndices(const std::vector<V2> &points, double eps) {
         out.push_back(i);
     }
     while (out.size() > 1 && (points[out.back()] - points[out.front()]).norm() <= eps) out.pop_back();
-    // A tiny triangle can survive the chain test near its own extreme points:
-    // re-run the collinearity test cyclically until it is stable.
+    // Vertices within eps of the segment between their neighbours go, until
+    // none is left (the segment, not its line: a needle's tip lies on the
+    // line through its neighbours, and is its end).
     bool changed = out.size() >= 3;
     while (changed && out.size() >= 3) {
         changed = false;
@@ -130,7 +129,7 @@ std::vector<int> hullIndices(const std::vector<V2> &points, double eps) {
             const V2 &o = points[out[(k + m - 1) % m]];
             const V2 &a = points[out[k]];
             const V2 &b = points[out[(k + 1) % m]];
-            if (notLeft(o, a, b, eps)) {
+            if (pointSegmentDistance(a, o, b) <= eps) {
                 out.erase(out.begin() + static_cast<long>(k));
                 changed = true;
                 break;

@@ -7,39 +7,78 @@ namespace fcg::orientation {
 
 namespace {
 
+// Entries within this are equal (not rounded to a grid, whose steps noise
+// could straddle).
 constexpr double kTie = 1e-6;
 
-// Of the orders that the keys score as `order` (same cosines between the
-// faces in order, same sizes and offsets, to kTie), the one with the largest
-// signed volume of the positions (see canonical_order.h); `order` on ties.
-std::array<int, 4> by_positions(const std::array<int, 4> &order, const Quad &n, const std::array<double, 4> &size,
-                                const std::array<double, 4> &offset, double unit, const Quad &p) {
-    auto scored_alike = [&](const std::array<int, 4> &a) {
-        for (int i = 0; i < 4; ++i) {
-            if (std::abs(size[a[i]] - size[order[i]]) > kTie * unit * unit) return false;
-            if (std::abs(offset[a[i]] - offset[order[i]]) > kTie * unit) return false;
-            for (int j = i + 1; j < 4; ++j)
-                if (std::abs(n[a[i]].dot(n[a[j]]) - n[order[i]].dot(n[order[j]])) > kTie) return false;
-        }
-        return true;
+// What the order sees of face i when the faces in `before` (in order) come
+// first and those in `after` later: its cosines to `before` in order, then
+// to `after` ascending (always 3), then its size and offset.
+using Key = std::array<double, 5>;
+
+struct Faces {
+    const Quad &n;
+    const std::array<double, 4> &size, &offset;
+    double unit;
+
+    Key key(int i, const int *before, int n_before, const int *after, int n_after) const {
+        Key k{};
+        int len = 0;
+        for (int s = 0; s < n_before; ++s) k[len++] = n[i].dot(n[before[s]]);
+        const int first_after = len;
+        for (int s = 0; s < n_after; ++s) k[len++] = n[i].dot(n[after[s]]);
+        std::sort(k.begin() + first_after, k.begin() + 3);
+        k[3] = -size[i] / (unit * unit);
+        k[4] = offset[i] / unit;
+        return k;
+    }
+};
+
+// -1, 0, 1: a is less than, equal to (within kTie), greater than b.
+int compare(const Key &a, const Key &b) {
+    for (size_t k = 0; k < a.size(); ++k) {
+        if (a[k] < b[k] - kTie) return -1;
+        if (a[k] > b[k] + kTie) return 1;
+    }
+    return 0;
+}
+
+// A whole order compared by the keys of its faces in turn.
+int compare_orders(const Faces &f, const std::array<int, 4> &a, const std::array<int, 4> &b) {
+    for (int s = 0; s < 4; ++s) {
+        const int c = compare(f.key(a[s], a.data(), s, a.data() + s + 1, 3 - s),
+                              f.key(b[s], b.data(), s, b.data() + s + 1, 3 - s));
+        if (c != 0) return c;
+    }
+    return 0;
+}
+
+// The greedy broke a tie by index: another choice there can lead to smaller
+// keys later. Of all 24 orders the smallest by compare_orders; among those
+// tied, the largest signed volume of the positions (when given), then the
+// greedy's order, then the first found.
+std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &greedy, const Quad *positions) {
+    std::array<int, 4> best = greedy, perm{0, 1, 2, 3};
+    do {
+        if (compare_orders(f, perm, best) < 0) best = perm;
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    if (!positions) return compare_orders(f, greedy, best) == 0 ? greedy : best;
+    auto volume = [positions](const std::array<int, 4> &a) {
+        const Quad &p = *positions;
+        return (p[a[1]] - p[a[0]]).dot((p[a[2]] - p[a[0]]).cross(p[a[3]] - p[a[0]]));
     };
-    auto volume = [&p](const std::array<int, 4> &a) {
-        const Vec3 &o = p[a[0]];
-        return (p[a[1]] - o).dot((p[a[2]] - o).cross(p[a[3]] - o));
-    };
-    std::array<int, 4> best = order;
-    double best_volume = volume(order);
-    std::array<int, 4> perm{0, 1, 2, 3};
-    while (std::next_permutation(perm.begin(), perm.end())) {
-        std::array<int, 4> a;
-        for (int i = 0; i < 4; ++i) a[i] = order[perm[i]];
-        if (!scored_alike(a)) continue;
-        const double v = volume(a);
+    const std::array<int, 4> smallest = best;
+    if (compare_orders(f, greedy, smallest) == 0) best = greedy;
+    double best_volume = volume(best);
+    perm = {0, 1, 2, 3};
+    do {
+        if (compare_orders(f, perm, smallest) != 0) continue;
+        const double v = volume(perm);
         if (v > best_volume + kTie) {
-            best = a;
+            best = perm;
             best_volume = v;
         }
-    }
+    } while (std::next_permutation(perm.begin(), perm.end()));
     return best;
 }
 
@@ -47,47 +86,33 @@ std::array<int, 4> by_positions(const std::array<int, 4> &order, const Quad &n, 
 
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size,
                                    const std::array<double, 4> &offset, double scale, const Quad *positions) {
-    const double unit = scale > 0 ? scale : 1.0;
-    // Lexicographic, entries within kTie taken as equal (not rounded to a
-    // grid, whose steps noise could straddle).
-    // Per candidate: its cosines to the normals taken, then to the others
-    // (ascending), always 3; then its size and offset.
-    using Key = std::array<double, 5>;
-    auto less = [](const Key &a, const Key &b) {
-        for (size_t k = 0; k < a.size(); ++k) {
-            if (a[k] < b[k] - kTie) return true;
-            if (a[k] > b[k] + kTie) return false;
-        }
-        return false;
-    };
+    const Faces f{n, size, offset, scale > 0 ? scale : 1.0};
+    // Greedy: at each step the face with the smallest key given the faces
+    // taken so far; ties keep the lower index.
     std::array<int, 4> order{};
     std::array<bool, 4> taken{};
-    Key key{}, best_key{};
     bool tied = false;  // some step chose by index
     for (int step = 0; step < 4; ++step) {
         int best = -1;
+        Key best_key{};
         for (int i = 0; i < 4; ++i) {
             if (taken[i]) continue;
-            int len = 0;
-            for (int s = 0; s < step; ++s) key[len++] = n[i].dot(n[order[s]]);
-            const int first_rest = len;
+            int after[3], n_after = 0;
             for (int j = 0; j < 4; ++j)
-                if (j != i && !taken[j]) key[len++] = n[i].dot(n[j]);
-            std::sort(key.begin() + first_rest, key.begin() + 3);
-            key[3] = -size[i] / (unit * unit);
-            key[4] = offset[i] / unit;
-            if (best < 0 || less(key, best_key)) {  // ties keep the lower index
+                if (j != i && !taken[j]) after[n_after++] = j;
+            const Key key = f.key(i, order.data(), step, after, n_after);
+            const int c = best < 0 ? -1 : compare(key, best_key);
+            if (c < 0) {
                 best = i;
                 best_key = key;
-            } else if (!less(best_key, key)) {
+            } else if (c == 0) {
                 tied = true;
             }
         }
         order[step] = best;
         taken[best] = true;
     }
-    if (!tied || !positions) return order;
-    return by_positions(order, n, size, offset, unit, *positions);
+    return tied ? smallest_order(f, order, positions) : order;
 }
 
 }  // namespace fcg::orientation

@@ -27,8 +27,10 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     Quad local;
     for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();
     // Exact where the frame makes it so: n_0 is e1, and the normal e2 came
-    // from has no e3 part (an opposite face in slot 1 is not that normal);
-    // normals on one line are +-e1, so that the pose's rounding is gone.
+    // from has no e3 part (an opposite face in slot 1 is not that normal).
+    // Normals on one line (parallel to n_0 within set_frame's 1e-6 rad) are
+    // taken as +-e1, so that neither the pose's rounding nor the float
+    // errors of a mesh (~1e-7) decide; n_f may then leave a cone by as much.
     local[0] = Vec3::UnitX();
     if (from > 0) {
         local[from].z() = 0.0;

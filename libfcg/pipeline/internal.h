@@ -50,6 +50,7 @@ struct ShrunkFace {
     uint32_t face = 0;
     std::vector<geometry::Polygon3> pieces;
     std::vector<double> areas;
+    Eigen::Vector3d centroid{0, 0, 0};  // of the pieces together (area centroid)
 };
 // Pieces that vanish are dropped; faces left without a piece are not returned
 // (excluded counts them).

@@ -163,21 +163,6 @@ private:
     std::mutex mutex_;
 };
 
-// Area centroid of a shrunk face (its pieces together).
-Eigen::Vector3d shrunk_centroid(const detail::ShrunkFace &f) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    double area = 0;
-    for (const geometry::Polygon3 &piece : f.pieces) {
-        const auto &p = piece.points;
-        for (size_t k = 1; k + 1 < p.size(); ++k) {
-            const double a = 0.5 * (p[k] - p[0]).cross(p[k + 1] - p[0]).norm();
-            sum += a * (p[0] + p[k] + p[k + 1]) / 3.0;
-            area += a;
-        }
-    }
-    return area > 0 ? Eigen::Vector3d(sum / area) : f.pieces.front().points.front();
-}
-
 uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
 
 // Better combination of pieces for one face set.
@@ -278,7 +263,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         for (double x : shrunk[i].areas) face_area[i] += x;
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
-        face_position[i] = (shrunk_centroid(shrunk[i]) - opt.com) / opt.torque_scale;
+        face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;
     }
     st.face_sets_total = choose4(n);
 

@@ -36,6 +36,16 @@ double loop_area(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d
     return 0.5 * s.dot(outward);
 }
 
+// Area centroid of a convex loop (a fan from its first point), times its area.
+Eigen::Vector3d loop_moment(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward) {
+    Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    for (size_t k = 1; k + 1 < loop.size(); ++k) {
+        const double a = 0.5 * (loop[k] - loop[0]).cross(loop[k + 1] - loop[0]).dot(outward);
+        m += a * (loop[0] + loop[k] + loop[k + 1]) / 3.0;
+    }
+    return m;
+}
+
 }  // namespace
 
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
@@ -157,7 +167,11 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
                 kept.emplace_back(loop_area(poly->points, outward), std::move(*poly));
         std::stable_sort(kept.begin(), kept.end(),
                          [](const auto &a, const auto &b) { return a.first > b.first; });
+        double area = 0;
+        Eigen::Vector3d moment = Eigen::Vector3d::Zero();
         for (auto &k : kept) {
+            area += k.first;
+            moment += loop_moment(k.second.points, outward);
             sf.areas.push_back(k.first);
             sf.pieces.push_back(std::move(k.second));
         }
@@ -165,6 +179,7 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
             ++excluded;
             continue;
         }
+        sf.centroid = area > 0 ? Eigen::Vector3d(moment / area) : sf.pieces.front().points.front();
         result.push_back(std::move(sf));
     }
     return result;

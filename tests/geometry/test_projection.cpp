@@ -78,7 +78,15 @@ TEST(Polygon2, HullIsCanonical) {
     EXPECT_EQ(a.vertices()[0], Vector2d(0, 0));
     EXPECT_EQ(a.vertices()[1], Vector2d(1, 0));
     EXPECT_NEAR(a.area(), 1.0, 1e-15);
-    EXPECT_EQ(ConvexPolygon2::hull({{0, 0}, {1, 1}, {2, 2 + 1e-12}}, kTol).dimension(), 1);
+    // A needle keeps its ends (not its middle point, which lies within eps
+    // of the segment between them, while each end lies on the line through
+    // the other two).
+    const ConvexPolygon2 needle = ConvexPolygon2::hull({{0, 0}, {1, 1}, {2, 2 + 1e-12}}, kTol);
+    ASSERT_EQ(needle.dimension(), 1);
+    std::vector<Vector2d> ends = needle.vertices();
+    std::sort(ends.begin(), ends.end(), [](const Vector2d &a, const Vector2d &b) { return a.x() < b.x(); });
+    EXPECT_EQ(ends.front(), Vector2d(0, 0));
+    EXPECT_EQ(ends.back(), Vector2d(2, 2 + 1e-12));
     EXPECT_EQ(ConvexPolygon2::hull({{3, 3}, {3, 3 + 1e-12}}, kTol).dimension(), 0);
     EXPECT_EQ(ConvexPolygon2::hull({}, kTol).dimension(), -1);
 }

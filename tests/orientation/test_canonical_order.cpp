@@ -56,6 +56,28 @@ TEST(CanonicalOrder, EqualCosinesGoBySizeThenOffset) {
     EXPECT_EQ(canonical_order(m)[0], 0);
 }
 
+// Faces 0 and 1 tie (a half turn about z swaps them, and 2 with 3), but 2
+// and 3 differ in size: taking 0 first brings one of them next, taking 1 the
+// other. Which comes first must not follow the index: the order with the
+// larger face second, whatever the input order.
+TEST(CanonicalOrder, ATieDecidedLaterIsNotDecidedByIndex) {
+    const Quad n{Vec3(1, 0.2, 0.3).normalized(), Vec3(-1, -0.2, 0.3).normalized(), Vec3(0.3, -1, -0.5).normalized(),
+                 Vec3(-0.3, 1, -0.5).normalized()};
+    const std::array<double, 4> size{1, 1, 2, 3}, offset{0, 0, 0, 0};
+    std::vector<double> first_sizes;
+    std::array<int, 4> p{0, 1, 2, 3};
+    do {
+        Quad m;
+        std::array<double, 4> sz, off;
+        for (int i = 0; i < 4; ++i) m[i] = n[p[i]], sz[i] = size[p[i]], off[i] = offset[p[i]];
+        const std::array<int, 4> o = canonical_order(m, sz, off);
+        std::vector<double> seq;
+        for (int i = 0; i < 4; ++i) seq.push_back(sz[o[i]]);
+        if (first_sizes.empty()) first_sizes = seq;
+        EXPECT_EQ(seq, first_sizes) << "input order " << p[0] << p[1] << p[2] << p[3];
+    } while (std::next_permutation(p.begin(), p.end()));
+}
+
 // A hexagonal prism's top and bottom with two sides 120 degrees apart: the
 // normals, sizes and offsets cannot tell top from bottom nor one side from
 // the other, and the orders they leave are mirror images of each other in
