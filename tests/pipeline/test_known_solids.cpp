@@ -73,12 +73,17 @@ TEST(KnownSolids, TetrahedronConcurrentAtFaceCentroids) {
     EXPECT_EQ(types.size(), 3u);
     // The one set is its own d_max and V_max, and its c_d is c_m by
     // symmetry: q1 = q2 = 1 (q1 is not (d_max - d_c) / d_max of rounding
-    // noise), Q = q3; and n_f = n gives V_e = 1/3, q3 = 1.
-    for (const auto &g : r.grasps) {
-        EXPECT_EQ(g.q1, 1.0);
-        EXPECT_EQ(g.q2, 1.0);
-        EXPECT_NEAR(g.q3, 1.0, 1e-6);
-        EXPECT_EQ(g.quality, g.q1 * g.q2 * g.q3);
+    // noise), Q = q3; and n_f = n gives V_e = 1/3, q3 = 1. Also where the
+    // solid is not moved (its c_d then missed c_m by more, and Q was 0).
+    const auto plain = test::to_polyhedron(shapes::tetrahedron(1.0));
+    for (const auto &res : {r, pipeline::plan_grasps(plain, test::opts(0.25))}) {
+        ASSERT_FALSE(res.grasps.empty());
+        for (const auto &g : res.grasps) {
+            EXPECT_EQ(g.q1, 1.0);
+            EXPECT_EQ(g.q2, 1.0);
+            EXPECT_NEAR(g.q3, 1.0, 1e-6);
+            EXPECT_EQ(g.quality, g.q1 * g.q2 * g.q3);
+        }
     }
 }
 
