@@ -234,6 +234,65 @@ Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const o
     return p;
 }
 
+// Faces of one normal (parallel sides of a non-convex solid) take the
+// force directions of their slots in whatever order they came; the normals
+// cannot say which face should take which, so every placement is tried: the
+// position stage for a set that passed orientation (`o`, on the faces in
+// `slots`), the best placement (better()), or nothing when none is valid.
+// Stage times are added to t_orient, t_pos, t_qual.
+std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
+                                        const std::vector<detail::ShrunkFace> &shrunk,
+                                        const std::array<uint32_t, 4> &slots, const orientation::Quad &normals,
+                                        const orientation::Quad &positions, const orientation::OrientationResult &o,
+                                        double mu, const detail::Geometry &g, double &t_orient, double &t_pos,
+                                        double &t_qual) {
+    std::optional<SetChoice> best;
+    const Placements placements = equal_normal_placements(slots, normals);
+    for (int pi = 0; pi < placements.count; ++pi) {
+        const std::array<uint32_t, 4> &alt = placements.slots[pi];
+        std::optional<orientation::OrientationResult> o_alt;
+        const orientation::OrientationResult *oa = &o;
+        if (alt != slots) {
+            // Bit-equal normals give the same orientation result. Otherwise
+            // it is computed again, with the positions in the first
+            // placement's order: normals on one line then get its frame, as
+            // bit-equal ones do.
+            orientation::Quad na;
+            for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
+            if (na != normals) {
+                const auto t0 = Clock::now();
+                o_alt = orientation::evaluate_orientation(na, mu, {}, &positions);
+                t_orient += since(t0);
+                if (!o_alt->accepted) continue;
+                oa = &*o_alt;
+            }
+        }
+        const auto t0 = Clock::now();
+        double tq = 0;
+        std::optional<SetChoice> c = best_pieces(shrunk, alt, *oa, g, tq);
+        t_pos += since(t0) - tq;
+        t_qual += tq;
+        if (c && (!best || better(c->geometry, best->geometry))) best = std::move(c);
+    }
+    return best;
+}
+
+// What the search keeps of a valid set.
+detail::Candidate candidate(const SetChoice &c, uint64_t order) {
+    detail::Candidate cand;
+    cand.slots = c.slots;
+    cand.piece = c.piece;
+    cand.n_f = c.n_f;
+    cand.beta = c.beta;
+    cand.q3 = c.q3;
+    cand.concurrent = c.geometry.concurrent;
+    cand.pairing = c.geometry.pairing;
+    cand.V_c = c.geometry.V_c;
+    cand.d_c = c.geometry.d_c;
+    cand.order = order;
+    return cand;
+}
+
 }  // namespace
 
 PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
@@ -333,54 +392,12 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             if (!o.accepted) continue;
                             ++L.orientation_ok;
 
-                            // Faces of one normal (parallel sides of a
-                            // non-convex solid) take the force directions of
-                            // their slots in whatever order they came; the
-                            // normals cannot say which face should take which,
-                            // so every placement is tried.
-                            std::optional<SetChoice> best;
-                            const Placements placements = equal_normal_placements(slots, normals);
-                            for (int pi = 0; pi < placements.count; ++pi) {
-                                const std::array<uint32_t, 4> &alt = placements.slots[pi];
-                                std::optional<orientation::OrientationResult> o_alt;
-                                const orientation::OrientationResult *oa = &o;
-                                if (alt != slots) {
-                                    // Bit-equal normals give the same orientation result.
-                                    // Otherwise it is computed again, with the positions
-                                    // in the first placement's order: normals on one
-                                    // line then get its frame, as bit-equal ones do.
-                                    orientation::Quad na;
-                                    for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
-                                    if (na != normals) {
-                                        t0 = Clock::now();
-                                        o_alt = orientation::evaluate_orientation(na, opt.mu, {}, &positions);
-                                        L.t_orient += since(t0);
-                                        if (!o_alt->accepted) continue;
-                                        oa = &*o_alt;
-                                    }
-                                }
-                                t0 = Clock::now();
-                                double tq = 0;
-                                std::optional<SetChoice> c = best_pieces(shrunk, alt, *oa, g, tq);
-                                L.t_pos += since(t0) - tq;
-                                L.t_qual += tq;
-                                if (c && (!best || better(c->geometry, best->geometry))) best = std::move(c);
-                            }
+                            const std::optional<SetChoice> best = best_placement(
+                                object, shrunk, slots, normals, positions, o, opt.mu, g, L.t_orient, L.t_pos, L.t_qual);
                             if (!best) continue;
                             ++L.position_ok;
                             if (best->geometry.concurrent) ++L.concurrent_ok;
-                            detail::Candidate cand;
-                            cand.slots = best->slots;
-                            cand.piece = best->piece;
-                            cand.n_f = best->n_f;
-                            cand.beta = best->beta;
-                            cand.q3 = best->q3;
-                            cand.concurrent = best->geometry.concurrent;
-                            cand.pairing = best->geometry.pairing;
-                            cand.V_c = best->geometry.V_c;
-                            cand.d_c = best->geometry.d_c;
-                            cand.order = order;
-                            L.candidates.push_back(cand);
+                            L.candidates.push_back(candidate(*best, order));
                         }
         done:;
         } catch (...) {
