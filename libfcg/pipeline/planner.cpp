@@ -172,14 +172,10 @@ bool better(const detail::SetGeometry &a, const detail::SetGeometry &b) {
     return a.V_c > b.V_c;
 }
 
-// One way to place a set's faces in the slots of an orientation result,
-// with the pieces and the geometry it gives.
+// One way to place a set's faces in the slots of an orientation result:
+// the candidate it makes (all but its search order) and its geometry.
 struct SetChoice {
-    std::array<uint32_t, 4> slots{};
-    std::array<int, 4> piece{};
-    orientation::Quad n_f;
-    std::array<double, 4> beta{};
-    double q3 = 0;
+    detail::Candidate cand;
     detail::SetGeometry geometry;
 };
 
@@ -199,7 +195,19 @@ std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shru
         for (int i = 0; i < 4; ++i) polys[i] = &shrunk[slots[i]].pieces[piece[i]];
         detail::SetGeometry sg;
         if (!detail::evaluate_position(polys, o.n_f, g, sg, tq, false)) continue;
-        if (!best || better(sg, best->geometry)) best = SetChoice{slots, piece, o.n_f, o.beta, o.q3, std::move(sg)};
+        if (best && !better(sg, best->geometry)) continue;
+        best.emplace();
+        detail::Candidate &c = best->cand;
+        c.slots = slots;
+        c.piece = piece;
+        c.n_f = o.n_f;
+        c.beta = o.beta;
+        c.q3 = o.q3;
+        c.concurrent = sg.concurrent;
+        c.pairing = sg.pairing;
+        c.V_c = sg.V_c;
+        c.d_c = sg.d_c;
+        best->geometry = std::move(sg);
     }
     return best;
 }
@@ -277,22 +285,6 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
     return best;
 }
 
-// What the search keeps of a valid set.
-detail::Candidate candidate(const SetChoice &c, uint64_t order) {
-    detail::Candidate cand;
-    cand.slots = c.slots;
-    cand.piece = c.piece;
-    cand.n_f = c.n_f;
-    cand.beta = c.beta;
-    cand.q3 = c.q3;
-    cand.concurrent = c.geometry.concurrent;
-    cand.pairing = c.geometry.pairing;
-    cand.V_c = c.geometry.V_c;
-    cand.d_c = c.geometry.d_c;
-    cand.order = order;
-    return cand;
-}
-
 }  // namespace
 
 PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
@@ -366,7 +358,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                                           search_order[d]};
                             // Each set in an order of its own geometry (face order on ties).
                             std::sort(slots.begin(), slots.end());
-                            orientation::Quad normals;
+                            orientation::Quad normals, positions;
                             for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
                             {
                                 std::array<double, 4> area, offset;
@@ -381,10 +373,9 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 for (int i = 0; i < 4; ++i) {
                                     slots[i] = s0[perm[i]];
                                     normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                                    positions[i] = where[perm[i]];
                                 }
                             }
-                            orientation::Quad positions;
-                            for (int i = 0; i < 4; ++i) positions[i] = face_position[slots[i]];
                             auto t0 = Clock::now();
                             const orientation::OrientationResult o =
                                 orientation::evaluate_orientation(normals, opt.mu, {}, &positions);
@@ -397,7 +388,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                             if (!best) continue;
                             ++L.position_ok;
                             if (best->geometry.concurrent) ++L.concurrent_ok;
-                            L.candidates.push_back(candidate(*best, order));
+                            L.candidates.push_back(best->cand);
+                            L.candidates.back().order = order;
                         }
         done:;
         } catch (...) {
