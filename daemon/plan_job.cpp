@@ -95,6 +95,8 @@ void fill_result(Response &r, const fcg_plan_result *res, int32_t max_grasps) {
                               s.time_verification_s};
     for (int k = 0; k < 5; ++k) m.stage_time_s[k] = stages[k];
     m.compute_time_s = s.time_total_s;
+    m.face_sets_evaluated = static_cast<int64_t>(s.face_sets_evaluated);
+    m.symmetry_order = static_cast<int32_t>(s.symmetry_order);
     size_t n = 0;
     fcg_plan_result_grasp_count(&n, res);
     if (max_grasps > 0 && n > static_cast<size_t>(max_grasps)) n = static_cast<size_t>(max_grasps);

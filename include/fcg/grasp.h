@@ -55,6 +55,10 @@ typedef struct fcg_plan_options {
     void *progress_payload;    /* passed to progress as is */
     double progress_interval_s; /* seconds between reports, finite and > 0 when progress is
                                    set; default 0.25 */
+    uint32_t use_symmetry;     /* 1 (default): evaluate one face set of each orbit of the
+                                  object's rotation symmetries and give the others its
+                                  rotated result (same grasps, up to which of equal
+                                  symmetric copies is returned); 0: evaluate every set */
 } fcg_plan_options;
 
 FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_size);
@@ -91,6 +95,9 @@ typedef struct fcg_plan_stats {
     double time_verification_s;
     double time_total_s;
     uint64_t faces_excluded;      /* faces too small to hold a finger inside the margin */
+    uint64_t face_sets_evaluated; /* of face_sets_examined, those computed; the others are
+                                     images of these under the object's rotations */
+    uint32_t symmetry_order;      /* rotations of the object used (1: none) */
 } fcg_plan_stats;
 
 /* Why no grasp was found ("" when some were): e.g. "no face set passed

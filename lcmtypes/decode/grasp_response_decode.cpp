@@ -72,6 +72,8 @@ GraspResponseDecode decode_grasp_response(const void *data, std::size_t size, Gr
     if (!in.f64s(out->stage_time_s, 5)) return fail("stage_time_s");
     if (!in.f64(&out->compute_time_s)) return fail("compute_time_s");
     if (!in.f64(&out->mesh_time_s)) return fail("mesh_time_s");
+    if (!in.i64(&out->face_sets_evaluated)) return fail("face_sets_evaluated");
+    if (!in.i32(&out->symmetry_order)) return fail("symmetry_order");
     if (in.left() != 0) {
         why = std::to_string(in.left()) + " bytes left over";
         return fail("the end");

@@ -46,6 +46,8 @@ struct GraspResponse {
     double stage_time_s[5] = {0, 0, 0, 0, 0};
     double compute_time_s = 0;
     double mesh_time_s = 0;
+    int64_t face_sets_evaluated = 0;
+    int32_t symmetry_order = 0;
 };
 
 struct GraspResponseDecode {

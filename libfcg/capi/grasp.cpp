@@ -36,6 +36,7 @@ fcg::pipeline::PlanOptions read_options(const fcg_plan_options *in) {
     FCG_COPY_FIELD(o, in, progress);
     FCG_COPY_FIELD(o, in, progress_payload);
     FCG_COPY_FIELD(o, in, progress_interval_s);
+    FCG_COPY_FIELD(o, in, use_symmetry);
     if (std::isnan(o.mu)) fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_plan_options.mu is not set (it has no default)");
     fcg::pipeline::PlanOptions p;
     p.mu = o.mu;
@@ -49,6 +50,10 @@ fcg::pipeline::PlanOptions read_options(const fcg_plan_options *in) {
     p.time_budget_s = o.time_budget_s;
     p.max_face_sets = o.max_face_sets;
     p.progress_interval_s = o.progress_interval_s;
+    if (o.use_symmetry > 1)
+        fcg::fail(FCG_E_INVALID_ARGUMENT,
+                  "fcg_plan_options.use_symmetry is " + std::to_string(o.use_symmetry) + ": it must be 0 or 1");
+    p.use_symmetry = o.use_symmetry != 0;
     if (o.progress) {
         const fcg_progress_cb cb = o.progress;
         void *const payload = o.progress_payload;
@@ -79,6 +84,7 @@ FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_s
         d.cone_edges = 8;
         d.edge_margin = -1;
         d.progress_interval_s = 0.25;
+        d.use_symmetry = 1;
         fcg::capi::init_options(opts, struct_size, d, "fcg_plan_options_init");
         return FCG_OK;
     });
@@ -135,6 +141,8 @@ FCG_API fcg_status fcg_plan_result_stats(fcg_plan_stats *out, const fcg_plan_res
         f.time_verification_s = s.time_verification_s;
         f.time_total_s = s.time_total_s;
         f.faces_excluded = s.faces_excluded;
+        f.face_sets_evaluated = s.face_sets_evaluated;
+        f.symmetry_order = s.symmetry_order;
         fcg::capi::copy_out(out, f);
     });
 }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -147,6 +148,56 @@ struct Candidate {
 // q1, q2, Q from the maxima over all candidates; sorts best first (Q, then order).
 // eps: the length below which every d_c counts as 0 (q1 = 1).
 void score_and_rank(std::vector<Candidate> &candidates, double eps);
+
+// ---- symmetry.cpp
+// A rotation about c_m that maps the faces that can hold a finger onto one
+// another, shrunk pieces onto pieces: x -> R (x - c_m) + c_m. A face set and
+// its image then get the same orientation, position and quality results,
+// rotated (the invariance tests show it to 1e-9), so the search evaluates one
+// set of each orbit and gives its images the rotated candidate. Mirror
+// symmetries are not used: the orientation stage's tie-breaking is not
+// mirror-symmetric, so a set and its mirror image may differ slightly.
+struct Rotation {
+    Eigen::Matrix3d R;
+    std::vector<uint32_t> face;               // shrunk index -> shrunk index of its image
+    std::vector<std::vector<int>> piece;      // per face: piece -> piece of the image face
+};
+// The object's rotation symmetries, the identity first. A point matches its
+// image within 1e-6 of the object's size or of its largest coordinate,
+// whichever is larger: a mesh stored in floats far from its origin is
+// symmetric only to that. Just the identity when there are none, when the
+// ones found do not form a group, or beyond a few thousand faces.
+std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
+                                          const Eigen::Vector3d &com);
+
+// Face sets as sorted positions in the search order, and the group's action
+// on them. A set's rank is its number in the lexicographic enumeration; the
+// leader of an orbit is its set of lowest rank.
+class SetOrbits {
+public:
+    SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order);
+    size_t order() const { return maps_.size(); }  // of the group
+    uint64_t rank(const std::array<uint32_t, 4> &sorted_positions) const;
+    // A leader's first position is the lowest of its face's orbit.
+    bool may_lead_from(uint32_t a) const { return orbit_min_[a] == a; }
+    uint64_t sets_from(uint32_t a) const;  // sets whose first position is a
+    bool leads(const std::array<uint32_t, 4> &sorted_positions, uint64_t rank) const;
+    struct Image {
+        uint64_t rank;
+        size_t rotation;  // the first one that gives it
+    };
+    // The distinct images of the set of rank below `limit`, by rank (the set itself among them).
+    void images(const std::array<uint32_t, 4> &sorted_positions, uint64_t limit, std::vector<Image> &out) const;
+
+private:
+    std::array<uint32_t, 4> image(size_t g, const std::array<uint32_t, 4> &p) const;
+    uint32_t n_;
+    std::vector<std::vector<uint32_t>> maps_;  // per rotation: position -> position
+    std::vector<uint32_t> orbit_min_;
+    std::vector<uint64_t> before_a_, before_b_, before_c_;
+};
+// The candidate of the image of c's set under r, of rank `rank`.
+Candidate rotated(const Candidate &c, const Rotation &r, uint64_t rank);
 
 // ---- contacts.cpp
 struct Built {

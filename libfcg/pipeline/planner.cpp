@@ -327,18 +327,67 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     const unsigned workers = static_cast<unsigned>(std::min<uint64_t>(threads, std::max<uint64_t>(limit / 64, 1)));
     struct Local {
         std::vector<detail::Candidate> candidates;
-        uint64_t examined = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0;
+        uint64_t examined = 0, evaluated = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0;
         double t_orient = 0, t_pos = 0, t_qual = 0;
         bool stopped = false;
         std::exception_ptr error;
     };
     std::vector<Local> locals(workers);
+    // One face set, given by its positions in the search order: its faces in
+    // an order of their own geometry, orientation, then the position stage
+    // over the placements; `oriented` says whether it passed orientation.
+    auto evaluate_set = [&](const std::array<uint32_t, 4> &at, Local &L, bool &oriented) -> std::optional<SetChoice> {
+        std::array<uint32_t, 4> slots{search_order[at[0]], search_order[at[1]], search_order[at[2]],
+                                      search_order[at[3]]};
+        std::sort(slots.begin(), slots.end());  // face order on ties of the canonical order
+        orientation::Quad normals, positions;
+        for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
+        {
+            std::array<double, 4> area, offset;
+            orientation::Quad where;
+            for (int i = 0; i < 4; ++i) {
+                area[i] = face_area[slots[i]], offset[i] = face_offset[slots[i]];
+                where[i] = face_position[slots[i]];
+            }
+            const std::array<int, 4> perm = orientation::canonical_order(normals, area, offset, opt.torque_scale, &where);
+            const std::array<uint32_t, 4> s0 = slots;
+            for (int i = 0; i < 4; ++i) {
+                slots[i] = s0[perm[i]];
+                normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                positions[i] = where[perm[i]];
+            }
+        }
+        const auto t0 = Clock::now();
+        const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu, {}, &positions);
+        L.t_orient += since(t0);
+        oriented = o.accepted;
+        if (!o.accepted) return std::nullopt;
+        return best_placement(object, shrunk, slots, normals, positions, o, opt.mu, g, L.t_orient, L.t_pos, L.t_qual);
+    };
     ProgressGate progress(options, t_start, st.face_sets_total, workers);
+    // The object's rotations: one set per orbit is evaluated, its images
+    // get the rotated candidate and count as examined (symmetry.cpp).
+    std::vector<detail::Rotation> rotations;
+    if (options.use_symmetry) rotations = detail::rotation_symmetries(object, shrunk, opt.com);
+    std::optional<detail::SetOrbits> orbits;
+    if (rotations.size() > 1) orbits.emplace(rotations, search_order);
+    st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
     auto work = [&](unsigned w) {
         Local &L = locals[w];
         try {
             uint64_t order = 0;
-            for (uint32_t a = 0; a < n && !L.stopped; ++a)
+            std::vector<detail::SetOrbits::Image> images;
+            for (uint32_t a = 0; a < n && !L.stopped; ++a) {
+                if (orbits && !orbits->may_lead_from(a)) {
+                    // No set from here leads its orbit; the leaders of those
+                    // below the limit come earlier.
+                    order += orbits->sets_from(a);
+                    if (order >= limit) {
+                        L.stopped = limit < st.face_sets_total;
+                        break;
+                    }
+                    continue;
+                }
                 for (uint32_t b = a + 1; b < n && !L.stopped; ++b)
                     for (uint32_t c = b + 1; c < n && !L.stopped; ++c)
                         for (uint32_t d = c + 1; d < n; ++d, ++order) {
@@ -347,50 +396,37 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                                 goto done;
                             }
                             if (order % workers != w) continue;
+                            const std::array<uint32_t, 4> at{a, b, c, d};
+                            if (orbits && !orbits->leads(at, order)) continue;  // its leader counts it
                             progress.poll(w, L.examined, L.position_ok);
                             if ((opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) ||
                                 progress.stop_requested()) {
                                 L.stopped = true;
                                 break;
                             }
-                            ++L.examined;
-                            std::array<uint32_t, 4> slots{search_order[a], search_order[b], search_order[c],
-                                                          search_order[d]};
-                            // Each set in an order of its own geometry (face order on ties).
-                            std::sort(slots.begin(), slots.end());
-                            orientation::Quad normals, positions;
-                            for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
-                            {
-                                std::array<double, 4> area, offset;
-                                orientation::Quad where;
-                                for (int i = 0; i < 4; ++i) {
-                                    area[i] = face_area[slots[i]], offset[i] = face_offset[slots[i]];
-                                    where[i] = face_position[slots[i]];
-                                }
-                                const std::array<int, 4> perm =
-                                    orientation::canonical_order(normals, area, offset, opt.torque_scale, &where);
-                                const std::array<uint32_t, 4> s0 = slots;
-                                for (int i = 0; i < 4; ++i) {
-                                    slots[i] = s0[perm[i]];
-                                    normals[i] = object.faces[shrunk[slots[i]].face].normal;
-                                    positions[i] = where[perm[i]];
-                                }
+                            uint64_t copies = 1;
+                            if (orbits) {
+                                orbits->images(at, limit, images);
+                                copies = images.size();
                             }
-                            auto t0 = Clock::now();
-                            const orientation::OrientationResult o =
-                                orientation::evaluate_orientation(normals, opt.mu, {}, &positions);
-                            L.t_orient += since(t0);
-                            if (!o.accepted) continue;
-                            ++L.orientation_ok;
-
-                            const std::optional<SetChoice> best = best_placement(
-                                object, shrunk, slots, normals, positions, o, opt.mu, g, L.t_orient, L.t_pos, L.t_qual);
+                            L.examined += copies;
+                            ++L.evaluated;
+                            bool oriented = false;
+                            const std::optional<SetChoice> best = evaluate_set(at, L, oriented);
+                            if (!oriented) continue;
+                            L.orientation_ok += copies;
                             if (!best) continue;
-                            ++L.position_ok;
-                            if (best->geometry.concurrent) ++L.concurrent_ok;
-                            L.candidates.push_back(best->cand);
-                            L.candidates.back().order = order;
+                            L.position_ok += copies;
+                            if (best->geometry.concurrent) L.concurrent_ok += copies;
+                            if (!orbits) {
+                                L.candidates.push_back(best->cand);
+                                L.candidates.back().order = order;
+                            } else {
+                                for (const auto &im : images)
+                                    L.candidates.push_back(detail::rotated(best->cand, rotations[im.rotation], im.rank));
+                            }
                         }
+            }
         done:;
         } catch (...) {
             L.error = std::current_exception();
@@ -410,6 +446,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         if (L.error) std::rethrow_exception(L.error);
         candidates.insert(candidates.end(), L.candidates.begin(), L.candidates.end());
         st.face_sets_examined += L.examined;
+        st.face_sets_evaluated += L.evaluated;
         st.orientation_ok += L.orientation_ok;
         st.position_ok += L.position_ok;
         st.concurrent_ok += L.concurrent_ok;

@@ -43,6 +43,10 @@ struct PlanOptions {
     // search as a time budget would (incomplete, ranked over what was seen).
     std::function<bool(const SearchProgress &)> progress;
     double progress_interval_s = 0.25;
+    // Evaluate one face set per orbit of the object's rotation symmetries
+    // and give the others its rotated result (the same grasps up to ties
+    // between symmetric copies); false: evaluate every set.
+    bool use_symmetry = true;
 };
 
 struct Contact {
@@ -81,6 +85,11 @@ struct PlanStats {
     // (excluded from the search). When !complete, q1 and q2 (hence Q) are
     // relative to the maxima over the sets examined, not over all sets.
     uint64_t faces_excluded = 0;
+    // Added: sets actually evaluated (the others of face_sets_examined are
+    // images of these under the object's symmetries), and the number of
+    // rotations used (1: none).
+    uint64_t face_sets_evaluated = 0;
+    uint32_t symmetry_order = 1;
 };
 
 struct PlanResult {

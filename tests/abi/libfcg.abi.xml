@@ -111,7 +111,7 @@
         <var-decl name='regulus_offset' type-id='a0eb0f08' visibility='default'/>
       </data-member>
     </class-decl>
-    <class-decl name='fcg_plan_options' size-in-bits='832' is-struct='yes' visibility='default' id='c13f40d6'>
+    <class-decl name='fcg_plan_options' size-in-bits='896' is-struct='yes' visibility='default' id='c13f40d6'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='8f92235e' visibility='default'/>
       </data-member>
@@ -154,8 +154,11 @@
       <data-member access='public' layout-offset-in-bits='768'>
         <var-decl name='progress_interval_s' type-id='a0eb0f08' visibility='default'/>
       </data-member>
+      <data-member access='public' layout-offset-in-bits='832'>
+        <var-decl name='use_symmetry' type-id='8f92235e' visibility='default'/>
+      </data-member>
     </class-decl>
-    <class-decl name='fcg_plan_stats' size-in-bits='1216' is-struct='yes' visibility='default' id='c0b5a56b'>
+    <class-decl name='fcg_plan_stats' size-in-bits='1344' is-struct='yes' visibility='default' id='c0b5a56b'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='8f92235e' visibility='default'/>
       </data-member>
@@ -209,6 +212,12 @@
       </data-member>
       <data-member access='public' layout-offset-in-bits='1152'>
         <var-decl name='faces_excluded' type-id='9c313c2d' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1216'>
+        <var-decl name='face_sets_evaluated' type-id='9c313c2d' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='1280'>
+        <var-decl name='symmetry_order' type-id='8f92235e' visibility='default'/>
       </data-member>
     </class-decl>
     <typedef-decl name='fcg_grasp' type-id='b327c35b' id='adee5a5c'/>

@@ -70,6 +70,7 @@ int main(void) {
     FIELD(fcg_plan_options, progress);
     FIELD(fcg_plan_options, progress_payload);
     FIELD(fcg_plan_options, progress_interval_s);
+    FIELD(fcg_plan_options, use_symmetry);
 
     STRUCT(fcg_plan_stats);
     FIELD(fcg_plan_stats, struct_size);
@@ -90,6 +91,8 @@ int main(void) {
     FIELD(fcg_plan_stats, time_verification_s);
     FIELD(fcg_plan_stats, time_total_s);
     FIELD(fcg_plan_stats, faces_excluded);
+    FIELD(fcg_plan_stats, face_sets_evaluated);
+    FIELD(fcg_plan_stats, symmetry_order);
 
     STRUCT(fcg_grasp);
     FIELD(fcg_grasp, struct_size);

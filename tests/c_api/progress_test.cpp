@@ -54,8 +54,8 @@ fcg_plan_stats stats_of(const fcg_plan_result *r) {
 }
 
 TEST(Progress, ReportsAndStopsTheSearch) {
-    // The 26-face example: a complete search takes seconds, so the reports
-    // come while it runs; the third one stops it.
+    // The 26-face example, every set evaluated: a complete search takes
+    // seconds, so the reports come while it runs; the third one stops it.
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::rhombicuboctahedron(1));
     ASSERT_NE(obj, nullptr);
     for (uint32_t threads : {1u, 2u}) {
@@ -71,6 +71,7 @@ TEST(Progress, ReportsAndStopsTheSearch) {
         o.progress = record;
         o.progress_payload = &rec;
         o.progress_interval_s = 0.02;
+        o.use_symmetry = 0;  // its 24 rotations would finish it in a tenth of the time
         fcg_plan_result *r = nullptr;
         ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK) << fcg_last_error();
         const fcg_plan_stats s = stats_of(r);

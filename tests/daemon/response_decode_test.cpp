@@ -117,6 +117,8 @@ GraspResponse sample(int grasps, const std::string &a, const std::string &b, con
     for (double &x : r.stage_time_s) x = v.d();
     r.compute_time_s = v.d();
     r.mesh_time_s = v.d();
+    r.face_sets_evaluated = v.i64();
+    r.symmetry_order = v.i32();
     return r;
 }
 
@@ -148,6 +150,8 @@ std::vector<uint8_t> lcm_gen_encode(const GraspResponse &r) {
     for (int k = 0; k < 5; ++k) m.stage_time_s[k] = r.stage_time_s[k];
     m.compute_time_s = r.compute_time_s;
     m.mesh_time_s = r.mesh_time_s;
+    m.face_sets_evaluated = r.face_sets_evaluated;
+    m.symmetry_order = r.symmetry_order;
     std::vector<uint8_t> out(static_cast<std::size_t>(fcgmsg_grasp_response_t_encoded_size(&m)));
     const int n = fcgmsg_grasp_response_t_encode(out.data(), 0, static_cast<int>(out.size()), &m);
     EXPECT_EQ(n, static_cast<int>(out.size()));
@@ -198,6 +202,8 @@ void expect_same(const GraspResponse &got, const GraspResponse &want) {
     for (int k = 0; k < 5; ++k) EXPECT_EQ(bits(got.stage_time_s[k]), bits(want.stage_time_s[k])) << k;
     EXPECT_EQ(bits(got.compute_time_s), bits(want.compute_time_s));
     EXPECT_EQ(bits(got.mesh_time_s), bits(want.mesh_time_s));
+    EXPECT_EQ(got.face_sets_evaluated, want.face_sets_evaluated);
+    EXPECT_EQ(got.symmetry_order, want.symmetry_order);
 }
 
 // One decode of exactly these bytes (a heap copy of their size, so that
@@ -231,7 +237,8 @@ Layout layout(const GraspResponse &r, std::size_t size) {
     l.daemon_id = l.client_id + 4 + r.client_id.size() + 1;
     l.status_message = l.daemon_id + 4 + r.daemon_id.size() + 1 + 4;
     l.num_grasps = l.status_message + 4 + r.status_message.size() + 1 + 4 + 24 + 8 + 8;
-    l.no_grasp_reason = size - 7 * 8 - (4 + r.no_grasp_reason.size() + 1);
+    // After it: 7 doubles (stage times, compute and mesh time), face_sets_evaluated, symmetry_order.
+    l.no_grasp_reason = size - (7 * 8 + 8 + 4) - (4 + r.no_grasp_reason.size() + 1);
     l.search_complete = l.no_grasp_reason - 1;
     return l;
 }

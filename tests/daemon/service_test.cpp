@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 
 #include <fcg/fcg.h>
 
@@ -341,11 +342,21 @@ TEST(FcgdMemq, ARetryGetsTheSameAnswerWithoutASecondComputation) {
     EXPECT_EQ(s.requests_received, 3);
 }
 
-// A request kept busy for a while: the rhombicuboctahedron's full search takes
-// far longer than its one-second time budget, on any machine.
+// A request kept busy for a while: the full search of a hull of 40 random
+// points (some 70 faces, no symmetry to spare sets, C(70, 4) ~ 900,000 face
+// sets) takes far longer than its one-second time budget, on any machine.
+shapes::Mesh slow_solid() {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<shapes::Point> pts;
+    for (int i = 0; i < 40; ++i) pts.push_back({u(rng), u(rng), u(rng)});
+    return shapes::convex_hull(pts);
+}
+
 RequestBuilder slow_request(int64_t id) {
     RequestBuilder r(id, "slow");
-    r.mesh(shapes::rhombicuboctahedron(1.0));
+    static const shapes::Mesh solid = slow_solid();
+    r.mesh(solid);
     r.msg.time_budget_s = 1.0;
     return r;
 }

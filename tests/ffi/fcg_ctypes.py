@@ -39,7 +39,8 @@ class PlanOptions(ctypes.Structure):
                 ("max_face_sets_returned", c_uint32), ("cone_edges", c_uint32), ("edge_margin", c_double),
                 ("has_center_of_mass", c_uint32), ("threads", c_uint32), ("center_of_mass", c_double * 3),
                 ("time_budget_s", c_double), ("max_face_sets", c_uint64), ("progress", ProgressCallback),
-                ("progress_payload", ctypes.c_void_p), ("progress_interval_s", c_double)]
+                ("progress_payload", ctypes.c_void_p), ("progress_interval_s", c_double),
+                ("use_symmetry", c_uint32)]
 
 
 class PlanStats(ctypes.Structure):
@@ -49,7 +50,7 @@ class PlanStats(ctypes.Structure):
                 ("torque_scale", c_double), ("center_of_mass", c_double * 3),
                 ("time_orientation_s", c_double), ("time_position_s", c_double), ("time_quality_s", c_double),
                 ("time_contacts_s", c_double), ("time_verification_s", c_double), ("time_total_s", c_double),
-                ("faces_excluded", c_uint64)]
+                ("faces_excluded", c_uint64), ("face_sets_evaluated", c_uint64), ("symmetry_order", c_uint32)]
 
 
 class Grasp(ctypes.Structure):

@@ -98,11 +98,11 @@ int main(int argc, char **argv) {
     memset(&st, 0, sizeof st);
     st.struct_size = sizeof st;
     fcg_plan_result_stats(&st, res);
-    printf("stats %u %llu %llu %llu %llu %llu %llu %llu\n", st.complete,
+    printf("stats %u %llu %llu %llu %llu %llu %llu %llu %llu %u\n", st.complete,
            (unsigned long long)st.face_sets_total, (unsigned long long)st.face_sets_examined,
            (unsigned long long)st.orientation_ok, (unsigned long long)st.position_ok,
            (unsigned long long)st.concurrent_ok, (unsigned long long)st.verification_rejected,
-           (unsigned long long)st.faces_excluded);
+           (unsigned long long)st.faces_excluded, (unsigned long long)st.face_sets_evaluated, st.symmetry_order);
     put_doubles("edge_margin", &st.edge_margin, 1);
     put_doubles("torque_scale", &st.torque_scale, 1);
     put_doubles("stats_center_of_mass", st.center_of_mass, 3);

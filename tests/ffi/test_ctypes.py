@@ -89,7 +89,7 @@ def python_dump(lib, path, mu):
     F.check(lib, lib.fcg_plan_result_stats(ctypes.byref(st), res), "stats")
     put("stats " + " ".join(str(getattr(st, k)) for k in (
         "complete", "face_sets_total", "face_sets_examined", "orientation_ok", "position_ok", "concurrent_ok",
-        "verification_rejected", "faces_excluded")))
+        "verification_rejected", "faces_excluded", "face_sets_evaluated", "symmetry_order")))
     put(f"edge_margin {hexd([st.edge_margin])}")
     put(f"torque_scale {hexd([st.torque_scale])}")
     put(f"stats_center_of_mass {hexd(st.center_of_mass)}")

@@ -164,9 +164,37 @@ def test_check_bad_input(tool, tmp_path):
 
 
 def test_time_budget_stops_the_search(tool):
-    # The 26-face example needs seconds for all 14,950 sets; a 0.2 s budget
-    # must stop it early and say so (a functional check, not a timing test).
-    r = run(tool, "grasp", "--time-budget", "0.2", "--json")
+    # The 26-face example needs seconds for all 14,950 sets when each is
+    # evaluated; a 0.2 s budget must stop it early and say so (a functional
+    # check, not a timing test).
+    r = run(tool, "grasp", "--time-budget", "0.2", "--json", "--no-symmetry", "--threads", "1")
     assert r.returncode in (0, 3), r.stderr
     s = json.loads(r.stdout)["search"]
     assert s["complete"] is False and 0 < s["face_sets"] < s["face_sets_total"]
+
+
+def test_symmetry_spares_sets_and_changes_no_number(tool):
+    # The example's 24 rotations: the same counts, Q and epsilons with and
+    # without them, with far fewer sets evaluated.
+    runs = {}
+    for flag in ([], ["--no-symmetry"]):
+        r = run(tool, "grasp", "--json", "--top", "2", *flag)
+        assert r.returncode == 0, r.stderr
+        runs[bool(flag)] = json.loads(r.stdout)
+    sym, full = runs[False], runs[True]
+    assert sym["search"]["symmetry_order"] == 24 and full["search"]["symmetry_order"] == 1
+    assert full["search"]["face_sets_evaluated"] == full["search"]["face_sets"] == 14950
+    assert 14950 / 24 <= sym["search"]["face_sets_evaluated"] < 14950 / 10
+    for key in ("complete", "face_sets", "orientation_ok", "valid", "concurrent_ok"):
+        assert sym["search"][key] == full["search"][key], key
+    assert len(sym["grasps"]) == len(full["grasps"])
+    left = list(sym["grasps"])
+    for g in full["grasps"]:
+        match = [h for h in left if h["type"] == g["type"] and abs(h["quality"] - g["quality"]) < 1e-9
+                 and abs(h["epsilon"] - g["epsilon"]) < 1e-9]
+        assert match, g
+        left.remove(match[0])
+    r = run(tool, "grasp", "--no-symmetry", "--top", "1")
+    assert r.returncode == 0 and "symmetry:" not in r.stdout
+    r = run(tool, "grasp", "--top", "1")
+    assert r.returncode == 0 and "symmetry:    24 rotations" in r.stdout

@@ -13,8 +13,9 @@ from fcg_meshes import prism_obj
 from test_fcg_tool_grasp import check_grasps
 
 # A 60-gon prism: 62 faces, C(62, 4) = 557,845 face sets, minutes of search
-# (about a millisecond a set: most early sets hold a 60-gon cap). The default
-# margin would leave no room on its narrow sides.
+# (about a millisecond a set: most early sets hold a 60-gon cap) when every
+# set is evaluated (--no-symmetry: its 120 rotations would spare all but one
+# set in about 120). The default margin would leave no room on its narrow sides.
 SETS = 557845
 PROGRESS = re.compile(r"^fcg-tool grasp: (\d+) of (\d+) face sets \(\d+\.\d%\), (\d+) valid, [0-9.]+ (s|min|h|days)"
                       r"(, about [0-9.]+ (s|min|h|days) left)?$")
@@ -28,7 +29,7 @@ def prism(tmp_path):
 
 def test_progress_reports_on_request_and_silence_otherwise(tool, tmp_path):
     mesh = prism(tmp_path)
-    args = ["grasp", mesh, "--edge-margin", "0.002", "--threads", "1", "--max-face-sets", "600"]
+    args = ["grasp", mesh, "--edge-margin", "0.002", "--threads", "1", "--max-face-sets", "600", "--no-symmetry"]
     quiet = run(tool, *args)
     assert quiet.returncode == 0, quiet.stderr
     assert quiet.stderr == ""  # stderr is not a terminal: no reports unless asked
@@ -59,7 +60,7 @@ def first_stderr_line(p, timeout=60):
 
 
 def start_long_search(tool, mesh, preexec_fn=None):
-    return subprocess.Popen([tool, "grasp", mesh, "--edge-margin", "0.002", "--json", "--threads", "2"],
+    return subprocess.Popen([tool, "grasp", mesh, "--edge-margin", "0.002", "--json", "--threads", "2", "--no-symmetry"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=preexec_fn)
 
 

@@ -21,7 +21,7 @@ namespace fcg::tool {
 void grasp_usage() {
     std::puts("usage: fcg-tool grasp [MESH] [--mu 0.25] [--types concurrent,flat-pencil,regulus] [--top K]\n"
               "                      [--edge-margin L] [--time-budget S] [--max-face-sets N] [--threads N] [--json]\n"
-              "                      [--progress] [--svg FILE]\n"
+              "                      [--no-symmetry] [--progress] [--svg FILE]\n"
               "  Plan four-finger force-closure grasps (Prado & Suarez 2005) on MESH (default: the\n"
               "  built-in example). Every grasp printed passed a wrench-space force-closure check.\n"
               "  --mu             friction coefficient (default 0.25)\n"
@@ -29,6 +29,9 @@ void grasp_usage() {
               "  --top K          grasps for the best K face sets (default 1)\n"
               "  --edge-margin L  contacts stay L inside their faces (default 2% of the object's size: twice its largest centroid-vertex distance)\n"
               "  --time-budget S  stop searching after S seconds; --max-face-sets N after N face sets\n"
+              "  --no-symmetry    evaluate every face set; by default one set per orbit of the object's\n"
+              "                   rotation symmetries is evaluated and the others get its rotated\n"
+              "                   result (the same grasps, up to which symmetric copy is printed)\n"
               "  --json           one JSON document\n"
               "  --svg FILE       also write a picture of the grasps: one panel per grasp, the object\n"
               "                   shaded in an orthographic view, contacts numbered 1-4 as in --json,\n"
@@ -49,10 +52,14 @@ void grasp_usage() {
 int grasp_command(const std::vector<std::string> &args) {
     PlanArgs p;
     std::string svg;
-    bool want_svg = false, progress = false;
+    bool want_svg = false, progress = false, symmetry = true;
     const auto extra = [&](const std::string &flag, const std::function<bool(std::string &)> &value) {
         if (flag == "--progress") {
             progress = true;
+            return 1;
+        }
+        if (flag == "--no-symmetry") {
+            symmetry = false;
             return 1;
         }
         if (flag != "--svg") return 0;
@@ -78,6 +85,7 @@ int grasp_command(const std::vector<std::string> &args) {
     o.time_budget_s = p.budget;
     o.threads = static_cast<uint32_t>(p.threads);
     o.max_face_sets = p.max_sets;
+    o.use_symmetry = symmetry ? 1 : 0;
     fcg_plan_result *r = nullptr;
     fcg_status planned;
     {

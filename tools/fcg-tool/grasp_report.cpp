@@ -55,6 +55,10 @@ void print_report_json(const GraspReport &rep) {
     j.key("concurrent_ok").value(static_cast<uint64_t>(s.concurrent_ok));
     j.key("verification_rejected").value(static_cast<uint64_t>(s.verification_rejected));
     j.key("faces_excluded").value(static_cast<uint64_t>(s.faces_excluded));
+    if (s.symmetry_order > 0) {  // 0: not known (a reply of fcgd does not carry it)
+        j.key("face_sets_evaluated").value(static_cast<uint64_t>(s.face_sets_evaluated));
+        j.key("symmetry_order").value(static_cast<uint64_t>(s.symmetry_order));
+    }
     j.key("reason").value(rep.reason);
     j.key("time_s").begin_object();
     j.key("orientation").value(s.time_orientation_s);
@@ -106,6 +110,9 @@ void print_report_human(const GraspReport &rep) {
                 static_cast<unsigned long long>(s.face_sets_total), s.complete ? "" : " (stopped early)",
                 static_cast<unsigned long long>(s.orientation_ok), static_cast<unsigned long long>(s.position_ok),
                 static_cast<unsigned long long>(s.concurrent_ok));
+    if (s.symmetry_order > 1)
+        std::printf("symmetry:    %u rotations map the object onto itself: %llu face sets evaluated, the others are their images\n",
+                    s.symmetry_order, static_cast<unsigned long long>(s.face_sets_evaluated));
     std::printf("time:        %.3f s (orientation %.3f, position %.3f, quality %.3f, contacts %.3f, verification %.3f)\n",
                 s.time_total_s, s.time_orientation_s, s.time_position_s, s.time_quality_s, s.time_contacts_s,
                 s.time_verification_s);

@@ -88,6 +88,8 @@ GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg:
     s.concurrent_ok = static_cast<uint64_t>(m.concurrent_ok);
     s.verification_rejected = static_cast<uint64_t>(m.verification_rejected);
     s.faces_excluded = static_cast<uint64_t>(m.faces_excluded);
+    s.face_sets_evaluated = static_cast<uint64_t>(m.face_sets_evaluated);
+    s.symmetry_order = static_cast<uint32_t>(m.symmetry_order);
     s.edge_margin = m.edge_margin;
     s.torque_scale = m.torque_scale;
     for (int k = 0; k < 3; ++k) s.center_of_mass[k] = m.center_of_mass[k];

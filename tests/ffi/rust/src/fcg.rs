@@ -84,6 +84,7 @@ pub struct PlanOptions {
     pub progress: ProgressCb,
     pub progress_payload: *mut c_void,
     pub progress_interval_s: f64,
+    pub use_symmetry: u32,
 }
 
 // By hand: raw pointers have no Default.
@@ -104,6 +105,7 @@ impl Default for PlanOptions {
             progress: None,
             progress_payload: std::ptr::null_mut(),
             progress_interval_s: 0.0,
+            use_symmetry: 0,
         }
     }
 }
@@ -129,6 +131,8 @@ pub struct PlanStats {
     pub time_verification_s: f64,
     pub time_total_s: f64,
     pub faces_excluded: u64,
+    pub face_sets_evaluated: u64,
+    pub symmetry_order: u32,
 }
 
 #[repr(C)]

@@ -59,7 +59,7 @@ fn print_layout() {
             edge_margin => "edge_margin", has_center_of_mass => "has_center_of_mass", threads => "threads",
             center_of_mass => "center_of_mass", time_budget_s => "time_budget_s",
             max_face_sets => "max_face_sets", progress => "progress", progress_payload => "progress_payload",
-            progress_interval_s => "progress_interval_s");
+            progress_interval_s => "progress_interval_s", use_symmetry => "use_symmetry");
     layout!(PlanStats, "fcg_plan_stats", struct_size => "struct_size", complete => "complete",
             face_sets_total => "face_sets_total", face_sets_examined => "face_sets_examined",
             orientation_ok => "orientation_ok", position_ok => "position_ok", concurrent_ok => "concurrent_ok",
@@ -68,7 +68,8 @@ fn print_layout() {
             time_orientation_s => "time_orientation_s", time_position_s => "time_position_s",
             time_quality_s => "time_quality_s", time_contacts_s => "time_contacts_s",
             time_verification_s => "time_verification_s", time_total_s => "time_total_s",
-            faces_excluded => "faces_excluded");
+            faces_excluded => "faces_excluded", face_sets_evaluated => "face_sets_evaluated",
+            symmetry_order => "symmetry_order");
     layout!(Grasp, "fcg_grasp", struct_size => "struct_size", type_ => "type", faces => "faces",
             force_closure => "force_closure", reserved0 => "reserved0", points => "points",
             normals => "normals", force_directions => "force_directions",
@@ -134,8 +135,9 @@ fn dump(path: &str, mu: f64) {
         }
         let mut st = PlanStats { struct_size: size_of::<PlanStats>() as u32, ..Default::default() };
         check(fcg_plan_result_stats(&mut st, res), "stats");
-        println!("stats {} {} {} {} {} {} {} {}", st.complete, st.face_sets_total, st.face_sets_examined,
-                 st.orientation_ok, st.position_ok, st.concurrent_ok, st.verification_rejected, st.faces_excluded);
+        println!("stats {} {} {} {} {} {} {} {} {} {}", st.complete, st.face_sets_total, st.face_sets_examined,
+                 st.orientation_ok, st.position_ok, st.concurrent_ok, st.verification_rejected, st.faces_excluded,
+                 st.face_sets_evaluated, st.symmetry_order);
         println!("edge_margin {}", hexd(&[st.edge_margin]));
         println!("torque_scale {}", hexd(&[st.torque_scale]));
         println!("stats_center_of_mass {}", hexd(&st.center_of_mass));
