@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -166,9 +167,12 @@ struct Rotation {
 // image within 1e-6 of the object's size or of its largest coordinate,
 // whichever is larger: a mesh stored in floats far from its origin is
 // symmetric only to that. Just the identity when there are none, when the
-// ones found do not form a group, or beyond a few thousand faces.
+// ones found do not form a group, beyond a few thousand faces, or when the
+// clock passes `deadline` (steady_clock) before the search is done.
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com);
+                                          const Eigen::Vector3d &com,
+                                          std::chrono::steady_clock::time_point deadline =
+                                              std::chrono::steady_clock::time_point::max());
 
 // Face sets as sorted positions in the search order, and the group's action
 // on them. A set's rank is its number in the lexicographic enumeration; the

@@ -40,6 +40,10 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 constexpr int kMaxPieceCombos = 16;
 constexpr int kRegulusHalvings = 12;
+// Symmetries are looked for when the search may examine at least this many
+// face sets per F^2 (F: faces that can hold a finger).
+constexpr uint64_t kSymmetryMinSetsPerFace2 = 16;
+constexpr uint32_t kSymmetrySmallFaces = 64;
 
 // How many pieces of each face (the largest first) to combine: all of them
 // when there are at most kMaxPieceCombos combinations, otherwise one more
@@ -367,8 +371,18 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     ProgressGate progress(options, t_start, st.face_sets_total, workers);
     // The object's rotations: one set per orbit is evaluated, its images
     // get the rotated candidate and count as examined (symmetry.cpp).
+    // Finding them costs O(F^2) and more, about what a few sets per F^2 do:
+    // beyond kSymmetrySmallFaces faces, not worth it for a search capped at
+    // few sets (the first grasp comes sooner without), and never more than
+    // a tenth of a time budget.
     std::vector<detail::Rotation> rotations;
-    if (options.use_symmetry) rotations = detail::rotation_symmetries(object, shrunk, opt.com);
+    if (options.use_symmetry && (n <= kSymmetrySmallFaces || limit >= kSymmetryMinSetsPerFace2 * uint64_t(n) * n)) {
+        Clock::time_point deadline = Clock::time_point::max();
+        if (opt.time_budget_s > 0)
+            deadline = t_start + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(0.1 * std::min(opt.time_budget_s, 1e9)));
+        rotations = detail::rotation_symmetries(object, shrunk, opt.com, deadline);
+    }
     std::optional<detail::SetOrbits> orbits;
     if (rotations.size() > 1) orbits.emplace(rotations, search_order);
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;

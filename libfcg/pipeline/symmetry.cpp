@@ -50,8 +50,9 @@ Matrix3d frame_of(const Vector3d &a, const Vector3d &b) {
 
 class Finder {
 public:
-    Finder(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk, const Vector3d &com, double tol)
-        : shrunk_(shrunk), com_(com), tol_(tol), info_(shrunk.size()) {
+    Finder(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk, const Vector3d &com, double tol,
+           std::chrono::steady_clock::time_point deadline)
+        : shrunk_(shrunk), com_(com), tol_(tol), deadline_(deadline), info_(shrunk.size()) {
         for (size_t i = 0; i < shrunk.size(); ++i) {
             const polyhedron::Face &f = object.faces[shrunk[i].face];
             FaceInfo &fi = info_[i];
@@ -88,6 +89,7 @@ public:
         const Matrix3d from = frame_of(info_[ref].n, v_ref);
         for (size_t j = 0; j < n && found.size() < kMaxRotations; ++j) {
             if (!same_shape(info_[ref], info_[j], kLoose * tol_)) continue;
+            if (std::chrono::steady_clock::now() > deadline_) return {found.front()};
             const double lever = v_ref.norm();
             for (const auto &piece : shrunk_[j].pieces)
                 for (const Vector3d &w : piece.points) {
@@ -99,14 +101,14 @@ public:
                     Rotation r;
                     const Matrix3d rough = frame_of(info_[j].n, v) * from.transpose();
                     if (!try_rotation(rough, r, kLoose * tol_)) continue;
-                    r.R = fitted(r);
+                    r.R = fitted(r, kLoose * tol_);
                     if (!try_rotation(r.R, r, tol_)) continue;
                     if (std::any_of(found.begin(), found.end(), [&r](const Rotation &g) { return g.face == r.face; }))
                         continue;
                     found.push_back(std::move(r));
                 }
         }
-        if (!is_group(found)) found.resize(1);
+        if (std::chrono::steady_clock::now() > deadline_ || !is_group(found)) found.resize(1);
         return found;
     }
 
@@ -158,30 +160,36 @@ private:
         return true;
     }
 
+    // Where a's first point lands in b when a's points, turned by R, are
+    // b's in the same cyclic order (a rotation keeps a piece's
+    // counter-clockwise order as seen from outside), within tol; -1 if not.
+    int cyclic_match(const Matrix3d &R, const geometry::Polygon3 &a, const geometry::Polygon3 &b, double tol) const {
+        const size_t k = a.points.size();
+        if (k == 0 || b.points.size() != k) return -1;
+        auto turned = [&](size_t m) { return Vector3d(R * (a.points[m] - com_) + com_); };
+        const Vector3d first = turned(0);
+        size_t shift = 0;
+        for (size_t s = 1; s < k; ++s)
+            if ((b.points[s] - first).norm() < (b.points[shift] - first).norm()) shift = s;
+        for (size_t m = 0; m < k; ++m)
+            if ((b.points[(shift + m) % k] - turned(m)).norm() > tol) return -1;
+        return static_cast<int>(shift);
+    }
+
     bool same_points(const Matrix3d &R, const geometry::Polygon3 &a, const geometry::Polygon3 &b, double tol) const {
-        if (a.points.size() != b.points.size()) return false;
-        for (const Vector3d &p : a.points) {
-            const Vector3d q = R * (p - com_) + com_;
-            if (std::none_of(b.points.begin(), b.points.end(), [&](const Vector3d &x) { return (x - q).norm() <= tol; }))
-                return false;
-        }
-        return true;
+        return cyclic_match(R, a, b, tol) >= 0;
     }
 
     // The rotation about c_m that best maps the points of r's faces onto
-    // their images (least squares, Kabsch), each to its nearest point.
-    Matrix3d fitted(const Rotation &r) const {
+    // their images (least squares, Kabsch), point to point as r matched them.
+    Matrix3d fitted(const Rotation &r, double tol) const {
         Matrix3d H = Matrix3d::Zero();
         for (size_t i = 0; i < shrunk_.size(); ++i)
             for (size_t k = 0; k < shrunk_[i].pieces.size(); ++k) {
-                const auto &to = shrunk_[r.face[i]].pieces[r.piece[i][k]].points;
-                for (const Vector3d &p : shrunk_[i].pieces[k].points) {
-                    const Vector3d q = r.R * (p - com_) + com_;
-                    const Vector3d *best = &to.front();
-                    for (const Vector3d &x : to)
-                        if ((x - q).norm() < (*best - q).norm()) best = &x;
-                    H += (*best - com_) * (p - com_).transpose();
-                }
+                const geometry::Polygon3 &from = shrunk_[i].pieces[k], &to = shrunk_[r.face[i]].pieces[r.piece[i][k]];
+                const size_t shift = static_cast<size_t>(std::max(0, cyclic_match(r.R, from, to, tol)));
+                for (size_t m = 0; m < from.points.size(); ++m)
+                    H += (to.points[(shift + m) % to.points.size()] - com_) * (from.points[m] - com_).transpose();
             }
         const Eigen::JacobiSVD<Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
         Matrix3d d = Matrix3d::Identity();
@@ -205,6 +213,7 @@ private:
     const std::vector<ShrunkFace> &shrunk_;
     const Vector3d com_;
     const double tol_;
+    const std::chrono::steady_clock::time_point deadline_;
     std::vector<FaceInfo> info_;
     std::vector<uint32_t> by_x_;
 };
@@ -219,10 +228,10 @@ uint64_t choose(uint64_t n, int k) {
 }  // namespace
 
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com) {
+                                          const Eigen::Vector3d &com, std::chrono::steady_clock::time_point deadline) {
     double largest = 0;
     for (const Eigen::Vector3d &v : object.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
-    return Finder(object, shrunk, com, 1e-6 * std::max(object.length_scale, largest)).find();
+    return Finder(object, shrunk, com, 1e-6 * std::max(object.length_scale, largest), deadline).find();
 }
 
 SetOrbits::SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order)
