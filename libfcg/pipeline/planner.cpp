@@ -44,6 +44,7 @@ constexpr int kRegulusHalvings = 12;
 // face sets per F^2 (F: faces that can hold a finger).
 constexpr uint64_t kSymmetryMinSetsPerFace2 = 16;
 constexpr uint32_t kSymmetrySmallFaces = 64;
+constexpr double kSymmetryMinBudget_s = 1.0;
 
 // How many pieces of each face (the largest first) to combine: all of them
 // when there are at most kMaxPieceCombos combinations, otherwise one more
@@ -372,13 +373,19 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     // The object's rotations: one set per orbit is evaluated, its images
     // get the rotated candidate and count as examined (symmetry.cpp).
     // Finding them costs O(F^2) and more, about what a few sets per F^2 do:
-    // beyond kSymmetrySmallFaces faces, not worth it for a search capped at
-    // few sets (the first grasp comes sooner without), and never more than
-    // a tenth of a time budget.
+    // beyond kSymmetrySmallFaces faces (below which it takes a few
+    // milliseconds at most) they are not looked for in a search capped at few sets
+    // (the first grasp comes sooner without) or given less than
+    // kSymmetryMinBudget_s. Whether they are used so depends on the options
+    // only; beyond kSymmetrySmallFaces the deadline, a tenth of the budget,
+    // guards against pathological cases (it is not a rule).
     std::vector<detail::Rotation> rotations;
-    if (options.use_symmetry && (n <= kSymmetrySmallFaces || limit >= kSymmetryMinSetsPerFace2 * uint64_t(n) * n)) {
+    const bool worth_it = n <= kSymmetrySmallFaces ||
+                          (limit >= kSymmetryMinSetsPerFace2 * uint64_t(n) * n &&
+                           (opt.time_budget_s == 0 || opt.time_budget_s >= kSymmetryMinBudget_s));
+    if (options.use_symmetry && worth_it) {
         Clock::time_point deadline = Clock::time_point::max();
-        if (opt.time_budget_s > 0)
+        if (opt.time_budget_s > 0 && n > kSymmetrySmallFaces)
             deadline = t_start + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(0.1 * std::min(opt.time_budget_s, 1e9)));
         rotations = detail::rotation_symmetries(object, shrunk, opt.com, deadline);

@@ -1,10 +1,16 @@
-// The object's rotation symmetries (symmetry.h). Each is found by mapping
-// one reference face, its normal and its farthest vertex, onto every face
-// that could be its image, and kept when every face's pieces land on a
-// face's pieces; the set found is checked to be a group.
+// The object's rotation symmetries (declared in internal.h). Each is found
+// by mapping one reference face, its normal and its farthest vertex, onto
+// every face that could be its image, and kept when every face's outline
+// lands on a face's outline and its shrunk pieces on that face's pieces;
+// the set found is checked to be a group.
+//
+// Outlines (the polyhedron's face loops, made of mesh vertices) are matched
+// at the tolerance; shrunk pieces only loosely (kLoose times it), since
+// offsetting a thin face's edges amplifies a float mesh's rounding.
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <Eigen/SVD>
 
@@ -16,27 +22,34 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
+using Points = std::vector<Vector3d>;
 
-// More rotations than this are not looked for (|G| face maps are kept).
-constexpr size_t kMaxRotations = 1024;
-// Above this many faces the O(F^2) search for the reference face's images
-// is not started: such meshes (scans, fine tessellations) are rarely
-// symmetric to the tolerance anyway.
-constexpr size_t kMaxFaces = 4000;
-// How much looser than the tolerance the first match, before R is fitted.
+// More rotations than this are not looked for (the group then reads as
+// none); with kMaxFaces it bounds the cost to ~0.1 s.
+constexpr size_t kMaxRotations = 256;
+// Above this many faces no symmetry is looked for: the candidates' checks
+// are O(F) each, and such meshes (scans, fine tessellations) need a time
+// budget anyway.
+constexpr size_t kMaxFaces = 1000;
+// How much looser than the tolerance the first match (before R is fitted)
+// and the match of shrunk pieces.
 constexpr double kLoose = 100;
+// Objects whose coordinates reach beyond this many times their size are
+// not searched for symmetries (see rotation_symmetries).
+constexpr double kMaxFarness = 100;
 
 // Rotation-invariant description of a face, for its possible images.
 struct FaceInfo {
-    Vector3d c;          // centroid, from c_m
-    Vector3d n;          // unit outward normal
+    Vector3d c;          // mean of its outline's points, from c_m
+    Vector3d n;          // unit normal
     double offset = 0;   // n . (x - c_m) on the face plane
     double area = 0;
-    size_t points = 0;   // over all pieces
+    size_t points = 0;   // over all its loops
+    const std::vector<Points> *loops = nullptr;
 };
 
 bool same_shape(const FaceInfo &a, const FaceInfo &b, double tol) {
-    return a.points == b.points && std::abs(a.offset - b.offset) <= tol &&
+    return a.points == b.points && a.loops->size() == b.loops->size() && std::abs(a.offset - b.offset) <= tol &&
            std::abs(a.c.norm() - b.c.norm()) <= tol && std::abs(a.area - b.area) <= 8 * tol * (std::sqrt(a.area) + tol);
 }
 
@@ -56,28 +69,45 @@ public:
         for (size_t i = 0; i < shrunk.size(); ++i) {
             const polyhedron::Face &f = object.faces[shrunk[i].face];
             FaceInfo &fi = info_[i];
-            fi.c = shrunk[i].centroid - com;
+            fi.loops = &f.loops;
+            fi.c.setZero();
+            for (const Points &loop : f.loops)
+                for (const Vector3d &p : loop) fi.c += p, ++fi.points;
+            fi.c = (fi.points ? fi.c / double(fi.points) : Vector3d(shrunk[i].centroid)) - com;
             fi.n = f.normal;
             fi.offset = f.offset - f.normal.dot(com);
-            for (double a : shrunk[i].areas) fi.area += a;
-            for (const auto &p : shrunk[i].pieces) fi.points += p.points.size();
+            fi.area = f.area;
         }
         by_x_.resize(shrunk.size());
         for (uint32_t i = 0; i < by_x_.size(); ++i) by_x_[i] = i;
         std::sort(by_x_.begin(), by_x_.end(), [this](uint32_t a, uint32_t b) { return info_[a].c.x() < info_[b].c.x(); });
     }
 
-    std::vector<Rotation> find() {
-        std::vector<Rotation> found;
-        const size_t n = shrunk_.size();
-        Rotation id;
+    // Just the identity: every face and piece to itself.
+    std::vector<Rotation> identity() const {
+        std::vector<Rotation> only(1);
+        Rotation &id = only.front();
         id.R.setIdentity();
-        if (!try_rotation(id.R, id, tol_)) return {};  // cannot happen: the identity maps every face to itself
-        found.push_back(std::move(id));
-        if (n < 4 || n > kMaxFaces) return found;
+        id.face.resize(shrunk_.size());
+        id.piece.resize(shrunk_.size());
+        for (size_t i = 0; i < shrunk_.size(); ++i) {
+            id.face[i] = static_cast<uint32_t>(i);
+            for (size_t k = 0; k < shrunk_[i].pieces.size(); ++k) id.piece[i].push_back(static_cast<int>(k));
+        }
+        return only;
+    }
+
+    std::vector<Rotation> find() {
+        const size_t n = shrunk_.size();
+        std::vector<Rotation> found = identity();
+        // The identity matches itself unless two faces lie within tol of each
+        // other (or a face has no outline): then no other is looked for.
+        Rotation check;
+        if (n < 4 || n > kMaxFaces || !try_rotation(Matrix3d::Identity(), check, tol_) || check.face != found[0].face)
+            return found;
         // Reference: the face with the fewest possible images (then the
         // largest), its frame from the normal and the farthest point of its
-        // pieces from its centroid (the longest lever, the best-conditioned R).
+        // outline from its centre (the longest lever, the best-conditioned R).
         size_t ref = 0, fewest = std::numeric_limits<size_t>::max();
         for (size_t i = 0; i < n; ++i) {
             size_t count = 0;
@@ -85,19 +115,22 @@ public:
             if (count < fewest || (count == fewest && info_[i].area > info_[ref].area)) fewest = count, ref = i;
         }
         const Vector3d v_ref = farthest_point(ref) - com_ - info_[ref].c;
-        if (v_ref.norm() <= 100 * tol_) return found;
+        const double lever = v_ref.norm();
+        if (lever <= 4 * kLoose * tol_) return found;  // no lever to fix a frame with
         const Matrix3d from = frame_of(info_[ref].n, v_ref);
-        for (size_t j = 0; j < n && found.size() < kMaxRotations; ++j) {
+        for (size_t j = 0; j < n; ++j) {
             if (!same_shape(info_[ref], info_[j], kLoose * tol_)) continue;
-            if (std::chrono::steady_clock::now() > deadline_) return {found.front()};
-            const double lever = v_ref.norm();
-            for (const auto &piece : shrunk_[j].pieces)
-                for (const Vector3d &w : piece.points) {
+            if (std::chrono::steady_clock::now() > deadline_ || found.size() > kMaxRotations) {
+                found.resize(1);
+                return found;
+            }
+            for (const Points &loop : *info_[j].loops)
+                for (const Vector3d &w : loop) {
                     const Vector3d v = w - com_ - info_[j].c;
                     if (std::abs(v.norm() - lever) > kLoose * tol_) continue;
                     // The reference's frame fixes R only as well as one face
                     // (a float mesh's small face tilts it): match loosely, fit
-                    // R to every point matched, then match at the tolerance.
+                    // R to every outline point matched, then match at the tolerance.
                     Rotation r;
                     const Matrix3d rough = frame_of(info_[j].n, v) * from.transpose();
                     if (!try_rotation(rough, r, kLoose * tol_)) continue;
@@ -108,21 +141,21 @@ public:
                     found.push_back(std::move(r));
                 }
         }
-        if (std::chrono::steady_clock::now() > deadline_ || !is_group(found)) found.resize(1);
+        if (found.size() > kMaxRotations || !is_group(found, ref)) found.resize(1);
         return found;
     }
 
 private:
     Vector3d farthest_point(size_t i) const {
-        Vector3d best = shrunk_[i].centroid;
-        double d = -1;
-        for (const auto &piece : shrunk_[i].pieces)
-            for (const Vector3d &p : piece.points)
-                if ((p - shrunk_[i].centroid).norm() > d) d = (p - shrunk_[i].centroid).norm(), best = p;
+        const Vector3d centre = info_[i].c + com_;
+        Vector3d best = centre;
+        for (const Points &loop : *info_[i].loops)
+            for (const Vector3d &p : loop)
+                if ((p - centre).norm() > (best - centre).norm()) best = p;
         return best;
     }
 
-    // The face whose centroid is R c_i (within tol) and whose normal is R n_i.
+    // The face whose centre is R c_i (within tol) and whose normal is R n_i.
     int image_of(const Matrix3d &R, size_t i, double tol) const {
         const Vector3d c = R * info_[i].c, nr = R * info_[i].n;
         auto lo = std::lower_bound(by_x_.begin(), by_x_.end(), c.x() - tol,
@@ -132,8 +165,9 @@ private:
         return -1;
     }
 
-    // Maps every face's pieces onto its image's (point sets equal within
-    // tol); fills r.R, r.face and r.piece.
+    // Maps every face onto its image: outer loop onto outer loop and holes
+    // onto holes within tol, shrunk pieces onto pieces within kLoose tol;
+    // fills r.R, r.face and r.piece.
     bool try_rotation(const Matrix3d &R, Rotation &r, double tol) const {
         const size_t n = shrunk_.size();
         r.R = R;
@@ -143,54 +177,71 @@ private:
         for (size_t i = 0; i < n; ++i) {
             const int j = image_of(R, i, tol);
             if (j < 0 || taken[j] || !same_shape(info_[i], info_[j], tol)) return false;
-            const auto &from = shrunk_[i].pieces, &to = shrunk_[j].pieces;
-            if (from.size() != to.size()) return false;
-            std::vector<char> used(to.size(), 0);
-            for (const auto &p : from) {
-                int hit = -1;
-                for (size_t q = 0; q < to.size() && hit < 0; ++q)
-                    if (!used[q] && same_points(R, p, to[q], tol)) hit = static_cast<int>(q);
-                if (hit < 0) return false;
-                used[hit] = 1;
-                r.piece[i].push_back(hit);
-            }
+            const std::vector<Points> &la = *info_[i].loops, &lb = *info_[j].loops;
+            if (la.empty() || cyclic_match(R, la[0], lb[0], tol) < 0) return false;
+            if (!match_all(R, la.begin() + 1, la.end(), lb.begin() + 1, lb.end(), tol, nullptr)) return false;
+            const auto &pa = shrunk_[i].pieces, &pb = shrunk_[j].pieces;
+            if (pa.size() != pb.size()) return false;
+            std::vector<const Points *> from, to;
+            for (const auto &p : pa) from.push_back(&p.points);
+            for (const auto &p : pb) to.push_back(&p.points);
+            if (!match_all(R, from, to, kLoose * tol, &r.piece[i])) return false;
             taken[j] = 1;
             r.face[i] = static_cast<uint32_t>(j);
         }
         return true;
     }
 
+    // Each of a's point lists onto a distinct one of b's (cyclic_match),
+    // the first that fits; `which` (optional) gets their indices in b.
+    bool match_all(const Matrix3d &R, const std::vector<const Points *> &a, const std::vector<const Points *> &b,
+                   double tol, std::vector<int> *which) const {
+        if (a.size() != b.size()) return false;
+        std::vector<char> used(b.size(), 0);
+        for (const Points *p : a) {
+            int hit = -1;
+            for (size_t q = 0; q < b.size() && hit < 0; ++q)
+                if (!used[q] && cyclic_match(R, *p, *b[q], tol) >= 0) hit = static_cast<int>(q);
+            if (hit < 0) return false;
+            used[hit] = 1;
+            if (which) which->push_back(hit);
+        }
+        return true;
+    }
+    template <class It>
+    bool match_all(const Matrix3d &R, It a0, It a1, It b0, It b1, double tol, std::vector<int> *which) const {
+        std::vector<const Points *> a, b;
+        for (It it = a0; it != a1; ++it) a.push_back(&*it);
+        for (It it = b0; it != b1; ++it) b.push_back(&*it);
+        return match_all(R, a, b, tol, which);
+    }
+
     // Where a's first point lands in b when a's points, turned by R, are
-    // b's in the same cyclic order (a rotation keeps a piece's
-    // counter-clockwise order as seen from outside), within tol; -1 if not.
-    int cyclic_match(const Matrix3d &R, const geometry::Polygon3 &a, const geometry::Polygon3 &b, double tol) const {
-        const size_t k = a.points.size();
-        if (k == 0 || b.points.size() != k) return -1;
-        auto turned = [&](size_t m) { return Vector3d(R * (a.points[m] - com_) + com_); };
+    // b's in the same cyclic order (a rotation keeps a loop's orientation
+    // as seen from outside), within tol; -1 if not.
+    int cyclic_match(const Matrix3d &R, const Points &a, const Points &b, double tol) const {
+        const size_t k = a.size();
+        if (k == 0 || b.size() != k) return -1;
+        auto turned = [&](size_t m) { return Vector3d(R * (a[m] - com_) + com_); };
         const Vector3d first = turned(0);
         size_t shift = 0;
         for (size_t s = 1; s < k; ++s)
-            if ((b.points[s] - first).norm() < (b.points[shift] - first).norm()) shift = s;
+            if ((b[s] - first).norm() < (b[shift] - first).norm()) shift = s;
         for (size_t m = 0; m < k; ++m)
-            if ((b.points[(shift + m) % k] - turned(m)).norm() > tol) return -1;
+            if ((b[(shift + m) % k] - turned(m)).norm() > tol) return -1;
         return static_cast<int>(shift);
     }
 
-    bool same_points(const Matrix3d &R, const geometry::Polygon3 &a, const geometry::Polygon3 &b, double tol) const {
-        return cyclic_match(R, a, b, tol) >= 0;
-    }
-
-    // The rotation about c_m that best maps the points of r's faces onto
-    // their images (least squares, Kabsch), point to point as r matched them.
+    // The rotation about c_m that best maps the outer loops of r's faces
+    // onto their images' (least squares, Kabsch), point to point.
     Matrix3d fitted(const Rotation &r, double tol) const {
         Matrix3d H = Matrix3d::Zero();
-        for (size_t i = 0; i < shrunk_.size(); ++i)
-            for (size_t k = 0; k < shrunk_[i].pieces.size(); ++k) {
-                const geometry::Polygon3 &from = shrunk_[i].pieces[k], &to = shrunk_[r.face[i]].pieces[r.piece[i][k]];
-                const size_t shift = static_cast<size_t>(std::max(0, cyclic_match(r.R, from, to, tol)));
-                for (size_t m = 0; m < from.points.size(); ++m)
-                    H += (to.points[(shift + m) % to.points.size()] - com_) * (from.points[m] - com_).transpose();
-            }
+        for (size_t i = 0; i < shrunk_.size(); ++i) {
+            const Points &from = info_[i].loops->front(), &to = info_[r.face[i]].loops->front();
+            const size_t shift = static_cast<size_t>(std::max(0, cyclic_match(r.R, from, to, tol)));
+            for (size_t m = 0; m < from.size(); ++m)
+                H += (to[(shift + m) % to.size()] - com_) * (from[m] - com_).transpose();
+        }
         const Eigen::JacobiSVD<Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
         Matrix3d d = Matrix3d::Identity();
         d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
@@ -198,15 +249,25 @@ private:
     }
 
     // Closed under composition (the identity is first); within tolerances
-    // a set of near-symmetries might not be, and orbits need a group.
-    static bool is_group(const std::vector<Rotation> &g) {
-        std::vector<uint32_t> c;
-        for (const Rotation &a : g)
+    // a set of near-symmetries might not be, and orbits need a group. A
+    // rotation is known by where it sends the reference face and a face of
+    // another normal; the composition's must be a rotation found, with the
+    // product matrix. O(|G|^2 log |G|).
+    bool is_group(const std::vector<Rotation> &g, size_t ref) const {
+        size_t other = ref;
+        for (size_t i = 0; i < info_.size() && other == ref; ++i)
+            if (info_[i].n.cross(info_[ref].n).norm() > 0.1) other = i;
+        if (other == ref) return g.size() == 1;
+        std::map<std::pair<uint32_t, uint32_t>, size_t> by_key;
+        for (size_t k = 0; k < g.size(); ++k)
+            if (!by_key.emplace(std::make_pair(g[k].face[ref], g[k].face[other]), k).second) return false;
+        for (const Rotation &a : g) {
+            if (std::chrono::steady_clock::now() > deadline_) return false;
             for (const Rotation &b : g) {
-                c.resize(a.face.size());
-                for (size_t i = 0; i < c.size(); ++i) c[i] = a.face[b.face[i]];
-                if (std::none_of(g.begin(), g.end(), [&c](const Rotation &x) { return x.face == c; })) return false;
+                const auto it = by_key.find({a.face[b.face[ref]], a.face[b.face[other]]});
+                if (it == by_key.end() || (g[it->second].R - a.R * b.R).norm() > 1e-6) return false;
             }
+        }
         return true;
     }
 
@@ -231,7 +292,11 @@ std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, 
                                           const Eigen::Vector3d &com, std::chrono::steady_clock::time_point deadline) {
     double largest = 0;
     for (const Eigen::Vector3d &v : object.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
-    return Finder(object, shrunk, com, 1e-6 * std::max(object.length_scale, largest), deadline).find();
+    // Far from its origin (beyond kMaxFarness sizes) an object's tolerance
+    // would grow towards its own size: no symmetry is looked for there.
+    const double tol = 1e-6 * std::max(object.length_scale, largest);
+    if (!(largest <= kMaxFarness * object.length_scale)) return Finder(object, shrunk, com, tol, deadline).identity();
+    return Finder(object, shrunk, com, tol, deadline).find();
 }
 
 SetOrbits::SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order)

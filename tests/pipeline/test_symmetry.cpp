@@ -88,6 +88,19 @@ TEST(Symmetry, FindsTheRotationsOfTheSolidAndEachMapsItsVertices) {
                     for (const Eigen::Vector3d &w : g.loops.front()) nearest = std::min(nearest, (w - x).norm());
                     EXPECT_LT(nearest, 1e-9);
                 }
+                // And each shrunk piece onto the piece the map names.
+                const auto &from = s.shrunk[i].pieces, &to = s.shrunk[r.face[i]].pieces;
+                ASSERT_EQ(r.piece[i].size(), from.size());
+                for (size_t k = 0; k < from.size(); ++k) {
+                    const auto &image = to.at(static_cast<size_t>(r.piece[i][k])).points;
+                    ASSERT_EQ(image.size(), from[k].points.size());
+                    for (const Eigen::Vector3d &v : from[k].points) {
+                        const Eigen::Vector3d x = r.R * (v - s.opt.com) + s.opt.com;
+                        double nearest = 1e300;
+                        for (const Eigen::Vector3d &w : image) nearest = std::min(nearest, (w - x).norm());
+                        EXPECT_LT(nearest, 1e-9);
+                    }
+                }
             }
         }
         EXPECT_EQ(maps.size(), rot.size());  // distinct
@@ -137,6 +150,14 @@ TEST(Symmetry, RanksAreTheEnumerationsNumbersAndImagesCoverEverySetOnce) {
                     EXPECT_EQ(images.front().rank, r);  // the leader is its orbit's first
                     for (const auto &im : images) EXPECT_TRUE(seen.insert(im.rank).second);
                     covered += images.size();
+                    // Below a limit: the images of rank below it, in order.
+                    std::vector<pipeline::detail::SetOrbits::Image> below;
+                    orbits.images(at, 60, below);
+                    std::vector<uint64_t> want, got;
+                    for (const auto &im : images)
+                        if (im.rank < 60) want.push_back(im.rank);
+                    for (const auto &im : below) got.push_back(im.rank);
+                    EXPECT_EQ(got, want);
                 }
         EXPECT_EQ(orbits.sets_from(a), from_a);
     }
@@ -225,7 +246,29 @@ TEST(Symmetry, CappedSearchesAndThreadCountsToo) {
     for (unsigned t : {1u, 3u}) {
         o.threads = t;
         expect_same_search(object, o, "threads " + std::to_string(t));
+        o.max_face_sets = 200;
+        expect_same_search(object, o, "threads " + std::to_string(t) + ", cap 200");
+        o.max_face_sets = 0;
     }
+}
+
+TEST(Symmetry, ATimeBudgetStopsTheReducedSearch) {
+    // A 60-gon prism: 120 rotations, 557,845 sets, about 4,600 of them
+    // evaluated in a complete search (about a second here); a 0.05 s budget
+    // stops it,
+    // with what it has seen, verified.
+    pipeline::PlanOptions o = test::opts(0.25, 1);
+    o.edge_margin = 0.002;
+    o.time_budget_s = 0.05;
+    o.threads = 2;
+    const pipeline::PlanResult s =
+        pipeline::plan_grasps(test::to_polyhedron(shapes::prism(regular_polygon(60), 0, 1)), o);
+    EXPECT_EQ(s.stats.symmetry_order, 120u) << "62 faces: looked for whatever the budget";
+    EXPECT_FALSE(s.stats.complete);
+    EXPECT_LT(s.stats.face_sets_examined, s.stats.face_sets_total);
+    EXPECT_LT(s.stats.face_sets_evaluated, s.stats.face_sets_examined);
+    ASSERT_FALSE(s.grasps.empty());
+    for (const auto &g : s.grasps) EXPECT_TRUE(g.force_closure);
 }
 
 TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
@@ -237,6 +280,10 @@ TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
          float_rounded(shapes::transformed(shapes::rhombicuboctahedron(1), 0.013, {0.4, 0.1, -2})), 24},
         {"uv sphere in floats", float_rounded(shapes::uv_sphere(8, 16)), 32},
         {"cube with a cut corner", cube_with_a_cut_corner(), 3},
+        // A box whose two sides differ by 1e-4 of its size: not a square prism.
+        {"nearly square box", shapes::box({1, 1.0001, 1.3}, {0, 0, 0}), 4},
+        // Far from its origin (a million sizes away) nothing is looked for.
+        {"box far away", shapes::box({1, 2, 3}, {1e6, 0, 0}), 1},
     };
     for (const Solid &solid : cases) {
         SCOPED_TRACE(solid.name);
@@ -246,6 +293,29 @@ TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
                   solid.rotations);
     }
     expect_same_search(prepare(cube_with_a_cut_corner()), test::opts(0.25, 2), "cube with a cut corner");
+    // In floats the symmetric copies of a set are evaluated alike here (the
+    // leader's result), while a search over every set sees their rounding:
+    // one copy of the dodecahedron's got a V_c 3% larger than the others,
+    // which lowers every q2 (the float sensitivity README's invariance
+    // paragraph states, up to 8% in Q over poses). So only the counts are
+    // compared exactly, Q and epsilon within that spread.
+    const polyhedron::Polyhedron f = test::to_polyhedron(
+        float_rounded(shapes::transformed(shapes::dodecahedron(1), 7, {2, 3, -50})));
+    pipeline::PlanOptions o = test::opts(0.25, 1);
+    o.use_symmetry = false;
+    const pipeline::PlanResult full = pipeline::plan_grasps(f, o);
+    o.use_symmetry = true;
+    const pipeline::PlanResult sym = pipeline::plan_grasps(f, o);
+    EXPECT_EQ(sym.stats.symmetry_order, 60u);
+    EXPECT_EQ(sym.stats.orientation_ok, full.stats.orientation_ok);
+    EXPECT_EQ(sym.stats.position_ok, full.stats.position_ok);
+    EXPECT_EQ(sym.stats.concurrent_ok, full.stats.concurrent_ok);
+    ASSERT_EQ(sym.grasps.size(), full.grasps.size());
+    for (size_t i = 0; i < sym.grasps.size(); ++i) {
+        EXPECT_NEAR(sym.grasps[i].quality, full.grasps[i].quality, 0.08 * full.grasps[i].quality);
+        EXPECT_TRUE(sym.grasps[i].force_closure);
+    }
+    EXPECT_NEAR(sym.grasps[0].epsilon, full.grasps[0].epsilon, 0.05 * full.grasps[0].epsilon);
 }
 
 }  // namespace
