@@ -176,22 +176,34 @@ std::array<uint32_t, 4> sorted_faces(const pipeline::Grasp &g) {
 // ties to rounding (the icosahedron: ALGORITHM.md's Q does not tell them
 // apart, their epsilons differ), so which of them comes first follows the
 // rounding; there only the types and Q are compared.
+// The search over every set and the reduced one, with their counts compared.
+struct BothWays {
+    pipeline::PlanResult full, sym;
+};
+BothWays both_ways(const polyhedron::Polyhedron &object, pipeline::PlanOptions o) {
+    BothWays r;
+    o.use_symmetry = false;
+    r.full = pipeline::plan_grasps(object, o);
+    o.use_symmetry = true;
+    r.sym = pipeline::plan_grasps(object, o);
+    const pipeline::PlanStats &f = r.full.stats, &s = r.sym.stats;
+    EXPECT_EQ(f.symmetry_order, 1u);
+    EXPECT_EQ(f.face_sets_evaluated, f.face_sets_examined);
+    EXPECT_EQ(s.complete, f.complete);
+    EXPECT_EQ(s.face_sets_examined, f.face_sets_examined);
+    EXPECT_EQ(s.orientation_ok, f.orientation_ok);
+    EXPECT_EQ(s.position_ok, f.position_ok);
+    EXPECT_EQ(s.concurrent_ok, f.concurrent_ok);
+    EXPECT_EQ(s.verification_rejected, f.verification_rejected);
+    return r;
+}
+
 void expect_same_search(const Prepared &s, pipeline::PlanOptions o, const std::string &what,
                         bool ties_across_orbits = false) {
     SCOPED_TRACE(what);
     const polyhedron::Polyhedron &object = s.object;
-    o.use_symmetry = false;
-    const pipeline::PlanResult full = pipeline::plan_grasps(object, o);
-    o.use_symmetry = true;
-    const pipeline::PlanResult sym = pipeline::plan_grasps(object, o);
-    EXPECT_EQ(full.stats.symmetry_order, 1u);
-    EXPECT_EQ(full.stats.face_sets_evaluated, full.stats.face_sets_examined);
-    EXPECT_EQ(sym.stats.complete, full.stats.complete);
-    EXPECT_EQ(sym.stats.face_sets_examined, full.stats.face_sets_examined);
-    EXPECT_EQ(sym.stats.orientation_ok, full.stats.orientation_ok);
-    EXPECT_EQ(sym.stats.position_ok, full.stats.position_ok);
-    EXPECT_EQ(sym.stats.concurrent_ok, full.stats.concurrent_ok);
-    EXPECT_EQ(sym.stats.verification_rejected, full.stats.verification_rejected);
+    const BothWays both = both_ways(object, o);
+    const pipeline::PlanResult &full = both.full, &sym = both.sym;
     if (sym.stats.symmetry_order > 1 && full.stats.face_sets_examined >= sym.stats.symmetry_order) {
         EXPECT_LT(sym.stats.face_sets_evaluated, full.stats.face_sets_evaluated);
     }
@@ -301,15 +313,9 @@ TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
     // compared exactly, Q and epsilon within that spread.
     const polyhedron::Polyhedron f = test::to_polyhedron(
         float_rounded(shapes::transformed(shapes::dodecahedron(1), 7, {2, 3, -50})));
-    pipeline::PlanOptions o = test::opts(0.25, 1);
-    o.use_symmetry = false;
-    const pipeline::PlanResult full = pipeline::plan_grasps(f, o);
-    o.use_symmetry = true;
-    const pipeline::PlanResult sym = pipeline::plan_grasps(f, o);
+    const BothWays both = both_ways(f, test::opts(0.25, 1));
+    const pipeline::PlanResult &full = both.full, &sym = both.sym;
     EXPECT_EQ(sym.stats.symmetry_order, 60u);
-    EXPECT_EQ(sym.stats.orientation_ok, full.stats.orientation_ok);
-    EXPECT_EQ(sym.stats.position_ok, full.stats.position_ok);
-    EXPECT_EQ(sym.stats.concurrent_ok, full.stats.concurrent_ok);
     ASSERT_EQ(sym.grasps.size(), full.grasps.size());
     for (size_t i = 0; i < sym.grasps.size(); ++i) {
         EXPECT_NEAR(sym.grasps[i].quality, full.grasps[i].quality, 0.08 * full.grasps[i].quality);
