@@ -67,6 +67,8 @@ struct Row {
     std::string stop;       // "complete", "cap", "time", "mixed"
     double examined = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0,
            verification_rejected = 0, grasps = 0;
+    double evaluated = 0;          // face sets computed (the others: images under the object's rotations)
+    uint32_t symmetry_order = 1;   // rotations the search used (first run)
     double best_quality = NAN;
     uint32_t best_type = 0;
     double create_s = NAN, t_orientation = NAN, t_position = NAN, t_quality = NAN,
@@ -197,7 +199,7 @@ Row bench_one(const Item &it, const Options &o) {
     r.faces = faces;
     r.sets_total = choose4(faces);
 
-    std::vector<double> ex, oo, po, co, vr, gr, to, tp, tq, tc, tv, tt, tw, rate;
+    std::vector<double> ex, ev, oo, po, co, vr, gr, to, tp, tq, tc, tv, tt, tw, rate;
     int at_cap = 0;
     for (int k = 0; k < o.repeat; ++k) {
         fcg_plan_stats st;
@@ -212,6 +214,7 @@ Row bench_one(const Item &it, const Options &o) {
         if (k == 0) {
             r.faces_excluded = st.faces_excluded;
             r.sets_searched_total = st.face_sets_total;
+            r.symmetry_order = st.symmetry_order;
         }
         if (k == 0 && count > 0) {
             r.best_quality = best.quality;
@@ -221,6 +224,7 @@ Row bench_one(const Item &it, const Options &o) {
         if (st.complete) ++r.complete_runs;
         else if (o.max_face_sets && st.face_sets_examined >= o.max_face_sets) ++at_cap;
         ex.push_back(double(st.face_sets_examined));
+        ev.push_back(double(st.face_sets_evaluated));
         oo.push_back(double(st.orientation_ok));
         po.push_back(double(st.position_ok));
         co.push_back(double(st.concurrent_ok));
@@ -236,6 +240,7 @@ Row bench_one(const Item &it, const Options &o) {
         rate.push_back(st.time_total_s > 0 ? st.face_sets_examined / st.time_total_s : NAN);
     }
     r.examined = median(ex);
+    r.evaluated = median(ev);
     r.orientation_ok = median(oo);
     r.position_ok = median(po);
     r.concurrent_ok = median(co);
@@ -423,9 +428,11 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
                 " returned a grasp, measured once; first@sets = that cap (the first grasp lies"
                 " in (cap/2, cap]).\n");
 
-    std::printf("\nscaling (face sets per second vs face count)\n");
-    std::printf("%-20s %4s %10s %10s %12s %12s %10s\n", "object", "F", "sets/s", "us/set",
-                "valid frac", "ms/valid", "wall ms");
+    std::printf("\nscaling (face sets per second vs face count; rot = rotations of the object the search"
+                " used, evaluated = face sets computed, the others being their images, us/eval = total"
+                " time per set computed)\n");
+    std::printf("%-20s %4s %10s %10s %12s %12s %10s %5s %10s %10s\n", "object", "F", "sets/s", "us/set",
+                "valid frac", "ms/valid", "wall ms", "rot", "evaluated", "us/eval");
     std::vector<const Row *> sorted;
     for (const Row &r : rows)
         if (r.error.empty()) sorted.push_back(&r);
@@ -435,10 +442,12 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
         const double us = r->examined > 0 ? r->t_total / r->examined * 1e6 : NAN;
         const double frac = r->examined > 0 ? r->position_ok / r->examined : NAN;
         const double per_valid = r->position_ok > 0 ? r->t_total / r->position_ok * 1e3 : NAN;
-        std::printf("%-20s %4llu %10s %10s %12s %12s %10s\n", r->name.c_str(),
+        const double per_eval = r->evaluated > 0 ? r->t_total / r->evaluated * 1e6 : NAN;
+        std::printf("%-20s %4llu %10s %10s %12s %12s %10s %5u %10.0f %10s\n", r->name.c_str(),
                     (unsigned long long)r->faces, fmt("%.0f", r->sets_per_s).c_str(),
                     fmt("%.2f", us).c_str(), fmt("%.4f", frac).c_str(),
-                    fmt("%.3f", per_valid).c_str(), ms(r->t_wall).c_str());
+                    fmt("%.3f", per_valid).c_str(), ms(r->t_wall).c_str(), r->symmetry_order, r->evaluated,
+                    fmt("%.2f", per_eval).c_str());
     }
     if (o.anytime) print_anytime(rows, o);
 }
@@ -479,7 +488,7 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
         }
         std::printf("\"faces\": %llu, \"mesh_vertices\": %llu, \"mesh_triangles\": %llu, "
                     "\"faces_excluded\": %llu, \"face_sets_total\": %llu, \"face_sets_searchable\": %llu, \"runs\": %d, \"complete\": %s, \"stop\": %s,\n"
-                    "     \"face_sets_examined\": %s, \"orientation_ok\": %s, "
+                    "     \"face_sets_examined\": %s, \"face_sets_evaluated\": %s, \"symmetry_order\": %u, \"orientation_ok\": %s, "
                     "\"position_ok\": %s, \"concurrent_ok\": %s, \"verification_rejected\": %s, "
                     "\"grasps\": %s, \"best_quality\": %s, \"best_type\": %s,\n"
                     "     \"time_create_s\": %s, \"time_orientation_s\": %s, "
@@ -492,7 +501,7 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
                     (unsigned long long)r.sets_total, (unsigned long long)r.sets_searched_total,
                     r.runs,
                     r.complete_runs == r.runs ? "true" : "false", jstr(r.stop).c_str(),
-                    jnum(r.examined).c_str(), jnum(r.orientation_ok).c_str(),
+                    jnum(r.examined).c_str(), jnum(r.evaluated).c_str(), r.symmetry_order, jnum(r.orientation_ok).c_str(),
                     jnum(r.position_ok).c_str(), jnum(r.concurrent_ok).c_str(),
                     jnum(r.verification_rejected).c_str(), jnum(r.grasps).c_str(),
                     jnum(r.best_quality).c_str(),
