@@ -11,7 +11,6 @@
 #pragma once
 
 #include <array>
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -154,25 +153,28 @@ void score_and_rank(std::vector<Candidate> &candidates, double eps);
 // A rotation about c_m that maps the faces that can hold a finger onto one
 // another, shrunk pieces onto pieces: x -> R (x - c_m) + c_m. A face set and
 // its image then get the same orientation, position and quality results,
-// rotated (the invariance tests show it to 1e-9), so the search evaluates one
-// set of each orbit and gives its images the rotated candidate. Mirror
-// symmetries are not used: the orientation stage's tie-breaking is not
-// mirror-symmetric, so a set and its mirror image may differ slightly.
+// rotated (for exact coordinates to 1e-9, as the invariance tests show; a
+// float mesh's rounding can move a copy's V_c by a few percent), so the
+// search evaluates one set of each orbit and gives its images the rotated
+// candidate. Mirror symmetries are not used: the orientation stage's
+// tie-breaking is not mirror-symmetric, so a set and its mirror image may
+// differ slightly. Faces whose convex split does not turn with the object
+// (holes, concave outlines: polygon2d.cpp) usually lose the symmetry.
 struct Rotation {
     Eigen::Matrix3d R;
     std::vector<uint32_t> face;               // shrunk index -> shrunk index of its image
     std::vector<std::vector<int>> piece;      // per face: piece -> piece of the image face
 };
-// The object's rotation symmetries, the identity first. A point matches its
-// image within 1e-6 of the object's size or of its largest coordinate,
-// whichever is larger: a mesh stored in floats far from its origin is
-// symmetric only to that. Just the identity when there are none, when the
-// ones found do not form a group, beyond a few thousand faces, or when the
-// clock passes `deadline` (steady_clock) before the search is done.
+// The object's rotation symmetries, the identity first. A face outline's
+// point matches its image within 1e-6 of the object's size or of its
+// largest coordinate, whichever is larger (a mesh stored in floats far from
+// its origin is symmetric only to that), a shrunk piece's within 100 times
+// that. Just the identity when there are none, when the ones found do not
+// form a group, beyond 1000 faces or 256 rotations, for an object farther
+// than 100 sizes from its origin, or when the search has compared more than
+// `max_work` points (the cost is bounded by the input, not the clock).
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com,
-                                          std::chrono::steady_clock::time_point deadline =
-                                              std::chrono::steady_clock::time_point::max());
+                                          const Eigen::Vector3d &com, uint64_t max_work = 10000000);
 
 // Face sets as sorted positions in the search order, and the group's action
 // on them. A set's rank is its number in the lexicographic enumeration; the

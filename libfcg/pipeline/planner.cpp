@@ -45,6 +45,10 @@ constexpr int kRegulusHalvings = 12;
 constexpr uint64_t kSymmetryMinSetsPerFace2 = 16;
 constexpr uint32_t kSymmetrySmallFaces = 64;
 constexpr double kSymmetryMinBudget_s = 1.0;
+// Points the search for rotations may compare: kSymmetryWorkPerSet per face
+// set the search may examine, within [kSymmetryMinWork, kSymmetryMaxWork]
+// (a few nanoseconds each: up to ~0.1 s).
+constexpr uint64_t kSymmetryWorkPerSet = 50, kSymmetryMinWork = 100000, kSymmetryMaxWork = 10000000;
 
 // How many pieces of each face (the largest first) to combine: all of them
 // when there are at most kMaxPieceCombos combinations, otherwise one more
@@ -372,23 +376,19 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     ProgressGate progress(options, t_start, st.face_sets_total, workers);
     // The object's rotations: one set per orbit is evaluated, its images
     // get the rotated candidate and count as examined (symmetry.cpp).
-    // Finding them costs O(F^2) and more, about what a few sets per F^2 do:
-    // beyond kSymmetrySmallFaces faces (below which it takes a few
-    // milliseconds at most) they are not looked for in a search capped at few sets
-    // (the first grasp comes sooner without) or given less than
-    // kSymmetryMinBudget_s. Whether they are used so depends on the options
-    // only; beyond kSymmetrySmallFaces the deadline, a tenth of the budget,
-    // guards against pathological cases (it is not a rule).
+    // Finding them costs O(F^2) and more: beyond kSymmetrySmallFaces faces
+    // they are not looked for in a search capped at few sets (the first
+    // grasp comes sooner without) or given less than kSymmetryMinBudget_s,
+    // and the points the search for them may compare grow with the sets the
+    // search may examine. All of it depends on the options only.
     std::vector<detail::Rotation> rotations;
     const bool worth_it = n <= kSymmetrySmallFaces ||
                           (limit >= kSymmetryMinSetsPerFace2 * uint64_t(n) * n &&
                            (opt.time_budget_s == 0 || opt.time_budget_s >= kSymmetryMinBudget_s));
     if (options.use_symmetry && worth_it) {
-        Clock::time_point deadline = Clock::time_point::max();
-        if (opt.time_budget_s > 0 && n > kSymmetrySmallFaces)
-            deadline = t_start + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(0.1 * std::min(opt.time_budget_s, 1e9)));
-        rotations = detail::rotation_symmetries(object, shrunk, opt.com, deadline);
+        const uint64_t work = std::clamp<uint64_t>(limit, kSymmetryMinWork / kSymmetryWorkPerSet,
+                                                   kSymmetryMaxWork / kSymmetryWorkPerSet);
+        rotations = detail::rotation_symmetries(object, shrunk, opt.com, work * kSymmetryWorkPerSet);
     }
     std::optional<detail::SetOrbits> orbits;
     if (rotations.size() > 1) orbits.emplace(rotations, search_order);

@@ -24,8 +24,7 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Points = std::vector<Vector3d>;
 
-// More rotations than this are not looked for (the group then reads as
-// none); with kMaxFaces it bounds the cost to ~0.1 s.
+// More rotations than this are not looked for (the group then reads as none).
 constexpr size_t kMaxRotations = 256;
 // Above this many faces no symmetry is looked for: the candidates' checks
 // are O(F) each, and such meshes (scans, fine tessellations) need a time
@@ -48,9 +47,12 @@ struct FaceInfo {
     const std::vector<Points> *loops = nullptr;
 };
 
+// Whether b may be a's image: as many outline points and loops, the same
+// plane offset and distance from c_m (the outlines decide; an area test
+// would only add rounding of its own).
 bool same_shape(const FaceInfo &a, const FaceInfo &b, double tol) {
     return a.points == b.points && a.loops->size() == b.loops->size() && std::abs(a.offset - b.offset) <= tol &&
-           std::abs(a.c.norm() - b.c.norm()) <= tol && std::abs(a.area - b.area) <= 8 * tol * (std::sqrt(a.area) + tol);
+           std::abs(a.c.norm() - b.c.norm()) <= tol;
 }
 
 Matrix3d frame_of(const Vector3d &a, const Vector3d &b) {
@@ -64,8 +66,8 @@ Matrix3d frame_of(const Vector3d &a, const Vector3d &b) {
 class Finder {
 public:
     Finder(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk, const Vector3d &com, double tol,
-           std::chrono::steady_clock::time_point deadline)
-        : shrunk_(shrunk), com_(com), tol_(tol), deadline_(deadline), info_(shrunk.size()) {
+           uint64_t max_work)
+        : shrunk_(shrunk), com_(com), tol_(tol), max_work_(max_work), info_(shrunk.size()) {
         for (size_t i = 0; i < shrunk.size(); ++i) {
             const polyhedron::Face &f = object.faces[shrunk[i].face];
             FaceInfo &fi = info_[i];
@@ -73,7 +75,7 @@ public:
             fi.c.setZero();
             for (const Points &loop : f.loops)
                 for (const Vector3d &p : loop) fi.c += p, ++fi.points;
-            fi.c = (fi.points ? fi.c / double(fi.points) : Vector3d(shrunk[i].centroid)) - com;
+            fi.c = fi.points ? Vector3d(fi.c / double(fi.points) - com) : Vector3d::Zero();
             fi.n = f.normal;
             fi.offset = f.offset - f.normal.dot(com);
             fi.area = f.area;
@@ -103,12 +105,14 @@ public:
         // The identity matches itself unless two faces lie within tol of each
         // other (or a face has no outline): then no other is looked for.
         Rotation check;
-        if (n < 4 || n > kMaxFaces || !try_rotation(Matrix3d::Identity(), check, tol_) || check.face != found[0].face)
+        if (n < 4 || n > kMaxFaces || !try_rotation(Matrix3d::Identity(), check, tol_, {}) ||
+            check.face != found[0].face)
             return found;
         // Reference: the face with the fewest possible images (then the
         // largest), its frame from the normal and the farthest point of its
         // outline from its centre (the longest lever, the best-conditioned R).
         size_t ref = 0, fewest = std::numeric_limits<size_t>::max();
+        work_ += n * n;
         for (size_t i = 0; i < n; ++i) {
             size_t count = 0;
             for (size_t j = 0; j < n; ++j) count += same_shape(info_[i], info_[j], tol_);
@@ -120,28 +124,25 @@ public:
         const Matrix3d from = frame_of(info_[ref].n, v_ref);
         for (size_t j = 0; j < n; ++j) {
             if (!same_shape(info_[ref], info_[j], kLoose * tol_)) continue;
-            if (std::chrono::steady_clock::now() > deadline_ || found.size() > kMaxRotations) {
-                found.resize(1);
-                return found;
-            }
             for (const Points &loop : *info_[j].loops)
                 for (const Vector3d &w : loop) {
+                    if (work_ > max_work_ || found.size() > kMaxRotations) return identity();
                     const Vector3d v = w - com_ - info_[j].c;
                     if (std::abs(v.norm() - lever) > kLoose * tol_) continue;
                     // The reference's frame fixes R only as well as one face
                     // (a float mesh's small face tilts it): match loosely, fit
-                    // R to every outline point matched, then match at the tolerance.
+                    // R to every outline point matched, then match at the
+                    // tolerance. A face map already found (a turn about an axis
+                    // that keeps every face in place) is not checked again.
                     Rotation r;
                     const Matrix3d rough = frame_of(info_[j].n, v) * from.transpose();
-                    if (!try_rotation(rough, r, kLoose * tol_)) continue;
+                    if (!try_rotation(rough, r, kLoose * tol_, found)) continue;
                     r.R = fitted(r, kLoose * tol_);
-                    if (!try_rotation(r.R, r, tol_)) continue;
-                    if (std::any_of(found.begin(), found.end(), [&r](const Rotation &g) { return g.face == r.face; }))
-                        continue;
+                    if (!try_rotation(r.R, r, tol_, found)) continue;
                     found.push_back(std::move(r));
                 }
         }
-        if (found.size() > kMaxRotations || !is_group(found, ref)) found.resize(1);
+        if (found.size() > kMaxRotations || !is_group(found)) return identity();
         return found;
     }
 
@@ -156,19 +157,22 @@ private:
     }
 
     // The face whose centre is R c_i (within tol) and whose normal is R n_i.
-    int image_of(const Matrix3d &R, size_t i, double tol) const {
+    int image_of(const Matrix3d &R, size_t i, double tol) {
         const Vector3d c = R * info_[i].c, nr = R * info_[i].n;
         auto lo = std::lower_bound(by_x_.begin(), by_x_.end(), c.x() - tol,
                                    [this](uint32_t a, double x) { return info_[a].c.x() < x; });
-        for (auto it = lo; it != by_x_.end() && info_[*it].c.x() <= c.x() + tol; ++it)
+        for (auto it = lo; it != by_x_.end() && info_[*it].c.x() <= c.x() + tol; ++it) {
+            ++work_;
             if ((info_[*it].c - c).norm() <= tol && info_[*it].n.dot(nr) > 1 - 1e-6) return static_cast<int>(*it);
+        }
         return -1;
     }
 
-    // Maps every face onto its image: outer loop onto outer loop and holes
-    // onto holes within tol, shrunk pieces onto pieces within kLoose tol;
-    // fills r.R, r.face and r.piece.
-    bool try_rotation(const Matrix3d &R, Rotation &r, double tol) const {
+    // Maps every face onto its image (face centres and normals), and when
+    // that map is not among `known`, checks it: outer loop onto outer loop
+    // and holes onto holes within tol, shrunk pieces onto pieces within
+    // kLoose tol; fills r.R, r.face and r.piece.
+    bool try_rotation(const Matrix3d &R, Rotation &r, double tol, const std::vector<Rotation> &known) {
         const size_t n = shrunk_.size();
         r.R = R;
         r.face.assign(n, 0);
@@ -177,25 +181,34 @@ private:
         for (size_t i = 0; i < n; ++i) {
             const int j = image_of(R, i, tol);
             if (j < 0 || taken[j] || !same_shape(info_[i], info_[j], tol)) return false;
-            const std::vector<Points> &la = *info_[i].loops, &lb = *info_[j].loops;
-            if (la.empty() || cyclic_match(R, la[0], lb[0], tol) < 0) return false;
-            if (!match_all(R, la.begin() + 1, la.end(), lb.begin() + 1, lb.end(), tol, nullptr)) return false;
-            const auto &pa = shrunk_[i].pieces, &pb = shrunk_[j].pieces;
-            if (pa.size() != pb.size()) return false;
-            std::vector<const Points *> from, to;
-            for (const auto &p : pa) from.push_back(&p.points);
-            for (const auto &p : pb) to.push_back(&p.points);
-            if (!match_all(R, from, to, kLoose * tol, &r.piece[i])) return false;
             taken[j] = 1;
             r.face[i] = static_cast<uint32_t>(j);
         }
+        if (std::any_of(known.begin(), known.end(), [&r](const Rotation &g) { return g.face == r.face; })) return false;
+        for (size_t i = 0; i < n; ++i) {
+            const size_t j = r.face[i];
+            const std::vector<Points> &la = *info_[i].loops, &lb = *info_[j].loops;
+            if (!match_all(R, pointers(la, 0, 1), pointers(lb, 0, 1), tol, nullptr) ||
+                !match_all(R, pointers(la, 1, la.size()), pointers(lb, 1, lb.size()), tol, nullptr))
+                return false;
+            std::vector<const Points *> from, to;
+            for (const auto &p : shrunk_[i].pieces) from.push_back(&p.points);
+            for (const auto &p : shrunk_[j].pieces) to.push_back(&p.points);
+            if (!match_all(R, from, to, kLoose * tol, &r.piece[i])) return false;
+        }
         return true;
+    }
+
+    static std::vector<const Points *> pointers(const std::vector<Points> &loops, size_t from, size_t to) {
+        std::vector<const Points *> p;
+        for (size_t k = from; k < std::min(to, loops.size()); ++k) p.push_back(&loops[k]);
+        return p;
     }
 
     // Each of a's point lists onto a distinct one of b's (cyclic_match),
     // the first that fits; `which` (optional) gets their indices in b.
     bool match_all(const Matrix3d &R, const std::vector<const Points *> &a, const std::vector<const Points *> &b,
-                   double tol, std::vector<int> *which) const {
+                   double tol, std::vector<int> *which) {
         if (a.size() != b.size()) return false;
         std::vector<char> used(b.size(), 0);
         for (const Points *p : a) {
@@ -208,20 +221,14 @@ private:
         }
         return true;
     }
-    template <class It>
-    bool match_all(const Matrix3d &R, It a0, It a1, It b0, It b1, double tol, std::vector<int> *which) const {
-        std::vector<const Points *> a, b;
-        for (It it = a0; it != a1; ++it) a.push_back(&*it);
-        for (It it = b0; it != b1; ++it) b.push_back(&*it);
-        return match_all(R, a, b, tol, which);
-    }
 
     // Where a's first point lands in b when a's points, turned by R, are
     // b's in the same cyclic order (a rotation keeps a loop's orientation
     // as seen from outside), within tol; -1 if not.
-    int cyclic_match(const Matrix3d &R, const Points &a, const Points &b, double tol) const {
+    int cyclic_match(const Matrix3d &R, const Points &a, const Points &b, double tol) {
         const size_t k = a.size();
         if (k == 0 || b.size() != k) return -1;
+        work_ += 2 * k;
         auto turned = [&](size_t m) { return Vector3d(R * (a[m] - com_) + com_); };
         const Vector3d first = turned(0);
         size_t shift = 0;
@@ -234,7 +241,7 @@ private:
 
     // The rotation about c_m that best maps the outer loops of r's faces
     // onto their images' (least squares, Kabsch), point to point.
-    Matrix3d fitted(const Rotation &r, double tol) const {
+    Matrix3d fitted(const Rotation &r, double tol) {
         Matrix3d H = Matrix3d::Zero();
         for (size_t i = 0; i < shrunk_.size(); ++i) {
             const Points &from = info_[i].loops->front(), &to = info_[r.face[i]].loops->front();
@@ -248,33 +255,28 @@ private:
         return svd.matrixU() * d * svd.matrixV().transpose();
     }
 
-    // Closed under composition (the identity is first); within tolerances
-    // a set of near-symmetries might not be, and orbits need a group. A
-    // rotation is known by where it sends the reference face and a face of
-    // another normal; the composition's must be a rotation found, with the
-    // product matrix. O(|G|^2 log |G|).
-    bool is_group(const std::vector<Rotation> &g, size_t ref) const {
-        size_t other = ref;
-        for (size_t i = 0; i < info_.size() && other == ref; ++i)
-            if (info_[i].n.cross(info_[ref].n).norm() > 0.1) other = i;
-        if (other == ref) return g.size() == 1;
-        std::map<std::pair<uint32_t, uint32_t>, size_t> by_key;
-        for (size_t k = 0; k < g.size(); ++k)
-            if (!by_key.emplace(std::make_pair(g[k].face[ref], g[k].face[other]), k).second) return false;
-        for (const Rotation &a : g) {
-            if (std::chrono::steady_clock::now() > deadline_) return false;
+    // Closed under composition (the identity is first): within tolerances
+    // a set of near-symmetries might not be, and orbits need a group of
+    // face maps. O(|G|^2 F log |G|).
+    bool is_group(const std::vector<Rotation> &g) {
+        std::map<std::vector<uint32_t>, size_t> index;
+        for (size_t k = 0; k < g.size(); ++k) index.emplace(g[k].face, k);
+        std::vector<uint32_t> c;
+        for (const Rotation &a : g)
             for (const Rotation &b : g) {
-                const auto it = by_key.find({a.face[b.face[ref]], a.face[b.face[other]]});
-                if (it == by_key.end() || (g[it->second].R - a.R * b.R).norm() > 1e-6) return false;
+                c.resize(a.face.size());
+                for (size_t i = 0; i < c.size(); ++i) c[i] = a.face[b.face[i]];
+                work_ += c.size();
+                if (!index.count(c)) return false;
             }
-        }
         return true;
     }
 
     const std::vector<ShrunkFace> &shrunk_;
     const Vector3d com_;
     const double tol_;
-    const std::chrono::steady_clock::time_point deadline_;
+    const uint64_t max_work_;
+    uint64_t work_ = 0;  // points compared and the like, against max_work_
     std::vector<FaceInfo> info_;
     std::vector<uint32_t> by_x_;
 };
@@ -289,14 +291,14 @@ uint64_t choose(uint64_t n, int k) {
 }  // namespace
 
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com, std::chrono::steady_clock::time_point deadline) {
+                                          const Eigen::Vector3d &com, uint64_t max_work) {
     double largest = 0;
     for (const Eigen::Vector3d &v : object.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
     // Far from its origin (beyond kMaxFarness sizes) an object's tolerance
     // would grow towards its own size: no symmetry is looked for there.
     const double tol = 1e-6 * std::max(object.length_scale, largest);
-    if (!(largest <= kMaxFarness * object.length_scale)) return Finder(object, shrunk, com, tol, deadline).identity();
-    return Finder(object, shrunk, com, tol, deadline).find();
+    if (!(largest <= kMaxFarness * object.length_scale)) return Finder(object, shrunk, com, tol, max_work).identity();
+    return Finder(object, shrunk, com, tol, max_work).find();
 }
 
 SetOrbits::SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order)
