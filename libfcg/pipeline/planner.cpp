@@ -16,6 +16,10 @@
 // orientation result cannot tell them apart; the better placement wins as
 // a piece combination does. Convex solids never have such sets.
 //
+// Symmetry: on an object with rotation symmetries (symmetry.cpp) only the
+// set of lowest number in each orbit is evaluated; the other sets of the
+// orbit below the cap count as examined and get its candidate, rotated.
+//
 // Threads: the face sets are shared out by their lexicographic number and
 // the candidates merged back in that order, so any thread count gives the
 // same grasps (a time budget or a progress callback that stops it aside).
@@ -221,6 +225,25 @@ std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shru
     return best;
 }
 
+// The rotations worth looking for before a search that may examine `limit`
+// face sets (none: just the identity). Finding them costs O(F^2) and more:
+// beyond kSymmetrySmallFaces faces they are not looked for in a search
+// capped at few sets (the first grasp comes sooner without) or given less
+// than kSymmetryMinBudget_s, and the points the search for them may compare
+// grow with `limit`. All of it depends on the options only, never the clock.
+std::vector<detail::Rotation> search_rotations(const polyhedron::Polyhedron &object,
+                                               const std::vector<detail::ShrunkFace> &shrunk,
+                                               const detail::Resolved &opt, uint64_t limit) {
+    const uint64_t n = shrunk.size();
+    const bool worth_it = n <= kSymmetrySmallFaces ||
+                          (limit >= kSymmetryMinSetsPerFace2 * n * n &&
+                           (opt.time_budget_s == 0 || opt.time_budget_s >= kSymmetryMinBudget_s));
+    if (!worth_it) return {};
+    const uint64_t sets = std::clamp<uint64_t>(limit, kSymmetryMinWork / kSymmetryWorkPerSet,
+                                               kSymmetryMaxWork / kSymmetryWorkPerSet);
+    return detail::rotation_symmetries(object, shrunk, opt.com, sets * kSymmetryWorkPerSet);
+}
+
 // Faces whose normals are closer than this (rad) count as having one normal:
 // above the ~1e-7 of a mesh stored in floats, far below the 1e-3 within
 // which the mesh reader merges coplanar triangles into one face, so a
@@ -376,20 +399,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     ProgressGate progress(options, t_start, st.face_sets_total, workers);
     // The object's rotations: one set per orbit is evaluated, its images
     // get the rotated candidate and count as examined (symmetry.cpp).
-    // Finding them costs O(F^2) and more: beyond kSymmetrySmallFaces faces
-    // they are not looked for in a search capped at few sets (the first
-    // grasp comes sooner without) or given less than kSymmetryMinBudget_s,
-    // and the points the search for them may compare grow with the sets the
-    // search may examine. All of it depends on the options only.
-    std::vector<detail::Rotation> rotations;
-    const bool worth_it = n <= kSymmetrySmallFaces ||
-                          (limit >= kSymmetryMinSetsPerFace2 * uint64_t(n) * n &&
-                           (opt.time_budget_s == 0 || opt.time_budget_s >= kSymmetryMinBudget_s));
-    if (options.use_symmetry && worth_it) {
-        const uint64_t work = std::clamp<uint64_t>(limit, kSymmetryMinWork / kSymmetryWorkPerSet,
-                                                   kSymmetryMaxWork / kSymmetryWorkPerSet);
-        rotations = detail::rotation_symmetries(object, shrunk, opt.com, work * kSymmetryWorkPerSet);
-    }
+    const std::vector<detail::Rotation> rotations =
+        options.use_symmetry ? search_rotations(object, shrunk, opt, limit) : std::vector<detail::Rotation>{};
     std::optional<detail::SetOrbits> orbits;
     if (rotations.size() > 1) orbits.emplace(rotations, search_order);
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
