@@ -137,7 +137,7 @@ def test_several_clients_under_load_every_request_answered_once_memory_bounded(d
     cube = write_obj(str(tmp_path / "cube.obj"), CUBE)
     here = os.path.dirname(os.path.abspath(__file__))
     rss = []
-    for rnd in range(3):
+    for rnd in range(4):
         procs = [subprocess.Popen([sys.executable, os.path.join(here, "fcgd_client.py"), URL, daemon.suffix,
                                    f"load{rnd}c{i}", "100", "8", cube], stdout=subprocess.PIPE, text=True)
                  for i in range(4)]
@@ -151,9 +151,13 @@ def test_several_clients_under_load_every_request_answered_once_memory_bounded(d
         rss.append(rss_kb(daemon.proc.pid))
         s = daemon.wait_status(lambda s: True)
         assert s.queue_depth <= s.queue_capacity and s.mesh_cache_entries <= s.mesh_cache_capacity
-    # After the first round has warmed caches and allocator pools, more rounds
-    # of the same work must not keep growing the daemon.
-    assert rss[2] - rss[0] < 16 * 1024, f"RSS grew from {rss[0]} kB to {rss[2]} kB"
+    # After two rounds have warmed caches and allocator pools, more rounds of
+    # the same work must not keep growing the daemon. (One round was enough
+    # until the cube's plans got 4x faster with its symmetry: under ASan the
+    # first round then ends before the allocator reaches its steady state,
+    # about 360 MB, which it reaches in the second and keeps within ~1 MB a
+    # round over seven; with every set evaluated it is ~385 MB after one.)
+    assert rss[3] - rss[1] < 16 * 1024, f"RSS grew from {rss[1]} kB to {rss[3]} kB"
 
 
 def test_sigterm_under_load_exits_zero_within_the_bound(tmp_path):

@@ -264,18 +264,31 @@ TEST(Symmetry, CappedSearchesAndThreadCountsToo) {
     }
 }
 
+// The hull of 17 random points on a sphere and their images under a half
+// turn about z: 2 rotations, 64 triangles, some 318,000 orbits of face sets
+// (a minute or so).
+shapes::Mesh half_turn_hull() {
+    std::mt19937 rng(5);
+    std::normal_distribution<double> u(0, 1);
+    std::vector<shapes::Point> pts;
+    for (int i = 0; i < 17; ++i) {
+        const Eigen::Vector3d p = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+        pts.push_back({p.x(), p.y(), p.z()});
+        pts.push_back({-p.x(), -p.y(), p.z()});
+    }
+    return shapes::convex_hull(pts);
+}
+
 TEST(Symmetry, ATimeBudgetStopsTheReducedSearch) {
-    // A 60-gon prism: 120 rotations, 557,845 sets, about 4,600 of them
-    // evaluated in a complete search (about a second here); a 0.05 s budget
-    // stops it,
-    // with what it has seen, verified.
+    // A 0.5 s budget stops the reduced search, whatever the machine (a
+    // sanitizer build included), with what it has seen, verified.
+    const polyhedron::Polyhedron object = test::to_polyhedron(half_turn_hull());
+    ASSERT_LE(object.faces.size(), 64u);  // rotations are looked for whatever the budget
     pipeline::PlanOptions o = test::opts(0.25, 1);
-    o.edge_margin = 0.002;
-    o.time_budget_s = 0.05;
+    o.time_budget_s = 0.5;
     o.threads = 2;
-    const pipeline::PlanResult s =
-        pipeline::plan_grasps(test::to_polyhedron(shapes::prism(regular_polygon(60), 0, 1)), o);
-    EXPECT_EQ(s.stats.symmetry_order, 120u) << "62 faces: looked for whatever the budget";
+    const pipeline::PlanResult s = pipeline::plan_grasps(object, o);
+    EXPECT_EQ(s.stats.symmetry_order, 2u);
     EXPECT_FALSE(s.stats.complete);
     EXPECT_LT(s.stats.face_sets_examined, s.stats.face_sets_total);
     EXPECT_LT(s.stats.face_sets_evaluated, s.stats.face_sets_examined);
