@@ -27,13 +27,6 @@ std::vector<Point> sphere_points(int n, uint32_t seed) {
     return pts;
 }
 
-std::vector<std::array<double, 2>> regular_polygon(int n) {
-    const double pi = std::acos(-1.0);
-    std::vector<std::array<double, 2>> p;
-    for (int i = 0; i < n; ++i) p.push_back({std::cos(2 * pi * i / n), std::sin(2 * pi * i / n)});
-    return p;
-}
-
 }  // namespace
 
 std::vector<Item> corpus(bool quick) {
@@ -41,15 +34,15 @@ std::vector<Item> corpus(bool quick) {
     c.push_back({"tetrahedron", fcg::shapes::tetrahedron(1)});
     c.push_back({"cube", fcg::shapes::cube(1)});
     c.push_back({"octahedron", fcg::shapes::octahedron(1)});
-    c.push_back({"prism-4", fcg::shapes::prism(regular_polygon(4), 0, 1)});  // 6 faces, not a cube
+    c.push_back({"prism-4", fcg::shapes::prism(fcg::shapes::regular_polygon(4), 0, 1)});  // 6 faces, not a cube
     c.push_back({"dodecahedron", fcg::shapes::dodecahedron(1)});
-    c.push_back({"prism-10", fcg::shapes::prism(regular_polygon(10), 0, 1)});
+    c.push_back({"prism-10", fcg::shapes::prism(fcg::shapes::regular_polygon(10), 0, 1)});
     c.push_back({"icosahedron", fcg::shapes::icosahedron(1)});
     c.push_back({"rhombicuboctahedron", fcg::shapes::rhombicuboctahedron(1)});
     if (quick) return c;
-    c.push_back({"prism-20", fcg::shapes::prism(regular_polygon(20), 0, 1)});
-    c.push_back({"prism-40", fcg::shapes::prism(regular_polygon(40), 0, 1)});
-    c.push_back({"prism-100", fcg::shapes::prism(regular_polygon(100), 0, 1)});
+    c.push_back({"prism-20", fcg::shapes::prism(fcg::shapes::regular_polygon(20), 0, 1)});
+    c.push_back({"prism-40", fcg::shapes::prism(fcg::shapes::regular_polygon(40), 0, 1)});
+    c.push_back({"prism-100", fcg::shapes::prism(fcg::shapes::regular_polygon(100), 0, 1)});
     c.push_back({"sphere-hull-20", fcg::shapes::convex_hull(sphere_points(20, 20240601))});
     c.push_back({"sphere-hull-50", fcg::shapes::convex_hull(sphere_points(50, 20240602))});
     c.push_back({"sphere-hull-100", fcg::shapes::convex_hull(sphere_points(100, 20240603))});

@@ -176,6 +176,14 @@ struct Rotation {
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
                                           const Eigen::Vector3d &com, uint64_t max_work = 10000000);
 
+// C(n, k), exactly (each partial product is a binomial coefficient).
+inline uint64_t choose(uint64_t n, int k) {
+    if (n < static_cast<uint64_t>(k)) return 0;
+    uint64_t r = 1;
+    for (int i = 0; i < k; ++i) r = r * (n - i) / (i + 1);
+    return r;
+}
+
 // Face sets as sorted positions in the search order, and the group's action
 // on them. A set's rank is its number in the lexicographic enumeration; the
 // leader of an orbit is its set of lowest rank.

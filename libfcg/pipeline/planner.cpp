@@ -176,8 +176,6 @@ private:
     std::mutex mutex_;
 };
 
-uint64_t choose4(uint64_t n) { return n < 4 ? 0 : n * (n - 1) * (n - 2) * (n - 3) / 24; }
-
 // Better combination of pieces for one face set.
 bool better(const detail::SetGeometry &a, const detail::SetGeometry &b) {
     if ((a.pairing >= 0) != (b.pairing >= 0)) return a.pairing >= 0;
@@ -348,7 +346,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         face_offset[i] = f.offset - f.normal.dot(opt.com);
         face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;
     }
-    st.face_sets_total = choose4(n);
+    st.face_sets_total = detail::choose(n, 4);
 
     // ---- search, on `threads` workers: worker w takes the face sets whose
     // lexicographic number is w modulo the worker count; candidates are

@@ -281,13 +281,6 @@ private:
     std::vector<uint32_t> by_x_;
 };
 
-uint64_t choose(uint64_t n, int k) {
-    if (n < static_cast<uint64_t>(k)) return 0;
-    uint64_t r = 1;
-    for (int i = 0; i < k; ++i) r = r * (n - i) / (i + 1);
-    return r;
-}
-
 }  // namespace
 
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,

@@ -23,12 +23,6 @@ struct Solid {
     size_t rotations;  // of the solid's proper symmetry group
 };
 
-std::vector<std::array<double, 2>> regular_polygon(int n) {
-    std::vector<std::array<double, 2>> p;
-    for (int k = 0; k < n; ++k) p.push_back({std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n)});
-    return p;
-}
-
 std::vector<Solid> solids() {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -42,8 +36,8 @@ std::vector<Solid> solids() {
         {"icosahedron", shapes::icosahedron(1), 60},
         {"rhombicuboctahedron", shapes::rhombicuboctahedron(1), 24},
         {"box", shapes::box({1, 2, 3}, {0.5, -1, 2}), 4},
-        {"prism-5", shapes::prism(regular_polygon(5), 0, 0.7), 10},
-        {"prism-6", shapes::prism(regular_polygon(6), -1, 1), 12},
+        {"prism-5", shapes::prism(shapes::regular_polygon(5), 0, 0.7), 10},
+        {"prism-6", shapes::prism(shapes::regular_polygon(6), -1, 1), 12},
         {"L prism", shapes::prism(shapes::l_shape(), 0, 1), 2},
         {"T prism", shapes::prism(shapes::t_shape(), 0, 1), 2},
         {"U prism", shapes::prism(shapes::u_shape(), 0, 1), 2},
@@ -126,7 +120,7 @@ shapes::Mesh cube_with_a_cut_corner() {
 }
 
 TEST(Symmetry, RanksAreTheEnumerationsNumbersAndImagesCoverEverySetOnce) {
-    const Prepared s = prepare(shapes::prism(regular_polygon(7), 0, 1));  // 9 faces, 14 rotations
+    const Prepared s = prepare(shapes::prism(shapes::regular_polygon(7), 0, 1));  // 9 faces, 14 rotations
     const auto rot = pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com);
     ASSERT_EQ(rot.size(), 14u);
     std::vector<uint32_t> order(s.shrunk.size());

@@ -55,7 +55,7 @@ void print_report_json(const GraspReport &rep) {
     j.key("concurrent_ok").value(static_cast<uint64_t>(s.concurrent_ok));
     j.key("verification_rejected").value(static_cast<uint64_t>(s.verification_rejected));
     j.key("faces_excluded").value(static_cast<uint64_t>(s.faces_excluded));
-    if (s.symmetry_order > 0) {  // 0: not known (a reply of fcgd does not carry it)
+    if (s.symmetry_order > 0) {  // 0: not filled in by whoever built the report
         j.key("face_sets_evaluated").value(static_cast<uint64_t>(s.face_sets_evaluated));
         j.key("symmetry_order").value(static_cast<uint64_t>(s.symmetry_order));
     }

@@ -208,6 +208,13 @@ std::vector<std::array<double, 2>> u_shape() {
     return {{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
 }
 
+std::vector<std::array<double, 2>> regular_polygon(int n) {
+    const double pi = std::acos(-1.0);
+    std::vector<std::array<double, 2>> p;
+    for (int i = 0; i < n; ++i) p.push_back({std::cos(2 * pi * i / n), std::sin(2 * pi * i / n)});
+    return p;
+}
+
 std::vector<std::array<double, 2>> star(int points, double r_out, double r_in) {
     std::vector<std::array<double, 2>> p;
     const double pi = 3.14159265358979323846;

@@ -36,6 +36,8 @@ Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double 
 std::vector<std::array<double, 2>> l_shape();  // L: 2x2 square minus a 1x1 corner
 std::vector<std::array<double, 2>> t_shape();  // T: 3x1 bar on a 1x2 stem, 3 wide, 3 tall
 std::vector<std::array<double, 2>> u_shape();  // U: 3x3 square minus a 1x2 slot from the top
+// Regular n-gon (n >= 3) of circumradius 1, first vertex at (1, 0), counter-clockwise.
+std::vector<std::array<double, 2>> regular_polygon(int n);
 // Star with `points` tips at radius r_out and notches at r_in (< r_out).
 std::vector<std::array<double, 2>> star(int points, double r_out, double r_in);
 // A square frame: [0,3]^2 minus [1,2]^2, from z=0 to z=1 (caps with a hole; genus 1).
