@@ -164,9 +164,10 @@ def test_library_versions(lib):
 
 
 def test_a_python_progress_callback_reports_and_stops_the_search(lib, tmp_path):
-    # A 24-gon prism: 26 faces, 14,950 face sets, seconds of search; the
-    # callback (called from the library's threads, ctypes takes the GIL)
-    # stops it at its second report.
+    # A 24-gon prism: 26 faces, 14,950 face sets, seconds of search over
+    # every set (with its 48 rotations it would be done in 0.04 s, around
+    # the second report); the callback (called from the library's threads,
+    # ctypes takes the GIL) stops it at its second report.
     path = tmp_path / "prism24.obj"
     path.write_text(prism_obj(24))
     obj = ctypes.c_void_p()
@@ -183,6 +184,7 @@ def test_a_python_progress_callback_reports_and_stops_the_search(lib, tmp_path):
     assert po.progress_interval_s == 0.25 and not po.progress
     po.mu = 0.25
     po.threads = 2
+    po.use_symmetry = 0
     po.progress = cb
     po.progress_payload = 1234
     po.progress_interval_s = 0.02
