@@ -39,10 +39,17 @@
 // within eps of each other in x, and the 2-D hull dropped a corner
 // (polygon2.cpp, hullIndices).
 //
-// Not checked, because it does not hold yet: a star prism renumbered (a
-// set returns one grasp type more or less: its caps' convex pieces, equal
-// in size, are ordered by the decomposition), a square frame rotated (Q by
-// 0.012; its caps have a hole), the best epsilon of an icosahedron
+// A star prism, renumbered or rotated: its caps' convex pieces came from
+// ear clipping, which starts at a loop's first corner, so a renumbered
+// mesh could split them otherwise (a set returned one grasp type more or
+// less). They are now cut by the chords of the reflex corners, which turn
+// with the face (polyhedron/reflex_chords.h). A square frame renumbered too.
+//
+// Not checked, because it does not hold yet: a square frame rotated (Q by
+// up to 0.013: four of its walls face +-y with their centroids on one line
+// through c_m, so neither the normals nor the positions fix the frame
+// about that line, and it follows an axis rule of the pose), the best
+// epsilon of an icosahedron
 // renumbered (0.4%: two kinds of face set, one of them four faces whose
 // normals form a regular tetrahedron, tie in Q to 12 digits and differ in
 // epsilon, concurrent 0.1335 against 0.1310; which kind is among the best
@@ -136,6 +143,7 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
             {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
             {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
             {"T prism", shapes::prism(shapes::t_shape(), 0, 1)},
+            {"star prism", shapes::prism(shapes::star(5, 1.0, 0.45), 0, 0.5)},
             {"regular tetrahedron", shapes::tetrahedron(1)},
             {"octahedron", shapes::octahedron(1)},
             {"flat box", shapes::box({4, 4, 0.5}, {0, 0, 0})}};
@@ -144,7 +152,10 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
 }  // namespace
 
 TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
-    for (const auto &[name, m] : solids()) {
+    auto all = solids();
+    // Its pose still moves some Q (the file's header says why).
+    all.emplace_back("square frame", shapes::frame());
+    for (const auto &[name, m] : all) {
         const Answer base = plan(m, 6);
         for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), name + " renumbered");
     }
