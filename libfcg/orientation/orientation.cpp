@@ -19,11 +19,11 @@ OrientationResult evaluate_in_frame(const Quad &n, double alpha, const Represent
 }  // namespace
 
 OrientationResult evaluate_orientation(const Quad &normals, double mu, const RepresentativeOptions &opt,
-                                       const Quad *positions) {
+                                       const Quad *positions, const Quad *axes) {
     const double alpha = friction_half_angle(mu);
     const Quad world = validated_normals(normals);
     int from = -1;
-    const Eigen::Matrix3d f = set_frame(world, from, positions);
+    const Eigen::Matrix3d f = set_frame(world, from, positions, axes);
     Quad local;
     for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();
     // Exact where the frame makes it so: n_0 is e1, and the normal e2 came

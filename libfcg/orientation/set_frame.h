@@ -13,8 +13,9 @@ namespace fcg::orientation {
 // Columns e1, e2, e3 (a rotation). `from`: the index e2 came from, or -1
 // when every direction is parallel to d_0. Then the directions say nothing
 // about e2: it goes towards the first of `hints` (if given) with a part
-// orthogonal to d_0 longer than 1e-6, and is otherwise any_orthogonal(d_0),
-// which does not turn with the set.
-Eigen::Matrix3d set_frame(const Quad &d, int &from, const Quad *hints = nullptr);
+// orthogonal to d_0 longer than 1e-6, failing that towards the first such
+// of `more_hints`, and is otherwise any_orthogonal(d_0), which does not
+// turn with the set.
+Eigen::Matrix3d set_frame(const Quad &d, int &from, const Quad *hints = nullptr, const Quad *more_hints = nullptr);
 
 }  // namespace fcg::orientation

@@ -52,6 +52,13 @@ struct ShrunkFace {
     std::vector<geometry::Polygon3> pieces;
     std::vector<double> areas;
     Eigen::Vector3d centroid{0, 0, 0};  // of the pieces together (area centroid)
+    // The pieces' major axis of area about the centroid (unit, in the plane),
+    // towards the side where the area's third moment along it is positive;
+    // zero when the two in-plane moments are within 1e-6 of each other (a
+    // square, a regular polygon). Where the third moment is below 1e-6 of its
+    // scale (a rectangle) the sign is the eigen-solver's. Turns the
+    // orientation stage's frame when neither normals nor positions can.
+    Eigen::Vector3d axis{0, 0, 0};
 };
 // Pieces that vanish are dropped; faces left without a piece are not returned
 // (excluded counts them).

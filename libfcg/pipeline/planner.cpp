@@ -281,7 +281,8 @@ Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const o
 std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
                                         const std::vector<detail::ShrunkFace> &shrunk,
                                         const std::array<uint32_t, 4> &slots, const orientation::Quad &normals,
-                                        const orientation::Quad &positions, const orientation::OrientationResult &o,
+                                        const orientation::Quad &positions, const orientation::Quad &axes,
+                                        const orientation::OrientationResult &o,
                                         double mu, const detail::Geometry &g, double &t_orient, double &t_pos,
                                         double &t_qual) {
     std::optional<SetChoice> best;
@@ -292,14 +293,14 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
         const orientation::OrientationResult *oa = &o;
         if (alt != slots) {
             // Bit-equal normals give the same orientation result. Otherwise
-            // it is computed again, with the positions in the first
+            // it is computed again, with the positions and axes in the first
             // placement's order: normals on one line then get its frame, as
             // bit-equal ones do.
             orientation::Quad na;
             for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
             if (na != normals) {
                 const auto t0 = Clock::now();
-                o_alt = orientation::evaluate_orientation(na, mu, {}, &positions);
+                o_alt = orientation::evaluate_orientation(na, mu, {}, &positions, &axes);
                 t_orient += since(t0);
                 if (!o_alt->accepted) continue;
                 oa = &*o_alt;
@@ -370,7 +371,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         std::array<uint32_t, 4> slots{search_order[at[0]], search_order[at[1]], search_order[at[2]],
                                       search_order[at[3]]};
         std::sort(slots.begin(), slots.end());  // face order on ties of the canonical order
-        orientation::Quad normals, positions;
+        orientation::Quad normals, positions, axes;
         for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
         {
             std::array<double, 4> area, offset;
@@ -385,14 +386,17 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                 slots[i] = s0[perm[i]];
                 normals[i] = object.faces[shrunk[slots[i]].face].normal;
                 positions[i] = where[perm[i]];
+                axes[i] = shrunk[slots[i]].axis;
             }
         }
         const auto t0 = Clock::now();
-        const orientation::OrientationResult o = orientation::evaluate_orientation(normals, opt.mu, {}, &positions);
+        const orientation::OrientationResult o =
+            orientation::evaluate_orientation(normals, opt.mu, {}, &positions, &axes);
         L.t_orient += since(t0);
         oriented = o.accepted;
         if (!o.accepted) return std::nullopt;
-        return best_placement(object, shrunk, slots, normals, positions, o, opt.mu, g, L.t_orient, L.t_pos, L.t_qual);
+        return best_placement(object, shrunk, slots, normals, positions, axes, o, opt.mu, g, L.t_orient, L.t_pos,
+                              L.t_qual);
     };
     ProgressGate progress(options, t_start, st.face_sets_total, workers);
     // The object's rotations: one set per orbit is evaluated, its images

@@ -3,7 +3,10 @@
 // away from every edge of the piece. Pieces that vanish are dropped.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <string>
+
+#include <Eigen/Eigenvalues>
 
 #include "common/error.h"
 #include "common/text.h"
@@ -140,6 +143,45 @@ std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron
     return shown;
 }
 
+namespace {
+
+// ShrunkFace::axis of convex pieces about `c`, by fans of triangles:
+// over a triangle (a, b, d) from c, the integral of x x^T is
+// A/12 (aa^T + bb^T + dd^T + ss^T) with s = a + b + d, and that of
+// (w . x)^3 is A/10 times the sum of all degree-3 monomials of the
+// corners' w-coordinates.
+Eigen::Vector3d principal_axis(const std::vector<geometry::Polygon3> &pieces, const Eigen::Vector3d &c) {
+    Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+    double area = 0;
+    for (const auto &piece : pieces)
+        for (size_t k = 1; k + 1 < piece.points.size(); ++k) {
+            const Eigen::Vector3d a = piece.points[0] - c, b = piece.points[k] - c, d = piece.points[k + 1] - c;
+            const double A = 0.5 * (b - a).cross(d - a).norm();
+            const Eigen::Vector3d s = a + b + d;
+            second += A / 12 * (a * a.transpose() + b * b.transpose() + d * d.transpose() + s * s.transpose());
+            area += A;
+        }
+    if (!(area > 0)) return Eigen::Vector3d::Zero();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(second);
+    const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending: ~0 along the normal
+    if (!(lambda[2] - lambda[1] > 1e-6 * lambda[2])) return Eigen::Vector3d::Zero();
+    Eigen::Vector3d w = eig.eigenvectors().col(2).normalized();
+    double third = 0;
+    for (const auto &piece : pieces)
+        for (size_t k = 1; k + 1 < piece.points.size(); ++k) {
+            const Eigen::Vector3d a = piece.points[0] - c, b = piece.points[k] - c, d = piece.points[k + 1] - c;
+            const double A = 0.5 * (b - a).cross(d - a).norm();
+            const double x = w.dot(a), y = w.dot(b), z = w.dot(d);
+            third += A / 10 * (x * x * x + y * y * y + z * z * z + x * x * (y + z) + y * y * (x + z) +
+                               z * z * (x + y) + x * y * z);
+        }
+    const double scale = area * std::pow(lambda[2] / area, 1.5);
+    if (third < -1e-6 * scale) w = -w;
+    return w;
+}
+
+}  // namespace
+
 bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
                     const Eigen::Vector3d &p, double tol) {
     const size_t n = loop.size();
@@ -180,6 +222,7 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
             continue;
         }
         sf.centroid = area > 0 ? Eigen::Vector3d(moment / area) : sf.pieces.front().points.front();
+        sf.axis = principal_axis(sf.pieces, sf.centroid);
         result.push_back(std::move(sf));
     }
     return result;

@@ -16,6 +16,14 @@
 namespace fcg::orientation {
 namespace {
 
+// A rotation from a random unit quaternion, as the pipeline's pose test
+// makes them (one distribution per test keeps each test's sequence).
+Eigen::Matrix3d random_rotation(std::mt19937 &rng, std::normal_distribution<double> &gauss) {
+    Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+    q.normalize();
+    return q.toRotationMatrix();
+}
+
 const Quad kCubeSides{Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)};
 const Quad kTetra{Vec3(1, 1, 1).normalized(), Vec3(1, -1, -1).normalized(), Vec3(-1, 1, -1).normalized(),
                   Vec3(-1, -1, 1).normalized()};
@@ -203,9 +211,7 @@ TEST(Orientation, TwoFacesWithOneNormalTurnWithTheSet) {
         std::mt19937 qrng(5);
         std::normal_distribution<double> gauss;
         for (int trial = 0; trial < 30; ++trial) {
-            Eigen::Quaterniond q(gauss(qrng), gauss(qrng), gauss(qrng), gauss(qrng));
-            q.normalize();
-            const Eigen::Matrix3d R = q.toRotationMatrix();
+            const Eigen::Matrix3d R = random_rotation(qrng, gauss);
             Quad m;
             for (int i = 0; i < 4; ++i) m[i] = R * sets[s][i];
             const OrientationResult r = evaluate_orientation(m, 0.25);
@@ -217,37 +223,55 @@ TEST(Orientation, TwoFacesWithOneNormalTurnWithTheSet) {
     }
 }
 
+// Normals `n` on one line, with positions `p` and optional face axes `a`:
+// the result turns with 30 random rotations (seed), to 1e-12. Returns how
+// far it moves without the last hint given (the axes, or else the
+// positions), which the hint must have been needed for.
+double moved_without_last_hint(const Quad &n, const Quad &p, const Quad *a, uint32_t seed) {
+    const OrientationResult base = evaluate_orientation(n, 0.25, {}, &p, a);
+    EXPECT_TRUE(base.accepted) << base.reason;
+    std::mt19937 qrng(seed);
+    std::normal_distribution<double> gauss;
+    double moved_without = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        const Eigen::Matrix3d R = random_rotation(qrng, gauss);
+        Quad m, mp, ma;
+        for (int i = 0; i < 4; ++i) m[i] = R * n[i], mp[i] = R * p[i], ma[i] = a ? Vec3(R * (*a)[i]) : Vec3::Zero();
+        const OrientationResult r = evaluate_orientation(m, 0.25, {}, &mp, a ? &ma : nullptr);
+        EXPECT_TRUE(r.accepted) << "trial " << trial << ": " << r.reason;
+        EXPECT_NEAR(r.q3, base.q3, 1e-12) << "trial " << trial;
+        for (int i = 0; i < 4; ++i)
+            EXPECT_LT((r.n_f[i] - R * base.n_f[i]).norm(), 1e-12) << "trial " << trial << " finger " << i;
+        const OrientationResult blind = a ? evaluate_orientation(m, 0.25, {}, &mp) : evaluate_orientation(m, 0.25);
+        for (int i = 0; i < 4; ++i) moved_without = std::max(moved_without, (blind.n_f[i] - R * base.n_f[i]).norm());
+    }
+    return moved_without;
+}
+
+const Quad kOnOneLine{Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(-1, 0, 0)};
+
 // Normals on one line (a U channel's four walls) fit every rotation about
 // it alike; with the faces' positions the stage's frame takes its second
 // axis from them, so the result turns with the set. Without positions it
 // follows an axis rule of the pose, which is what this test must not see.
 TEST(Orientation, NormalsOnOneLineTurnWithTheFacesPositions) {
-    const Quad n{Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(-1, 0, 0)};
     const Quad p{Vec3(-0.5, 0.1, 0), Vec3(0.2, 0.2, 0), Vec3(-0.2, 0.2, 0), Vec3(0.5, 0.1, 0)};
-    const OrientationResult base = evaluate_orientation(n, 0.25, {}, &p);
-    ASSERT_TRUE(base.accepted) << base.reason;
-    std::mt19937 qrng(5);
-    std::normal_distribution<double> gauss;
-    double moved_without = 0;
-    for (int trial = 0; trial < 30; ++trial) {
-        Eigen::Quaterniond q(gauss(qrng), gauss(qrng), gauss(qrng), gauss(qrng));
-        q.normalize();
-        const Eigen::Matrix3d R = q.toRotationMatrix();
-        Quad m, mp;
-        for (int i = 0; i < 4; ++i) m[i] = R * n[i], mp[i] = R * p[i];
-        const OrientationResult r = evaluate_orientation(m, 0.25, {}, &mp);
-        ASSERT_TRUE(r.accepted) << "trial " << trial << ": " << r.reason;
-        EXPECT_NEAR(r.q3, base.q3, 1e-12) << "trial " << trial;
-        for (int i = 0; i < 4; ++i)
-            EXPECT_LT((r.n_f[i] - R * base.n_f[i]).norm(), 1e-12) << "trial " << trial << " finger " << i;
-        const OrientationResult blind = evaluate_orientation(m, 0.25);
-        for (int i = 0; i < 4; ++i) moved_without = std::max(moved_without, (blind.n_f[i] - R * base.n_f[i]).norm());
-    }
-    EXPECT_GT(moved_without, 1e-3) << "without positions the poses should differ, or this test shows nothing";
+    EXPECT_GT(moved_without_last_hint(kOnOneLine, p, nullptr, 5), 1e-3)
+        << "without positions the poses should differ, or this test shows nothing";
     // Positions on the line itself say nothing either: the axis rule again,
     // and still a valid result.
     const Quad on_line{Vec3(-0.5, 0, 0), Vec3(0.2, 0, 0), Vec3(-0.2, 0, 0), Vec3(0.5, 0, 0)};
-    EXPECT_TRUE(evaluate_orientation(n, 0.25, {}, &on_line).accepted);
+    EXPECT_TRUE(evaluate_orientation(kOnOneLine, 0.25, {}, &on_line).accepted);
+}
+
+// Positions on the line too (a square frame's four walls facing +-y,
+// centred on one line through c_m): the faces' axes in their planes turn
+// the frame. The first face has none (a square): the second's is taken.
+TEST(Orientation, PositionsOnTheLineLeaveTheFrameToTheFacesAxes) {
+    const Quad p{Vec3(-0.5, 0, 0), Vec3(0.2, 0, 0), Vec3(-0.2, 0, 0), Vec3(0.5, 0, 0)};
+    const Quad axes{Vec3(0, 0, 0), Vec3(0, 0.6, 0.8), Vec3(0, 0.6, 0.8), Vec3(0, 1, 0)};
+    EXPECT_GT(moved_without_last_hint(kOnOneLine, p, &axes, 6), 1e-3)
+        << "without axes the poses should differ, or this test shows nothing";
 }
 
 // Near-ties are not left to rounding: perturbing the cube's side normals by

@@ -43,13 +43,15 @@
 // ear clipping, which starts at a loop's first corner, so a renumbered
 // mesh could split them otherwise (a set returned one grasp type more or
 // less). They are now cut by the chords of the reflex corners, which turn
-// with the face (polyhedron/reflex_chords.h). A square frame renumbered too.
+// with the face (polyhedron/reflex_chords.h).
 //
-// Not checked, because it does not hold yet: a square frame rotated (Q by
-// up to 0.013: four of its walls face +-y with their centroids on one line
-// through c_m, so neither the normals nor the positions fix the frame
-// about that line, and it follows an axis rule of the pose), the best
-// epsilon of an icosahedron
+// A square frame rotated: four of its walls face +-y with their centroids
+// on one line through c_m, so neither the normals nor the positions fix the
+// frame about that line, and it followed an axis rule of the pose (Q by up
+// to 0.013 of 0.20). The faces' major axes of area (ShrunkFace::axis) now
+// turn it.
+//
+// Not checked, because it does not hold yet: the best epsilon of an icosahedron
 // renumbered (0.4%: two kinds of face set, one of them four faces whose
 // normals form a regular tetrahedron, tie in Q to 12 digits and differ in
 // epsilon, concurrent 0.1335 against 0.1310; which kind is among the best
@@ -144,6 +146,7 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
             {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
             {"T prism", shapes::prism(shapes::t_shape(), 0, 1)},
             {"star prism", shapes::prism(shapes::star(5, 1.0, 0.45), 0, 0.5)},
+            {"square frame", shapes::frame()},
             {"regular tetrahedron", shapes::tetrahedron(1)},
             {"octahedron", shapes::octahedron(1)},
             {"flat box", shapes::box({4, 4, 0.5}, {0, 0, 0})}};
@@ -152,10 +155,7 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
 }  // namespace
 
 TEST(Invariance, FaceNumberingDoesNotChangeTheGrasps) {
-    auto all = solids();
-    // Its pose still moves some Q (the file's header says why).
-    all.emplace_back("square frame", shapes::frame());
-    for (const auto &[name, m] : all) {
+    for (const auto &[name, m] : solids()) {
         const Answer base = plan(m, 6);
         for (uint32_t seed : {1u, 2u, 3u}) expect_same(base, plan(shuffled(m, seed), 6), name + " renumbered");
     }
