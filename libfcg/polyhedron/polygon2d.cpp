@@ -22,6 +22,105 @@ double turn(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vec
     return orient(a, b, c) / len;  // signed distance of b from line a-c, up to sign
 }
 
+bool segments_cross(const Eigen::Vector2d &p1, const Eigen::Vector2d &p2, const Eigen::Vector2d &q1,
+                    const Eigen::Vector2d &q2) {
+    const double d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2);
+    const double d3 = orient(p1, p2, q1), d4 = orient(p1, p2, q2);
+    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+bool inside_triangle(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                     const Eigen::Vector2d &c) {
+    return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
+}
+
+// A polygon vertex: its position and the id of the original point, which
+// bridged-in holes duplicate.
+struct PVert {
+    Eigen::Vector2d p;
+    uint32_t id;
+};
+
+// Join the holes into the outer loop with bridges (rightmost hole first).
+bool bridge_holes(std::vector<PVert> &poly, std::vector<std::vector<PVert>> holes) {
+    std::sort(holes.begin(), holes.end(), [](const auto &a, const auto &b) {
+        auto mx = [](const std::vector<PVert> &h) {
+            double m = -INFINITY;
+            for (const auto &v : h) m = std::max(m, v.p.x());
+            return m;
+        };
+        return mx(a) > mx(b);
+    });
+    for (std::size_t hi = 0; hi < holes.size(); ++hi) {
+        const std::vector<PVert> &hole = holes[hi];
+        std::size_t hm = 0;
+        for (std::size_t i = 1; i < hole.size(); ++i)
+            if (hole[i].p.x() > hole[hm].p.x()) hm = i;
+        const Eigen::Vector2d m = hole[hm].p;
+        // The nearest polygon vertex that m sees: no polygon or hole edge crosses the bridge.
+        std::size_t best = poly.size();
+        double best_d = INFINITY;
+        for (std::size_t i = 0; i < poly.size(); ++i) {
+            const double d = (poly[i].p - m).squaredNorm();
+            if (d >= best_d) continue;
+            bool blocked = false;
+            for (std::size_t j = 0; j < poly.size() && !blocked; ++j)
+                blocked = segments_cross(m, poly[i].p, poly[j].p, poly[(j + 1) % poly.size()].p);
+            // The holes not bridged in yet block it too (this one included).
+            for (std::size_t k = hi; k < holes.size() && !blocked; ++k)
+                for (std::size_t j = 0; j < holes[k].size() && !blocked; ++j)
+                    blocked = segments_cross(m, poly[i].p, holes[k][j].p, holes[k][(j + 1) % holes[k].size()].p);
+            if (!blocked) { best = i; best_d = d; }
+        }
+        if (best == poly.size()) return false;
+        std::vector<PVert> merged(poly.begin(), poly.begin() + best + 1);
+        for (std::size_t k = 0; k <= hole.size(); ++k) merged.push_back(hole[(hm + k) % hole.size()]);
+        merged.push_back(poly[best]);
+        merged.insert(merged.end(), poly.begin() + best + 1, poly.end());
+        poly.swap(merged);
+    }
+    return true;
+}
+
+// Ear clipping of a (weakly) simple counter-clockwise polygon; triangles as
+// indices into poly.
+bool ear_clip(const std::vector<PVert> &poly, std::vector<std::array<uint32_t, 3>> &out) {
+    std::vector<uint32_t> idx(poly.size());
+    std::iota(idx.begin(), idx.end(), 0u);
+    std::size_t guard = 0;
+    while (idx.size() > 3) {
+        bool clipped = false;
+        for (std::size_t i = 0; i < idx.size() && !clipped; ++i) {
+            const uint32_t a = idx[(i + idx.size() - 1) % idx.size()], b = idx[i], c = idx[(i + 1) % idx.size()];
+            if (orient(poly[a].p, poly[b].p, poly[c].p) <= 0) continue;  // reflex or flat: not an ear
+            bool empty = true;
+            for (uint32_t j : idx) {
+                if (j == a || j == b || j == c) continue;
+                if (poly[j].id == poly[a].id || poly[j].id == poly[b].id || poly[j].id == poly[c].id) continue;
+                if (inside_triangle(poly[j].p, poly[a].p, poly[b].p, poly[c].p)) { empty = false; break; }
+            }
+            if (!empty) continue;
+            out.push_back({a, b, c});
+            idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(i));
+            clipped = true;
+        }
+        if (!clipped) {
+            // Only flat (collinear) corners are left, or numerics failed.
+            if (++guard > 2) return false;
+            for (std::size_t i = 0; i < idx.size(); ++i) {
+                const uint32_t a = idx[(i + idx.size() - 1) % idx.size()], b = idx[i], c = idx[(i + 1) % idx.size()];
+                if (std::abs(orient(poly[a].p, poly[b].p, poly[c].p)) == 0) {
+                    idx.erase(idx.begin() + static_cast<std::ptrdiff_t>(i));
+                    break;
+                }
+            }
+        }
+    }
+    if (idx.size() == 3 && orient(poly[idx[0]].p, poly[idx[1]].p, poly[idx[2]].p) > 0)
+        out.push_back({idx[0], idx[1], idx[2]});
+    return true;
+}
+
 // Hertel–Mehlhorn: drop diagonals while both ends stay convex. Pieces are
 // cycles of point ids; `pts` maps ids to positions.
 std::vector<std::vector<uint32_t>> hertel_mehlhorn(std::vector<std::vector<uint32_t>> pieces,
@@ -104,12 +203,41 @@ std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Lo
                                         const std::vector<Eigen::Vector2d> &fallback_points,
                                         const std::vector<std::array<uint32_t, 3>> &fallback_triangles) {
     if (auto cells = reflex_chord_split(outer, holes, tolerance)) return std::move(*cells);
-    // Rounding left the chords' arrangement inconsistent: the face's own
-    // triangles, merged (they follow the mesh's triangulation, not the face).
-    const std::vector<Eigen::Vector2d> &pts = fallback_points;
+    // Chords that cross (a plate with several holes, castellated outlines)
+    // would dice the face into many small cells, or rounding left the
+    // arrangement inconsistent: ear clipping and Hertel–Mehlhorn, which
+    // depend on the loops' starts and the 2-D frame.
+    std::vector<Eigen::Vector2d> pts;
+    std::vector<PVert> poly;
+    for (const auto &p : outer) { poly.push_back({p, static_cast<uint32_t>(pts.size())}); pts.push_back(p); }
+    std::vector<std::vector<PVert>> hv;
+    for (const auto &h : holes) {
+        hv.emplace_back();
+        for (const auto &p : h) { hv.back().push_back({p, static_cast<uint32_t>(pts.size())}); pts.push_back(p); }
+    }
+    // Hertel–Mehlhorn keeps the triangulation's diagonals it cannot drop, so
+    // the triangulation decides how many pieces remain (an L needs its
+    // diagonal from the reflex corner). Ear clipping from a few different
+    // starting corners and keeping the fewest pieces finds it in practice.
     std::vector<std::vector<uint32_t>> pieces;
-    for (const auto &t : fallback_triangles) pieces.push_back({t[0], t[1], t[2]});
-    pieces = hertel_mehlhorn(std::move(pieces), pts, tolerance);
+    if (bridge_holes(poly, hv)) {
+        const std::size_t tries = std::min<std::size_t>(poly.size(), 16);
+        for (std::size_t start = 0; start < tries; ++start) {
+            std::vector<PVert> rotated(poly.begin() + static_cast<std::ptrdiff_t>(start), poly.end());
+            rotated.insert(rotated.end(), poly.begin(), poly.begin() + static_cast<std::ptrdiff_t>(start));
+            std::vector<std::array<uint32_t, 3>> tris;
+            if (!ear_clip(rotated, tris)) continue;
+            std::vector<std::vector<uint32_t>> tri_pieces;
+            for (const auto &t : tris) tri_pieces.push_back({rotated[t[0]].id, rotated[t[1]].id, rotated[t[2]].id});
+            auto merged = hertel_mehlhorn(std::move(tri_pieces), pts, tolerance);
+            if (pieces.empty() || merged.size() < pieces.size()) pieces = std::move(merged);
+        }
+    }
+    if (pieces.empty()) {
+        pts = fallback_points;
+        for (const auto &t : fallback_triangles) pieces.push_back({t[0], t[1], t[2]});
+        pieces = hertel_mehlhorn(std::move(pieces), pts, tolerance);
+    }
     std::vector<Loop2> out;
     for (const auto &piece : pieces) {
         Loop2 loop;

@@ -23,10 +23,11 @@ bool is_convex(const Loop2 &loop, double tolerance);
 
 // Split a polygon (counter-clockwise outer loop, clockwise holes) into convex
 // pieces, counter-clockwise loops of points: by the chords of its reflex
-// corners (reflex_chords.h), which turn with the face. Should rounding leave
-// those inconsistent, `fallback_triangles` (a valid triangulation of the
-// same region over `fallback_points`, e.g. the mesh's own triangles) merged
-// by Hertel–Mehlhorn (at most four times the fewest pieces).
+// corners (reflex_chords.h), which turn with the face, when they do not
+// cross. Otherwise ear-clipping triangulation with holes bridged in, then
+// Hertel–Mehlhorn merging (at most four times the fewest pieces); when ear
+// clipping fails too, `fallback_triangles` (a valid triangulation of the
+// same region over `fallback_points`, e.g. the mesh's own triangles) merged.
 std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Loop2> &holes,
                                         double tolerance, const std::vector<Eigen::Vector2d> &fallback_points,
                                         const std::vector<std::array<uint32_t, 3>> &fallback_triangles);

@@ -65,7 +65,7 @@ struct Chord {
     int from, to;
     V2 o, d;  // from's point, unit direction
     double len;
-    std::vector<std::pair<double, int>> mids;  // crossings and touching chord ends: (distance from o, point)
+    std::vector<std::pair<double, int>> mids;  // chord ends on it: (distance from o, point)
 };
 
 }  // namespace
@@ -137,7 +137,7 @@ std::optional<std::vector<Loop2>> reflex_chord_split(const Loop2 &outer, const s
         chords.push_back(Chord{v, to, b, (pts[to] - b) / len, len, {}});
     }
 
-    // ---- where chords cross, or one ends on another.
+    // ---- where one chord ends on another, or two share a line.
     for (size_t i = 0; i < chords.size(); ++i)
         for (size_t j = i + 1; j < chords.size(); ++j) {
             Chord &A = chords[i], &B = chords[j];
@@ -160,10 +160,7 @@ std::optional<std::vector<Loop2>> reflex_chord_split(const Loop2 &outer, const s
             } else if (b_end) {
                 touch(A, s <= tol ? B.from : B.to);
             } else {
-                const int x = static_cast<int>(pts.size());
-                pts.push_back(A.o + t * A.d);
-                A.mids.emplace_back(t, x);
-                B.mids.emplace_back(s, x);
+                return std::nullopt;  // chords that cross: see the header
             }
         }
 

@@ -1,11 +1,14 @@
 // The convex split of faces with holes or reflex corners
 // (polyhedron/reflex_chords.h): known splits, the cells' properties on
 // random polygons with holes (convex, counter-clockwise, tiling the polygon
-// once, checked at sample points), and that a turned, moved polygon whose
-// loops start elsewhere and whose holes come in another order gets the same
-// cells, turned and moved.
+// once, checked at sample points; ear clipping's pieces too where chords
+// cross), that a turned, moved polygon whose loops start elsewhere and whose
+// holes come in another order gets the same cells, turned and moved, and
+// that crossing chords (a plate with four holes) leave the face to ear
+// clipping, which keeps large pieces.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -183,41 +186,50 @@ TEST(ReflexChords, APlusSplitsIntoItsCentreAndFourArms) {
     for (double a : areas(cells)) EXPECT_NEAR(a, 1.0, 1e-12);
 }
 
-// Star-shaped outlines of 5 to 24 corners with up to three holes; many of
-// them have chords that cross.
+// Star-shaped outlines of 5 to 24 corners with up to three holes. Where
+// chords cross there is no chord split, and convex_decomposition's ear
+// clipping is checked the same way. Ear clipping finds no triangulation of
+// a few polygons with several holes (no ear left after bridging); the
+// planner then has the mesh's own triangles, which these polygons lack, so
+// those are counted, not checked.
 TEST(ReflexChords, RandomPolygonsWithHolesAreTiledByConvexCells) {
     std::mt19937 rng(20261216);
-    int with_crossings = 0;
-    for (int k = 0; k < 200; ++k) {
+    int split_by_chords = 0, crossing = 0, ear_clipping_failed = 0;
+    for (int k = 0; k < 300; ++k) {
         Loop2 outer;
         std::vector<Loop2> holes;
-        random_polygon(rng, 5 + k % 20, k % 4, outer, holes);
+        random_polygon(rng, 5 + k % 20, k % 3 == 0 ? 0 : k % 4, outer, holes);
         const std::string what = "polygon " + std::to_string(k);
         const auto cells = reflex_chord_split(outer, holes, kTol);
-        ASSERT_TRUE(cells.has_value()) << what;
-        expect_tiling(outer, holes, *cells, rng, what);
-        int reflex = 0;
-        auto count_reflex = [&](const Loop2 &l) {
-            for (size_t i = 0; i < l.size(); ++i) {
-                const V2 e1 = l[i] - l[(i + l.size() - 1) % l.size()], e2 = l[(i + 1) % l.size()] - l[i];
-                reflex += e1.x() * e2.y() - e1.y() * e2.x() < 0;
+        if (cells) {
+            ++split_by_chords;
+            expect_tiling(outer, holes, *cells, rng, what);
+        } else {
+            ++crossing;
+            const auto pieces = convex_decomposition(outer, holes, kTol, {}, {});
+            if (pieces.empty()) {
+                EXPECT_GE(holes.size(), 2u) << what;
+                ++ear_clipping_failed;
+                continue;
             }
-        };
-        count_reflex(outer);
-        for (const Loop2 &h : holes) count_reflex(h);
-        // Without crossings each chord adds one cell.
-        if (static_cast<int>(cells->size()) > reflex + 1) ++with_crossings;
+            expect_tiling(outer, holes, pieces, rng, what + " (ear clipping)");
+        }
     }
-    EXPECT_GT(with_crossings, 10) << "the corpus should have chords that cross";
+    EXPECT_GT(split_by_chords, 50);
+    EXPECT_GT(crossing, 50);
+    EXPECT_LE(ear_clipping_failed, 10) << "of " << crossing;
+    std::printf("chord splits %d, crossing chords %d, ear clipping found nothing for %d\n", split_by_chords, crossing,
+                ear_clipping_failed);
 }
 
 TEST(ReflexChords, TurnedMovedAndRenumberedPolygonsGetTheSameCells) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(0, 1);
-    for (int k = 0; k < 100; ++k) {
+    int compared = 0;
+    for (int k = 0; k < 200; ++k) {
         Loop2 outer;
         std::vector<Loop2> holes;
-        random_polygon(rng, 6 + k % 15, k % 4, outer, holes);
+        random_polygon(rng, 6 + k % 15, k % 3 == 0 ? 0 : k % 4, outer, holes);
         const double a = 2 * M_PI * u(rng);
         const Eigen::Rotation2Dd R(a);
         const V2 t(10 * u(rng) - 5, 10 * u(rng) - 5);
@@ -232,7 +244,9 @@ TEST(ReflexChords, TurnedMovedAndRenumberedPolygonsGetTheSameCells) {
         for (const Loop2 &h : holes) holes2.push_back(moved(h));
         std::reverse(holes2.begin(), holes2.end());
         const auto c1 = reflex_chord_split(outer, holes, kTol), c2 = reflex_chord_split(outer2, holes2, kTol);
-        ASSERT_TRUE(c1 && c2);
+        ASSERT_EQ(c1.has_value(), c2.has_value()) << "polygon " << k << ": chords cross in one pose only";
+        if (!c1) continue;
+        ++compared;
         ASSERT_EQ(c1->size(), c2->size()) << "polygon " << k;
         std::vector<bool> used(c2->size(), false);
         for (const Loop2 &c : *c1) {
@@ -249,12 +263,12 @@ TEST(ReflexChords, TurnedMovedAndRenumberedPolygonsGetTheSameCells) {
             EXPECT_TRUE(found) << "polygon " << k << ": a cell has no turned copy";
         }
     }
+    EXPECT_GT(compared, 50);
 }
 
 // Should the chords come out inconsistent (here: a "hole" outside the
-// outline, whose corners' rays meet nothing), the mesh's own triangles,
-// merged, are the pieces.
-TEST(ReflexChords, AnInconsistentArrangementFallsBackToTheMeshTriangles) {
+// outline, whose corners' rays meet nothing), another split gives the pieces.
+TEST(ReflexChords, AnInconsistentArrangementFallsBackToAnotherSplit) {
     const Loop2 outer = loop({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
     const Loop2 far_hole = loop({{10, 10}, {10, 11}, {11, 11}, {11, 10}});
     EXPECT_FALSE(reflex_chord_split(outer, {far_hole}, kTol).has_value());
@@ -264,4 +278,21 @@ TEST(ReflexChords, AnInconsistentArrangementFallsBackToTheMeshTriangles) {
     std::mt19937 rng(3);
     expect_tiling(outer, {}, pieces, rng, "fallback");
     EXPECT_LE(pieces.size(), 3u);
+}
+
+TEST(ReflexChords, CrossingChordsLeaveAPlateWithHolesToEarClipping) {
+    const Loop2 outer = loop({{0, 0}, {100, 0}, {100, 60}, {0, 60}});
+    std::vector<Loop2> holes;
+    for (const V2 &c : {V2(20, 15), V2(80, 15), V2(20, 45), V2(80, 45)}) {
+        Loop2 h;
+        for (int i = 31; i >= 0; --i) h.push_back(c + 4 * V2(std::cos(2 * M_PI * i / 32), std::sin(2 * M_PI * i / 32)));
+        holes.push_back(h);
+    }
+    EXPECT_FALSE(reflex_chord_split(outer, holes, kTol).has_value());  // its chords' cells: 787, the largest 39
+    const auto pieces = convex_decomposition(outer, holes, kTol, {}, {});
+    std::mt19937 rng(4);
+    expect_tiling(outer, holes, pieces, rng, "plate");
+    double largest = 0;
+    for (double a : areas(pieces)) largest = std::max(largest, a);
+    EXPECT_GT(largest, 500.0);  // of 5800
 }
