@@ -52,11 +52,13 @@ struct ShrunkFace {
     std::vector<geometry::Polygon3> pieces;
     std::vector<double> areas;
     Eigen::Vector3d centroid{0, 0, 0};  // of the pieces together (area centroid)
-    // The pieces' major axis of area about the centroid (unit, in the plane),
-    // towards the side where the area's third moment along it is positive;
-    // zero when the two in-plane moments are within 1e-6 of each other (a
-    // square, a regular polygon). Where the third moment is below 1e-6 of its
-    // scale (a rectangle) the sign is the eigen-solver's. Turns the
+    // A direction in the plane that turns with the face: that of the
+    // integral of |x|^2 x over the pieces about the centroid (a trapezoid's
+    // points to its wider side); where that is below 1e-4 of its scale (a
+    // centrally symmetric face), the major axis of area, towards the side of
+    // positive third moment; where that is below 1e-4 too (a rectangle) the
+    // sign is the eigen-solver's; zero when the two in-plane moments are
+    // within 1e-4 of each other (a square, a regular polygon). Turns the
     // orientation stage's frame when neither normals nor positions can.
     Eigen::Vector3d axis{0, 0, 0};
 };

@@ -62,6 +62,7 @@
 #include <Eigen/Geometry>
 
 #include "helpers.h"
+#include "pipeline/internal.h"
 
 using namespace fcg;
 
@@ -197,4 +198,55 @@ TEST(Invariance, FloatRoundingDoesNotChooseTheGrasp) {
     const auto [elo, ehi] = std::minmax_element(eps.begin(), eps.end());
     EXPECT_LT(*qhi / *qlo, 1.08) << "best Q from " << *qlo << " to " << *qhi;
     EXPECT_LT(*ehi / *elo, 1.05) << "best epsilon from " << *elo << " to " << *ehi;
+}
+
+// The direction in each face's plane that turns the orientation frame when
+// normals and positions cannot (ShrunkFace::axis): a trapezoid's points to
+// its wider side and turns with the face; a rectangle's lies along its long
+// side (its sign is the eigen-solver's); a square has none.
+TEST(Invariance, FaceAxesTurnWithTheirFaces) {
+    auto axes = [](const shapes::Mesh &m, std::vector<Eigen::Vector3d> &normals) {
+        const auto obj = test::to_polyhedron(m);
+        uint64_t excluded = 0;
+        const auto shrunk = pipeline::detail::shrink_faces(obj, 0.01, geometry::Tolerance(obj.length_scale), excluded);
+        std::vector<Eigen::Vector3d> a;
+        normals.clear();
+        for (const auto &sf : shrunk) a.push_back(sf.axis), normals.push_back(obj.faces[sf.face].normal);
+        return a;
+    };
+    const shapes::Mesh trapezoid = shapes::prism({{-2, 0}, {2, 0}, {1, 1}, {-1, 1}}, 0, 0.8);
+    std::vector<Eigen::Vector3d> n0, n1;
+    const auto a0 = axes(trapezoid, n0);
+    int caps = 0, rectangles = 0;
+    for (size_t i = 0; i < a0.size(); ++i) {
+        if (std::abs(n0[i].z()) > 0.99) {
+            ++caps;
+            EXPECT_LT((a0[i] - Eigen::Vector3d(0, -1, 0)).norm(), 1e-9) << "a cap's axis: towards its wider side";
+        } else {
+            ++rectangles;
+            EXPECT_NEAR(a0[i].norm(), 1.0, 1e-12);
+            EXPECT_LT(std::abs(a0[i].z()), 1e-9) << "a side's axis: along its long edge, not the height 0.8";
+        }
+    }
+    EXPECT_EQ(caps, 2);
+    EXPECT_EQ(rectangles, 4);
+    for (uint32_t seed : {4u, 5u, 6u}) {
+        std::mt19937 rng(seed);
+        std::normal_distribution<double> gauss;
+        Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+        const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+        const auto a1 = axes(rotated(trapezoid, seed), n1);
+        ASSERT_EQ(a1.size(), a0.size());
+        for (size_t i = 0; i < a0.size(); ++i) {
+            // The same face: the one whose normal is the turned one.
+            size_t j = 0;
+            while (j < n1.size() && (n1[j] - R * n0[i]).norm() > 1e-9) ++j;
+            ASSERT_LT(j, n1.size());
+            if (std::abs(n0[i].z()) > 0.99)
+                EXPECT_LT((a1[j] - R * a0[i]).norm(), 1e-9) << "seed " << seed << ": a cap's axis did not turn with it";
+            else
+                EXPECT_NEAR(std::abs(a1[j].dot(R * a0[i])), 1.0, 1e-9) << "seed " << seed;
+        }
+    }
+    for (const auto &a : axes(shapes::cube(1), n0)) EXPECT_EQ(a.norm(), 0.0) << "a square has no axis";
 }
