@@ -54,20 +54,47 @@ constexpr double kSymmetryMinBudget_s = 1.0;
 // (a few nanoseconds each: up to ~0.1 s).
 constexpr uint64_t kSymmetryWorkPerSet = 50, kSymmetryMinWork = 100000, kSymmetryMaxWork = 10000000;
 
+// The end of the run of pieces from `k` on whose areas are equal within
+// 1e-6 (pieces come largest first): a symmetric face's equal pieces (a star
+// cap's tips) differ in area by rounding only, which must not choose among
+// them.
+int equal_area_run_end(const detail::ShrunkFace &f, int k) {
+    const int n = static_cast<int>(f.areas.size());
+    int end = k + 1;
+    while (end < n && f.areas[end] >= f.areas[k] * (1 - 1e-6)) ++end;
+    return end;
+}
+
 // How many pieces of each face (the largest first) to combine: all of them
-// when there are at most kMaxPieceCombos combinations, otherwise one more
-// piece at a time, round robin over the faces, while the product stays
-// within the cap.
+// when there are at most kMaxPieceCombos combinations, otherwise from each
+// face's largest pieces (its first run of equal ones when those fit, else
+// its largest piece) one more run at a time, round robin over the faces,
+// while the product stays within the cap.
 std::array<int, 4> piece_counts(const std::vector<detail::ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots) {
     std::array<int, 4> counts{1, 1, 1, 1};
-    int product = 1;
+    int product = 1, first_runs = 1;
+    for (int i = 0; i < 4; ++i) {
+        product *= static_cast<int>(shrunk[slots[i]].pieces.size());
+        first_runs *= equal_area_run_end(shrunk[slots[i]], 0);
+    }
+    if (product <= kMaxPieceCombos) {
+        for (int i = 0; i < 4; ++i) counts[i] = static_cast<int>(shrunk[slots[i]].pieces.size());
+        return counts;
+    }
+    product = 1;
+    if (first_runs <= kMaxPieceCombos) {
+        for (int i = 0; i < 4; ++i) counts[i] = equal_area_run_end(shrunk[slots[i]], 0);
+        product = first_runs;
+    }
     for (bool grew = true; grew;) {
         grew = false;
         for (int i = 0; i < 4; ++i) {
-            const int have = static_cast<int>(shrunk[slots[i]].pieces.size());
-            if (counts[i] < have && product / counts[i] * (counts[i] + 1) <= kMaxPieceCombos) {
-                product = product / counts[i] * (counts[i] + 1);
-                ++counts[i];
+            const detail::ShrunkFace &f = shrunk[slots[i]];
+            if (counts[i] >= static_cast<int>(f.pieces.size())) continue;
+            const int next = equal_area_run_end(f, counts[i]);
+            if (product / counts[i] * next <= kMaxPieceCombos) {
+                product = product / counts[i] * next;
+                counts[i] = next;
                 grew = true;
             }
         }
