@@ -38,8 +38,8 @@ struct OrientationResult {
 // frame then turns towards the first position off that line (set_frame), so
 // that such a set's result turns with the object instead of following an
 // axis rule of the pose. `axes` (optional): a direction in each face's
-// plane (its major axis of area), for the frame when the positions lie on
-// that line too (a square frame's four walls facing +-y).
+// plane that turns with the face (zero for none), for the frame when the
+// positions lie on that line too (a square frame's four walls facing +-y).
 OrientationResult evaluate_orientation(const Quad &normals, double mu,
                                        const RepresentativeOptions &opt = {}, const Quad *positions = nullptr,
                                        const Quad *axes = nullptr);

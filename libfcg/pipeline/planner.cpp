@@ -72,19 +72,21 @@ int equal_area_run_end(const detail::ShrunkFace &f, int k) {
 // while the product stays within the cap.
 std::array<int, 4> piece_counts(const std::vector<detail::ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots) {
     std::array<int, 4> counts{1, 1, 1, 1};
-    int product = 1, first_runs = 1;
+    // Products saturate just above the cap: faces may have hundreds of pieces.
+    auto times = [](int64_t a, int64_t b) { return std::min<int64_t>(a * b, kMaxPieceCombos + 1); };
+    int64_t all = 1, first_runs = 1;
     for (int i = 0; i < 4; ++i) {
-        product *= static_cast<int>(shrunk[slots[i]].pieces.size());
-        first_runs *= equal_area_run_end(shrunk[slots[i]], 0);
+        all = times(all, static_cast<int64_t>(shrunk[slots[i]].pieces.size()));
+        first_runs = times(first_runs, equal_area_run_end(shrunk[slots[i]], 0));
     }
-    if (product <= kMaxPieceCombos) {
+    if (all <= kMaxPieceCombos) {
         for (int i = 0; i < 4; ++i) counts[i] = static_cast<int>(shrunk[slots[i]].pieces.size());
         return counts;
     }
-    product = 1;
+    int product = 1;
     if (first_runs <= kMaxPieceCombos) {
         for (int i = 0; i < 4; ++i) counts[i] = equal_area_run_end(shrunk[slots[i]], 0);
-        product = first_runs;
+        product = static_cast<int>(first_runs);
     }
     for (bool grew = true; grew;) {
         grew = false;
