@@ -53,10 +53,35 @@ int compare_orders(const Faces &f, const std::array<int, 4> &a, const std::array
     return 0;
 }
 
+// What an order says of where its faces lie relative to their normals, in
+// slot order: n_i . p_j for all i, j, then p_i . p_j for i < j. Turned
+// copies of the set agree on all of it. Orders that tie on the keys and on
+// the signed volume may still differ here: an even permutation keeps the
+// volume (a star prism's two caps and two of its sides, swapped in pairs).
+using Placement = std::array<double, 22>;
+Placement placement(const Faces &f, const Quad &p, const std::array<int, 4> &a) {
+    Placement r{};
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) r[k++] = f.n[a[i]].dot(p[a[j]]);
+    for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) r[k++] = p[a[i]].dot(p[a[j]]);
+    return r;
+}
+
+// Whether a is larger than b at the first entry where they differ by more than kTie.
+bool larger(const Placement &a, const Placement &b) {
+    for (size_t k = 0; k < a.size(); ++k) {
+        if (a[k] > b[k] + kTie) return true;
+        if (a[k] < b[k] - kTie) return false;
+    }
+    return false;
+}
+
 // The greedy broke a tie by index: another choice there can lead to smaller
 // keys later. Of all 24 orders the smallest by compare_orders; among those
 // tied, the largest signed volume of the positions (when given), then the
-// greedy's order, then the first found.
+// largest placement, then the greedy's order, then the first found.
 std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &greedy, const Quad *positions) {
     std::array<int, 4> best = greedy, perm{0, 1, 2, 3};
     do {
@@ -77,6 +102,16 @@ std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &gree
         if (v > best_volume + kTie) {
             best = perm;
             best_volume = v;
+        }
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    Placement best_placement = placement(f, *positions, best);
+    perm = {0, 1, 2, 3};
+    do {
+        if (compare_orders(f, perm, smallest) != 0 || !(volume(perm) >= best_volume - kTie)) continue;
+        const Placement pl = placement(f, *positions, perm);
+        if (larger(pl, best_placement)) {
+            best = perm;
+            best_placement = pl;
         }
     } while (std::next_permutation(perm.begin(), perm.end()));
     return best;

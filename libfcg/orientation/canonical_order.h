@@ -29,9 +29,12 @@ namespace fcg::orientation {
 // the largest signed volume, det(p1 - p0, p2 - p0, p3 - p0), compared to
 // 1e-6. That volume is the same for the set rotated and changes sign for its
 // mirror image, so of two orders that are mirror images of each other the
-// same one is taken however the faces are numbered; orders left tied are
-// turned copies of each other, which the stages treat alike, or have flat
-// positions, which go by index.
+// same one is taken however the faces are numbered. An even permutation
+// keeps the volume (a star prism's caps and two sides swapped in pairs), so
+// orders still tied go to the largest, compared in turn to 1e-6, of the
+// products n_i . p_j and then p_i . p_j in slot order; orders left tied
+// are turned copies of each other, which the stages treat alike, or have
+// flat positions, which go by index.
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size = {},
                                    const std::array<double, 4> &offset = {}, double scale = 1.0,
                                    const Quad *positions = nullptr);

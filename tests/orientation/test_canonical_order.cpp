@@ -116,5 +116,33 @@ TEST(CanonicalOrder, PositionsChooseAmongMirrorImageOrders) {
     EXPECT_TRUE(index_gave_a_mirror_image) << "the index alone should leave mirror images, or this shows nothing";
 }
 
+// A star prism's two caps and two sides that face the way round the star
+// alike (each a left flank, so no half-turn swaps them): swapping the caps
+// and the sides together is an even permutation, which keeps the positions'
+// signed volume, so the volume left the two orders tied and the index chose.
+// Their normals' products with the positions tell them apart.
+TEST(CanonicalOrder, PositionsChooseAmongOrdersOfEqualVolume) {
+    const double c = std::cos(2 * M_PI / 3), sn = std::sin(2 * M_PI / 3);
+    const Quad n{Vec3(0, 0, -1), Vec3(0, 0, 1), Vec3(0, 1, 0), Vec3(c, sn, 0)};
+    Quad pos;
+    pos[0] = Vec3(0, 0, 0.5);
+    pos[1] = Vec3(0, 0, -0.5);
+    for (int i : {2, 3}) pos[i] = -0.87 * n[i] + 0.3 * Vec3(0, 0, 1).cross(n[i]);
+    const std::array<double, 4> size{2.6, 2.6, 1.5, 1.5}, offset{0.5, 0.5, 0.87, 0.87};
+    testing::Rng rng(4);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(rng.uniform(0, 6.3), rng.direction()).toRotationMatrix();
+    std::array<int, 4> first{}, p{0, 1, 2, 3};
+    bool any = false;
+    do {
+        Quad m, mp;
+        std::array<double, 4> sz, off;
+        for (int i = 0; i < 4; ++i) m[i] = R * n[p[i]], mp[i] = R * pos[p[i]], sz[i] = size[p[i]], off[i] = offset[p[i]];
+        std::array<int, 4> got = canonical_order(m, sz, off, 1.0, &mp);
+        for (int i = 0; i < 4; ++i) got[i] = p[got[i]];  // back to the faces
+        if (!any) first = got, any = true;
+        EXPECT_EQ(got, first) << "input order " << p[0] << p[1] << p[2] << p[3];
+    } while (std::next_permutation(p.begin(), p.end()));
+}
+
 }  // namespace
 }  // namespace fcg::orientation

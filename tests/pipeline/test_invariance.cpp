@@ -43,7 +43,11 @@
 // ear clipping, which starts at a loop's first corner, so a renumbered
 // mesh could split them otherwise (a set returned one grasp type more or
 // less). They are now cut by the chords of the reflex corners, which turn
-// with the face (polyhedron/reflex_chords.h).
+// with the face (polyhedron/reflex_chords.h). A 7-point star prism also
+// had sets of two caps and two sides whose canonical orders tied even on
+// the positions' signed volume (swapping caps and sides in pairs keeps it)
+// and went by index; the faces' normals' products with the positions now
+// choose (canonical_order).
 //
 // A square frame rotated: four of its walls face +-y with their centroids
 // on one line through c_m, so neither the normals nor the positions fix the
@@ -147,6 +151,7 @@ std::vector<std::pair<std::string, shapes::Mesh>> solids() {
             {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
             {"T prism", shapes::prism(shapes::t_shape(), 0, 1)},
             {"star prism", shapes::prism(shapes::star(5, 1.0, 0.45), 0, 0.5)},
+            {"7-point star prism", shapes::prism(shapes::star(7, 1.0, 0.45), 0, 0.5)},
             {"square frame", shapes::frame()},
             {"regular tetrahedron", shapes::tetrahedron(1)},
             {"octahedron", shapes::octahedron(1)},
