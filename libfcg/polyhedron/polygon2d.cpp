@@ -6,8 +6,6 @@
 #include <map>
 #include <numeric>
 
-#include "polyhedron/reflex_chords.h"
-
 namespace fcg::polyhedron {
 namespace {
 
@@ -202,11 +200,6 @@ bool is_convex(const Loop2 &loop, double tolerance) {
 std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Loop2> &holes, double tolerance,
                                         const std::vector<Eigen::Vector2d> &fallback_points,
                                         const std::vector<std::array<uint32_t, 3>> &fallback_triangles) {
-    if (auto cells = reflex_chord_split(outer, holes, tolerance)) return std::move(*cells);
-    // Chords that cross (a plate with several holes, castellated outlines)
-    // would dice the face into many small cells, or rounding left the
-    // arrangement inconsistent: ear clipping and Hertel–Mehlhorn, which
-    // depend on the loops' starts and the 2-D frame.
     std::vector<Eigen::Vector2d> pts;
     std::vector<PVert> poly;
     for (const auto &p : outer) { poly.push_back({p, static_cast<uint32_t>(pts.size())}); pts.push_back(p); }

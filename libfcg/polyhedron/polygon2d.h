@@ -22,12 +22,11 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance);
 bool is_convex(const Loop2 &loop, double tolerance);
 
 // Split a polygon (counter-clockwise outer loop, clockwise holes) into convex
-// pieces, counter-clockwise loops of points: by the chords of its reflex
-// corners (reflex_chords.h), which turn with the face, when they do not
-// cross. Otherwise ear-clipping triangulation with holes bridged in, then
-// Hertel–Mehlhorn merging (at most four times the fewest pieces); when ear
-// clipping fails too, `fallback_triangles` (a valid triangulation of the
-// same region over `fallback_points`, e.g. the mesh's own triangles) merged.
+// pieces: ear-clipping triangulation with holes bridged in, then
+// Hertel–Mehlhorn merging (at most four times the fewest pieces). Pieces come
+// back as counter-clockwise loops of points. `fallback_triangles` (a valid
+// triangulation of the same region over `fallback_points`, e.g. the mesh's own
+// triangles) is used when ear clipping fails numerically.
 std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Loop2> &holes,
                                         double tolerance, const std::vector<Eigen::Vector2d> &fallback_points,
                                         const std::vector<std::array<uint32_t, 3>> &fallback_triangles);

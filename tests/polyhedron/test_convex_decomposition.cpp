@@ -1,0 +1,197 @@
+// The convex split of faces with holes or reflex corners
+// (polyhedron/polygon2d.h, ear clipping and Hertel-Mehlhorn): known shapes,
+// and random polygons with holes, whose pieces must be convex,
+// counter-clockwise and tile the polygon exactly once (checked at sample
+// points); a plate with four round holes keeps large pieces.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "polyhedron/polygon2d.h"
+
+using fcg::polyhedron::convex_decomposition;
+using fcg::polyhedron::Loop2;
+using fcg::polyhedron::twice_signed_area;
+using V2 = Eigen::Vector2d;
+
+namespace {
+
+constexpr double kTol = 1e-9;
+
+Loop2 loop(std::initializer_list<std::array<double, 2>> pts) {
+    Loop2 l;
+    for (const auto &p : pts) l.emplace_back(p[0], p[1]);
+    return l;
+}
+
+std::vector<Loop2> split(const Loop2 &outer, const std::vector<Loop2> &holes = {}) {
+    return convex_decomposition(outer, holes, kTol, {}, {});
+}
+
+std::vector<double> areas(const std::vector<Loop2> &cells) {
+    std::vector<double> a;
+    for (const Loop2 &c : cells) a.push_back(twice_signed_area(c) / 2);
+    return a;
+}
+
+// Whether the cell (convex, counter-clockwise) holds p more than m inside
+// (1), less than m from its boundary (0), or not (-1).
+int holds(const Loop2 &c, const V2 &p, double m) {
+    int r = 1;
+    for (size_t i = 0; i < c.size(); ++i) {
+        const V2 e = c[(i + 1) % c.size()] - c[i], w = p - c[i];
+        const double d = (e.x() * w.y() - e.y() * w.x()) / e.norm();
+        if (d < -m) return -1;
+        if (d < m) r = 0;
+    }
+    return r;
+}
+
+bool in_loop(const Loop2 &l, const V2 &p) {  // even-odd
+    bool in = false;
+    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+        if ((l[i].y() > p.y()) != (l[j].y() > p.y()) &&
+            p.x() < (l[j].x() - l[i].x()) * (p.y() - l[i].y()) / (l[j].y() - l[i].y()) + l[i].x())
+            in = !in;
+    return in;
+}
+
+// Cells convex and counter-clockwise, their areas adding up to the
+// polygon's, and every sample point inside the polygon in exactly one cell,
+// every point outside in none (points within 1e-7 of a cell's side skipped).
+void expect_tiling(const Loop2 &outer, const std::vector<Loop2> &holes, const std::vector<Loop2> &cells,
+                   std::mt19937 &rng, const std::string &what) {
+    double area = twice_signed_area(outer), sum = 0;
+    for (const Loop2 &h : holes) area += twice_signed_area(h);
+    for (const Loop2 &c : cells) {
+        ASSERT_GE(c.size(), 3u) << what;
+        sum += twice_signed_area(c);
+        for (size_t i = 0; i < c.size(); ++i) {
+            const V2 &a = c[i], &b = c[(i + 1) % c.size()], &d = c[(i + 2) % c.size()];
+            const V2 e1 = b - a, e2 = d - b;
+            EXPECT_GT(e1.x() * e2.y() - e1.y() * e2.x(), -1e-9 * e1.norm() * e2.norm()) << what << ": a right turn";
+        }
+    }
+    EXPECT_NEAR(sum, area, 1e-9 * std::abs(area)) << what;
+    V2 lo = outer[0], hi = outer[0];
+    for (const V2 &p : outer) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y());
+    int checked = 0;
+    for (int k = 0; k < 3000; ++k) {
+        const V2 p(ux(rng), uy(rng));
+        bool inside = in_loop(outer, p);
+        for (const Loop2 &h : holes) inside = inside && !in_loop(h, p);
+        int count = 0;
+        bool near = false;
+        for (const Loop2 &c : cells) {
+            const int h = holds(c, p, 1e-7);
+            near |= h == 0;
+            count += h == 1;
+        }
+        if (near) continue;
+        ++checked;
+        ASSERT_EQ(count, inside ? 1 : 0) << what << ": point (" << p.x() << ", " << p.y() << ")";
+    }
+    EXPECT_GT(checked, 2000) << what;
+}
+
+// A star-shaped outline around the origin with `holes` small convex holes.
+void random_polygon(std::mt19937 &rng, int corners, int holes, Loop2 &outer, std::vector<Loop2> &hv) {
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<double> angle;
+    for (int i = 0; i < corners; ++i) angle.push_back(2 * M_PI * (i + 0.8 * u(rng)) / corners);
+    outer.clear();
+    for (double a : angle) {
+        const double r = 0.7 + 0.8 * u(rng);
+        outer.emplace_back(r * std::cos(a), r * std::sin(a));
+    }
+    hv.clear();
+    std::vector<std::pair<V2, double>> placed;
+    for (int tries = 0; static_cast<int>(hv.size()) < holes && tries < 1000; ++tries) {
+        const V2 c(0.9 * u(rng) - 0.45, 0.9 * u(rng) - 0.45);
+        const double r = 0.05 + 0.1 * u(rng);
+        bool free = in_loop(outer, c);
+        for (size_t i = 0; i < outer.size() && free; ++i) {  // clear of the outline
+            const V2 &a = outer[i], e = outer[(i + 1) % outer.size()] - a;
+            const double s = std::clamp((c - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+            free = (a + s * e - c).norm() > r + 0.02;
+        }
+        for (const auto &[pc, pr] : placed) free = free && (pc - c).norm() > pr + r + 0.02;
+        if (!free) continue;
+        placed.emplace_back(c, r);
+        const int m = 3 + static_cast<int>(u(rng) * 6);
+        const double phase = u(rng);
+        Loop2 h;
+        for (int i = m - 1; i >= 0; --i) {  // clockwise
+            const double a = 2 * M_PI * (i + phase) / m;
+            h.push_back(c + r * V2(std::cos(a), std::sin(a)));
+        }
+        hv.push_back(h);
+    }
+}
+
+}  // namespace
+
+TEST(ConvexDecomposition, AnLSplitsIntoTwoPieces) {
+    const Loop2 l = loop({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+    const auto pieces = split(l);
+    EXPECT_EQ(pieces.size(), 2u);
+    std::mt19937 rng(1);
+    expect_tiling(l, {}, pieces, rng, "L");
+}
+
+TEST(ConvexDecomposition, ASquareFrameSplitsIntoFourToSixPieces) {
+    const Loop2 outer = loop({{0, 0}, {3, 0}, {3, 3}, {0, 3}});
+    const Loop2 hole = loop({{1, 1}, {1, 2}, {2, 2}, {2, 1}});  // clockwise
+    const auto pieces = split(outer, {hole});
+    EXPECT_GE(pieces.size(), 4u);
+    EXPECT_LE(pieces.size(), 6u);
+    std::mt19937 rng(2);
+    expect_tiling(outer, {hole}, pieces, rng, "frame");
+}
+
+// Star-shaped outlines of 5 to 24 corners with up to three holes. Ear
+// clipping finds no triangulation of a few polygons with several holes (no
+// ear left after bridging); the planner then has the mesh's own triangles,
+// which these polygons lack, so those are counted, not checked.
+TEST(ConvexDecomposition, RandomPolygonsWithHolesAreTiledByConvexPieces) {
+    std::mt19937 rng(20261216);
+    int failed = 0, with_holes = 0;
+    for (int k = 0; k < 300; ++k) {
+        Loop2 outer;
+        std::vector<Loop2> holes;
+        random_polygon(rng, 5 + k % 20, k % 3 == 0 ? 0 : k % 4, outer, holes);
+        with_holes += !holes.empty();
+        const std::string what = "polygon " + std::to_string(k);
+        const auto pieces = split(outer, holes);
+        if (pieces.empty()) {
+            EXPECT_GE(holes.size(), 2u) << what;
+            ++failed;
+            continue;
+        }
+        expect_tiling(outer, holes, pieces, rng, what);
+    }
+    EXPECT_GT(with_holes, 100);
+    EXPECT_LE(failed, 10);
+    std::printf("%d of 300 random polygons (%d with holes) found no triangulation\n", failed, with_holes);
+}
+
+TEST(ConvexDecomposition, APlateWithFourRoundHolesKeepsLargePieces) {
+    const Loop2 outer = loop({{0, 0}, {100, 0}, {100, 60}, {0, 60}});
+    std::vector<Loop2> holes;
+    for (const V2 &c : {V2(20, 15), V2(80, 15), V2(20, 45), V2(80, 45)}) {
+        Loop2 h;
+        for (int i = 31; i >= 0; --i) h.push_back(c + 4 * V2(std::cos(2 * M_PI * i / 32), std::sin(2 * M_PI * i / 32)));
+        holes.push_back(h);
+    }
+    const auto pieces = split(outer, holes);
+    std::mt19937 rng(4);
+    expect_tiling(outer, holes, pieces, rng, "plate");
+    double largest = 0;
+    for (double a : areas(pieces)) largest = std::max(largest, a);
+    EXPECT_GT(largest, 500.0);  // of 5800
+}
