@@ -122,12 +122,17 @@ shapes::Mesh shuffled(shapes::Mesh m, uint32_t seed) {
     return m;
 }
 
-shapes::Mesh rotated(shapes::Mesh m, uint32_t seed) {
+// The turn rotated() applies for `seed` (from a random unit quaternion).
+Eigen::Matrix3d pose_rotation(uint32_t seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> gauss;
     Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
     q.normalize();
-    const Eigen::Matrix3d R = q.toRotationMatrix();
+    return q.toRotationMatrix();
+}
+
+shapes::Mesh rotated(shapes::Mesh m, uint32_t seed) {
+    const Eigen::Matrix3d R = pose_rotation(seed);
     for (auto &v : m.vertices) {
         const Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + Eigen::Vector3d(0.3, -1.2, 2.5);
         v = {x.x(), x.y(), x.z()};
@@ -234,10 +239,7 @@ TEST(Invariance, FaceAxesTurnWithTheirFaces) {
     EXPECT_EQ(caps, 2);
     EXPECT_EQ(rectangles, 4);
     for (uint32_t seed : {4u, 5u, 6u}) {
-        std::mt19937 rng(seed);
-        std::normal_distribution<double> gauss;
-        Eigen::Quaterniond q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
-        const Eigen::Matrix3d R = q.normalized().toRotationMatrix();
+        const Eigen::Matrix3d R = pose_rotation(seed);
         const auto a1 = axes(rotated(trapezoid, seed), n1);
         ASSERT_EQ(a1.size(), a0.size());
         for (size_t i = 0; i < a0.size(); ++i) {
