@@ -1,5 +1,6 @@
 #include "orientation/orientation.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "orientation/input.h"
@@ -15,6 +16,10 @@ namespace {
 // optima, which of equal inscribed cones) then see the same numbers, not
 // numbers that differ by the pose.
 OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
+
+// Out-of-plane parts (sines) below this are rounding: above a float mesh's
+// ~1e-7, and the angle set_frame takes normals as parallel below.
+constexpr double kCoplanar = 1e-6;
 
 }  // namespace
 
@@ -35,6 +40,18 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     if (from > 0) {
         local[from].z() = 0.0;
         local[from].normalize();
+        // Normals in one plane within kCoplanar (four sides of an extrusion)
+        // are put in it exactly. Such a set is symmetric about that plane,
+        // and which way the representative directions leave it is a tie;
+        // a float mesh's ~1e-7 out-of-plane parts decided it by the pose (a
+        // hexagonal prism's four sides: n*'s inradius 0.069 or 0.102).
+        bool coplanar = true;
+        for (int i = 1; i < 4; ++i) coplanar = coplanar && std::abs(local[i].z()) <= kCoplanar;
+        if (coplanar)
+            for (int i = 1; i < 4; ++i) {
+                local[i].z() = 0.0;
+                local[i].normalize();
+            }
     } else {
         for (int i = 1; i < 4; ++i) local[i] = local[i].x() > 0 ? Vec3::UnitX() : Vec3(-Vec3::UnitX());
     }
