@@ -17,9 +17,9 @@ namespace {
 // numbers that differ by the pose.
 OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
 
-// Out-of-plane parts (sines) below this are rounding: above a float mesh's
-// ~1e-7, and the angle set_frame takes normals as parallel below.
-constexpr double kCoplanar = 1e-6;
+// Frame coordinates of unit normals below this are rounding: above a float
+// mesh's ~1e-7, and the angle below which set_frame takes normals as parallel.
+constexpr double kRounding = 1e-6;
 
 }  // namespace
 
@@ -40,18 +40,22 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     if (from > 0) {
         local[from].z() = 0.0;
         local[from].normalize();
-        // Normals in one plane within kCoplanar (four sides of an extrusion)
-        // are put in it exactly. Such a set is symmetric about that plane,
-        // and which way the representative directions leave it is a tie;
-        // a float mesh's ~1e-7 out-of-plane parts decided it by the pose (a
-        // hexagonal prism's four sides: n*'s inradius 0.069 or 0.102).
-        bool coplanar = true;
-        for (int i = 1; i < 4; ++i) coplanar = coplanar && std::abs(local[i].z()) <= kCoplanar;
-        if (coplanar)
-            for (int i = 1; i < 4; ++i) {
-                local[i].z() = 0.0;
-                local[i].normalize();
-            }
+        // Coordinates within kRounding of 0 in this frame are 0: normals in
+        // one plane (four sides of an extrusion: z) or at right angles to
+        // n_0 (x) are so exactly. Such sets are symmetric, and which way the
+        // representative directions break the symmetry is a tie, which a
+        // float mesh's ~1e-7 errors decided by the pose: a hexagonal prism's
+        // four sides got n* of inradius 0.069 or 0.102, an L prism's walls
+        // facing +x, -x, -x and +z 0.092 or 0.094.
+        for (int i = 1; i < 4; ++i) {
+            bool snapped = false;
+            for (int k = 0; k < 3; ++k)
+                if (local[i][k] != 0.0 && std::abs(local[i][k]) <= kRounding) {
+                    local[i][k] = 0.0;
+                    snapped = true;
+                }
+            if (snapped) local[i].normalize();
+        }
     } else {
         for (int i = 1; i < 4; ++i) local[i] = local[i].x() > 0 ? Vec3::UnitX() : Vec3(-Vec3::UnitX());
     }

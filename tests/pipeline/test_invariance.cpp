@@ -191,39 +191,39 @@ TEST(Invariance, PoseDoesNotChangeTheGrasps) {
 // A mesh stored in 32-bit floats (STL always is; assimp reads floats) is
 // only a cube to ~1e-7, and those errors must not choose the grasp. Before
 // the LP got its tie-breaking reward and degenerate sets their moves, the
-// best Q of one cube over these poses spread from 0.11 to 0.33. Four side
-// faces of an extrusion have normals in one plane only to ~1e-7 too, and
-// which way their representative directions left it went by those errors
-// until the orientation stage put such normals in their plane exactly:
-// the best epsilon of a turned float box spread by 1.9x, of a flat one by
-// 3x, a hexagonal prism's best Q by 21%, a U prism's best epsilon by 2x.
+// best Q of one cube over these poses spread from 0.11 to 0.33. Normals at
+// right angles (four sides of an extrusion lie in one plane) are so only
+// to ~1e-7 too, and which way such a set's representative directions broke
+// its symmetry went by those errors until the orientation stage made their
+// zero coordinates exact: the best epsilon of a turned float box spread
+// 1.9x, of a flat one 3x, of a U prism 2x, of a zigzag prism 1.3x, and the
+// best Q of a hexagonal prism 21%, of an L prism 5%.
 TEST(Invariance, FloatRoundingDoesNotChooseTheGrasp) {
     std::vector<std::array<double, 2>> hexagon;
     for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3)});
-    // Q to q_tol (relative): the U prism's best Q still moves by up to 5%
-    // over poses (and the L prism's), from sets of other kinds.
-    const struct {
-        std::string name;
-        shapes::Mesh mesh;
-        double q_tol;
-    } cases[] = {{"cube", shapes::cube(1), 0.01},
-                 {"box", shapes::box({1, 2, 3}, {0, 0, 0}), 0.01},
-                 {"flat box", shapes::box({2, 1, 0.3}, {0, 0, 0}), 0.01},
-                 {"hexagonal prism", shapes::prism(hexagon, 0, 1.5), 0.01},
-                 {"U prism", shapes::prism(shapes::u_shape(), 0, 1), 0.06}};
-    for (const auto &c : cases) {
-        const Answer exact = plan(c.mesh, 1);
+    // A Z whose slanted bar has two parallel sides.
+    const std::vector<std::array<double, 2>> zigzag = {{0, 0}, {4, 0}, {4, 1}, {1.5, 1}, {3, 3}, {4, 3},
+                                                       {4, 4}, {0, 4}, {0, 3}, {2.5, 3}, {1, 1}, {0, 1}};
+    const std::pair<std::string, shapes::Mesh> cases[] = {{"cube", shapes::cube(1)},
+                                                          {"box", shapes::box({1, 2, 3}, {0, 0, 0})},
+                                                          {"flat box", shapes::box({2, 1, 0.3}, {0, 0, 0})},
+                                                          {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
+                                                          {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
+                                                          {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
+                                                          {"zigzag prism", shapes::prism(zigzag, 0, 1)}};
+    for (const auto &[name, mesh] : cases) {
+        const Answer exact = plan(mesh, 1);
         for (uint32_t seed = 10; seed < 16; ++seed) {
-            shapes::Mesh m = rotated(c.mesh, seed);
+            shapes::Mesh m = rotated(mesh, seed);
             for (auto &v : m.vertices)
                 for (double &x : v) x = static_cast<float>(x);
             const Answer a = plan(m, 1);
-            const std::string what = c.name + " in floats, pose " + std::to_string(seed);
+            const std::string what = name + " in floats, pose " + std::to_string(seed);
             ASSERT_FALSE(a.q.empty()) << what;
-            EXPECT_NEAR(a.best_eps / exact.best_eps, 1.0, 0.005) << what << ": best epsilon " << a.best_eps
-                                                                 << ", exact and unturned " << exact.best_eps;
-            EXPECT_NEAR(a.q.back() / exact.q.back(), 1.0, c.q_tol) << what << ": best Q " << a.q.back()
-                                                                   << ", exact and unturned " << exact.q.back();
+            EXPECT_NEAR(a.best_eps / exact.best_eps, 1.0, 1e-3)
+                << what << ": best epsilon " << a.best_eps << ", exact and unturned " << exact.best_eps;
+            EXPECT_NEAR(a.q.back() / exact.q.back(), 1.0, 1e-3)
+                << what << ": best Q " << a.q.back() << ", exact and unturned " << exact.q.back();
         }
     }
 }
