@@ -313,11 +313,11 @@ TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
     }
     expect_same_search(prepare(cube_with_a_cut_corner()), test::opts(0.25, 2), "cube with a cut corner");
     // In floats the symmetric copies of a set are evaluated alike here (the
-    // leader's result), while a search over every set sees their rounding:
-    // one copy of the dodecahedron's got a V_c 3% larger than the others,
-    // which lowers every q2 (the float sensitivity README's invariance
-    // paragraph states, up to 8% in Q over poses). So only the counts are
-    // compared exactly, Q and epsilon within that spread.
+    // leader's result), while a search over every set sees their rounding.
+    // One copy of the dodecahedron's got a V_c 3% larger than the others,
+    // which lowered every q2, until the orientation stage made the zero
+    // coordinates of normals in its own frame exact (orientation.cpp); now
+    // the copies agree, and both searches' Q and epsilon to 1e-6.
     const polyhedron::Polyhedron f = test::to_polyhedron(
         float_rounded(shapes::transformed(shapes::dodecahedron(1), 7, {2, 3, -50})));
     const BothWays both = both_ways(f, test::opts(0.25, 1));
@@ -325,10 +325,10 @@ TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
     EXPECT_EQ(sym.stats.symmetry_order, 60u);
     ASSERT_EQ(sym.grasps.size(), full.grasps.size());
     for (size_t i = 0; i < sym.grasps.size(); ++i) {
-        EXPECT_NEAR(sym.grasps[i].quality, full.grasps[i].quality, 0.08 * full.grasps[i].quality);
+        EXPECT_NEAR(sym.grasps[i].quality, full.grasps[i].quality, 1e-6 * full.grasps[i].quality);
         EXPECT_TRUE(sym.grasps[i].force_closure);
     }
-    EXPECT_NEAR(sym.grasps[0].epsilon, full.grasps[0].epsilon, 0.05 * full.grasps[0].epsilon);
+    EXPECT_NEAR(sym.grasps[0].epsilon, full.grasps[0].epsilon, 1e-6 * full.grasps[0].epsilon);
 }
 
 }  // namespace
