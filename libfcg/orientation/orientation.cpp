@@ -17,8 +17,12 @@ namespace {
 // numbers that differ by the pose.
 OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
 
-// Frame coordinates of unit normals below this are rounding: above a float
-// mesh's ~1e-7, and the angle below which set_frame takes normals as parallel.
+// Frame coordinates of unit normals below this are rounding. A float mesh's
+// normals are off by about 6e-8 times its largest coordinate over the face's
+// size: ~1e-7 for faces near the origin, past 1e-6 for faces under ~1/16 of
+// the largest coordinate (a part far from its file's origin), which this
+// does not cover. set_frame and the planner take normals within 1e-6 as
+// parallel too.
 constexpr double kRounding = 1e-6;
 
 }  // namespace
@@ -41,12 +45,14 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
         local[from].z() = 0.0;
         local[from].normalize();
         // Coordinates within kRounding of 0 in this frame are 0: normals in
-        // one plane (four sides of an extrusion: z) or at right angles to
-        // n_0 (x) are so exactly. Such sets are symmetric, and which way the
-        // representative directions break the symmetry is a tie, which a
-        // float mesh's ~1e-7 errors decided by the pose: a hexagonal prism's
-        // four sides got n* of inradius 0.069 or 0.102, an L prism's walls
-        // facing +x, -x, -x and +z 0.092 or 0.094.
+        // one plane with n_0 and n_from (four sides of an extrusion: z), at
+        // right angles to n_0 (x) or to e2 (y) are so exactly. Such sets are
+        // symmetric, and which way the representative directions break the
+        // symmetry is a tie, which a float mesh's rounding decided by the
+        // pose: a hexagonal prism's four sides got n* of inradius 0.069 or
+        // 0.102, an L prism's walls facing +x, -x, -x and +z 0.092 or 0.094.
+        // Everything below (the spanning test, n_f, beta) then comes from
+        // these normals, up to 1.5e-6 rad from the faces' own.
         for (int i = 1; i < 4; ++i) {
             bool snapped = false;
             for (int k = 0; k < 3; ++k)

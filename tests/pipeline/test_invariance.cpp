@@ -191,11 +191,11 @@ TEST(Invariance, PoseDoesNotChangeTheGrasps) {
 // A mesh stored in 32-bit floats (STL always is; assimp reads floats) is
 // only a cube to ~1e-7, and those errors must not choose the grasp. Before
 // the LP got its tie-breaking reward and degenerate sets their moves, the
-// best Q of one cube over these poses spread from 0.11 to 0.33. Normals at
-// right angles (four sides of an extrusion lie in one plane) are so only
-// to ~1e-7 too, and which way such a set's representative directions broke
-// its symmetry went by those errors until the orientation stage made their
-// zero coordinates exact: the best epsilon of a turned float box spread
+// best Q of one cube over these poses spread from 0.11 to 0.33. Normals in
+// one plane (four sides of an extrusion) or at right angles are so only to
+// ~1e-7 too, and which way such a set's representative directions broke
+// its symmetry went by those errors until the orientation stage made the
+// near-zero coordinates of the set's normals in its own frame exact: the best epsilon of a turned float box spread
 // 1.9x, of a flat one 3x, of a U prism 2x, of a zigzag prism 1.3x, and the
 // best Q of a hexagonal prism 21%, of an L prism 5%.
 TEST(Invariance, FloatRoundingDoesNotChooseTheGrasp) {
@@ -213,6 +213,7 @@ TEST(Invariance, FloatRoundingDoesNotChooseTheGrasp) {
                                                           {"zigzag prism", shapes::prism(zigzag, 0, 1)}};
     for (const auto &[name, mesh] : cases) {
         const Answer exact = plan(mesh, 1);
+        ASSERT_FALSE(exact.q.empty()) << name;
         for (uint32_t seed = 10; seed < 16; ++seed) {
             shapes::Mesh m = rotated(mesh, seed);
             for (auto &v : m.vertices)
