@@ -30,7 +30,9 @@ typedef struct fcg_load_options {
     double coplanar_angle_rad;  /* triangles whose normals differ by less than
                                    this may form one face. Default 1e-3 rad */
     double coplanar_distance;   /* relative; largest distance of a vertex from
-                                   its face's plane. Default 1e-6 */
+                                   its face's plane. Default 1e-6. At least
+                                   8 * 2^-24 of the largest coordinate is
+                                   allowed whatever this says (float rounding) */
     uint32_t flags;             /* FCG_LOAD_* bits; default 0 */
 } fcg_load_options;
 

@@ -23,6 +23,10 @@ void plane_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &
     v = n.cross(u);
 }
 
+// 8 units of a float's last place (2^-24 of the value each): rounded
+// vertices of one plane lie within a few of them of their fitted plane.
+constexpr double kFloatRounding = 8.0 / 16777216.0;
+
 double input_diagonal(const mesh::TriangleMesh &m) {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
     for (const auto &t : m.triangles)
@@ -69,7 +73,15 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
         P.bounds_max = P.bounds_max.cwiseMax(v);
     }
 
-    const double dist_tol = options.coplanar_distance * diag;
+    // Mesh files hold floats (assimp reads every format into floats), whose
+    // rounding is relative to each coordinate, not to the object: a part far
+    // from its file's origin has triangles off their common plane by more
+    // than 1e-6 of its size, and its faces came apart into triangles (a box
+    // at 100 sizes from the origin: 12 faces). So the distance allowed is at
+    // least kFloatRounding times the largest coordinate.
+    double largest = 0;
+    for (const auto &v : surface.mesh.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
+    const double dist_tol = std::max(options.coplanar_distance * diag, kFloatRounding * largest);
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol);
     for (const TriangleRegion &r : regions) {
         Face f;

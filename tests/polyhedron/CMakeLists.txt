@@ -1,5 +1,5 @@
 # Tests of the face layer: the convex split of faces with holes or reflex
-# corners (polyhedron/polygon2d.h).
-add_executable(polyhedron_tests test_convex_decomposition.cpp)
-target_link_libraries(polyhedron_tests PRIVATE fcg_polyhedron GTest::gtest_main)
+# corners (polyhedron/polygon2d.h), and the merging of float triangles.
+add_executable(polyhedron_tests test_convex_decomposition.cpp test_face_merge.cpp)
+target_link_libraries(polyhedron_tests PRIVATE fcg_polyhedron fcg_shapes GTest::gtest_main)
 gtest_discover_tests(polyhedron_tests TEST_PREFIX "polyhedron." DISCOVERY_TIMEOUT 60)

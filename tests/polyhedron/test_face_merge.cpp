@@ -1,0 +1,51 @@
+// Merging coplanar triangles into faces when the mesh came in floats (as
+// every file does: assimp reads into floats). A float's rounding is relative
+// to each coordinate, so a part far from its file's origin has the triangles
+// of one face off their common plane by far more than 1e-6 of its own size.
+#include <cmath>
+#include <string>
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include "polyhedron/polyhedron.h"
+#include "shapes.h"
+
+using namespace fcg;
+
+namespace {
+
+polyhedron::Polyhedron float_mesh_at(const shapes::Mesh &m, double distance) {
+    const Eigen::Matrix3d R =
+        Eigen::Quaterniond(0.8, -0.3, 0.4, 0.35).normalized().toRotationMatrix();  // no face along an axis
+    mesh::TriangleMesh t;
+    for (const auto &v : m.vertices) {
+        Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + distance * Eigen::Vector3d(0.6, -0.48, 0.64);
+        for (int k = 0; k < 3; ++k) x[k] = static_cast<float>(x[k]);
+        t.vertices.push_back(x);
+    }
+    for (const auto &f : m.triangles) t.triangles.push_back({f[0], f[1], f[2]});
+    return polyhedron::build_polyhedron(t, {});
+}
+
+}  // namespace
+
+TEST(FaceMerge, FloatPartsFarFromTheOriginKeepTheirFaces) {
+    std::vector<std::array<double, 2>> hexagon;
+    for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3)});
+    const struct {
+        std::string name;
+        shapes::Mesh mesh;
+        size_t faces;
+    } cases[] = {{"box", shapes::box({1, 2, 3}, {0, 0, 0}), 6},
+                 {"flat box", shapes::box({2, 1, 0.3}, {0, 0, 0}), 6},
+                 {"hexagonal prism", shapes::prism(hexagon, 0, 1.5), 8},
+                 {"L prism", shapes::prism(shapes::l_shape(), 0, 1), 8}};
+    // Up to 300 times the part's size from the origin (a part in assembly
+    // coordinates), where float rounding reaches ~2e-5 of its size.
+    for (const auto &c : cases)
+        for (double distance : {0.0, 10.0, 100.0, 300.0}) {
+            const polyhedron::Polyhedron p = float_mesh_at(c.mesh, distance);
+            EXPECT_EQ(p.faces.size(), c.faces) << c.name << " in floats, " << distance << " from the origin";
+        }
+}
