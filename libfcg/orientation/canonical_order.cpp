@@ -7,9 +7,8 @@ namespace fcg::orientation {
 
 namespace {
 
-// Entries within this are equal (not rounded to a grid, whose steps noise
-// could straddle).
-constexpr double kTie = 1e-6;
+// Entries within the caller's `tie` are equal (not rounded to a grid, whose
+// steps noise could straddle).
 
 // What the order sees of face i when the faces in `before` (in order) come
 // first and those in `after` later: its cosines to `before` in order, then
@@ -20,6 +19,7 @@ struct Faces {
     const Quad &n;
     const std::array<double, 4> &size, &offset;
     double unit;
+    double tie;
 
     Key key(int i, const int *before, int n_before, const int *after, int n_after) const {
         Key k{};
@@ -34,11 +34,11 @@ struct Faces {
     }
 };
 
-// -1, 0, 1: a is less than, equal to (within kTie), greater than b.
-int compare(const Key &a, const Key &b) {
+// -1, 0, 1: a is less than, equal to (within tie), greater than b.
+int compare(const Key &a, const Key &b, double tie) {
     for (size_t k = 0; k < a.size(); ++k) {
-        if (a[k] < b[k] - kTie) return -1;
-        if (a[k] > b[k] + kTie) return 1;
+        if (a[k] < b[k] - tie) return -1;
+        if (a[k] > b[k] + tie) return 1;
     }
     return 0;
 }
@@ -47,7 +47,7 @@ int compare(const Key &a, const Key &b) {
 int compare_orders(const Faces &f, const std::array<int, 4> &a, const std::array<int, 4> &b) {
     for (int s = 0; s < 4; ++s) {
         const int c = compare(f.key(a[s], a.data(), s, a.data() + s + 1, 3 - s),
-                              f.key(b[s], b.data(), s, b.data() + s + 1, 3 - s));
+                              f.key(b[s], b.data(), s, b.data() + s + 1, 3 - s), f.tie);
         if (c != 0) return c;
     }
     return 0;
@@ -69,11 +69,11 @@ Placement placement(const Faces &f, const Quad &p, const std::array<int, 4> &a) 
     return r;
 }
 
-// Whether a is larger than b at the first entry where they differ by more than kTie.
-bool larger(const Placement &a, const Placement &b) {
+// Whether a is larger than b at the first entry where they differ by more than tie.
+bool larger(const Placement &a, const Placement &b, double tie) {
     for (size_t k = 0; k < a.size(); ++k) {
-        if (a[k] > b[k] + kTie) return true;
-        if (a[k] < b[k] - kTie) return false;
+        if (a[k] > b[k] + tie) return true;
+        if (a[k] < b[k] - tie) return false;
     }
     return false;
 }
@@ -99,7 +99,7 @@ std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &gree
     do {
         if (compare_orders(f, perm, smallest) != 0) continue;
         const double v = volume(perm);
-        if (v > best_volume + kTie) {
+        if (v > best_volume + f.tie) {
             best = perm;
             best_volume = v;
         }
@@ -107,9 +107,9 @@ std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &gree
     Placement best_placement = placement(f, *positions, best);
     perm = {0, 1, 2, 3};
     do {
-        if (compare_orders(f, perm, smallest) != 0 || !(volume(perm) >= best_volume - kTie)) continue;
+        if (compare_orders(f, perm, smallest) != 0 || !(volume(perm) >= best_volume - f.tie)) continue;
         const Placement pl = placement(f, *positions, perm);
-        if (larger(pl, best_placement)) {
+        if (larger(pl, best_placement, f.tie)) {
             best = perm;
             best_placement = pl;
         }
@@ -120,8 +120,9 @@ std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &gree
 }  // namespace
 
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size,
-                                   const std::array<double, 4> &offset, double scale, const Quad *positions) {
-    const Faces f{n, size, offset, scale > 0 ? scale : 1.0};
+                                   const std::array<double, 4> &offset, double scale, const Quad *positions,
+                                   double tie) {
+    const Faces f{n, size, offset, scale > 0 ? scale : 1.0, tie > 1e-6 ? tie : 1e-6};
     // Greedy: at each step the face with the smallest key given the faces
     // taken so far; ties keep the lower index.
     std::array<int, 4> order{};
@@ -136,7 +137,7 @@ std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &s
             for (int j = 0; j < 4; ++j)
                 if (j != i && !taken[j]) after[n_after++] = j;
             const Key key = f.key(i, order.data(), step, after, n_after);
-            const int c = best < 0 ? -1 : compare(key, best_key);
+            const int c = best < 0 ? -1 : compare(key, best_key, f.tie);
             if (c < 0) {
                 best = i;
                 best_key = key;

@@ -35,8 +35,11 @@ namespace fcg::orientation {
 // products n_i . p_j and then p_i . p_j in slot order; orders left tied
 // are turned copies of each other, which the stages treat alike, or have
 // flat positions, which go by index.
+//
+// `tie` widens the 1e-6 for every comparison above (a set whose normals and
+// positions a float mesh rounds more: a part far from its file's origin).
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size = {},
                                    const std::array<double, 4> &offset = {}, double scale = 1.0,
-                                   const Quad *positions = nullptr);
+                                   const Quad *positions = nullptr, double tie = 1e-6);
 
 }  // namespace fcg::orientation

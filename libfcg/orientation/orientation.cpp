@@ -17,12 +17,11 @@ namespace {
 // numbers that differ by the pose.
 OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
 
-// Frame coordinates of unit normals below this are rounding. A float mesh's
-// normals are off by about 6e-8 times its largest coordinate over the face's
-// size: ~1e-7 for faces near the origin, past 1e-6 for faces under ~1/16 of
-// the largest coordinate (a part far from its file's origin), which this
-// does not cover. set_frame and the planner take normals within 1e-6 as
-// parallel too.
+// Frame coordinates of unit normals below this are rounding, and below
+// opt.rounding when that is more. A float mesh's normals are off by about
+// 6e-8 times its largest coordinate over the face's size: ~1e-7 for faces
+// near the origin, more for small faces far from it, for which the planner
+// passes a wider opt.rounding. set_frame takes normals within it as parallel.
 constexpr double kRounding = 1e-6;
 
 }  // namespace
@@ -32,19 +31,20 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     const double alpha = friction_half_angle(mu);
     const Quad world = validated_normals(normals);
     int from = -1;
-    const Eigen::Matrix3d f = set_frame(world, from, positions, axes);
+    const double rounding = std::max(kRounding, opt.rounding);
+    const Eigen::Matrix3d f = set_frame(world, from, positions, axes, rounding);
     Quad local;
     for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();
     // Exact where the frame makes it so: n_0 is e1, and the normal e2 came
     // from has no e3 part (an opposite face in slot 1 is not that normal).
-    // Normals on one line (parallel to n_0 within set_frame's 1e-6 rad) are
+    // Normals on one line (parallel to n_0 within `rounding`, set_frame) are
     // taken as +-e1, so that neither the pose's rounding nor the float
     // errors of a mesh (~1e-7) decide; n_f may then leave a cone by as much.
     local[0] = Vec3::UnitX();
     if (from > 0) {
         local[from].z() = 0.0;
         local[from].normalize();
-        // Coordinates within kRounding of 0 in this frame are 0: normals in
+        // Coordinates within `rounding` of 0 in this frame are 0: normals in
         // one plane with n_0 and n_from (four sides of an extrusion: z), at
         // right angles to n_0 (x) or to e2 (y) are so exactly. Such sets are
         // symmetric, and which way the representative directions break the
@@ -52,11 +52,11 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
         // pose: a hexagonal prism's four sides got n* of inradius 0.069 or
         // 0.102, an L prism's walls facing +x, -x, -x and +z 0.092 or 0.094.
         // Everything below (the spanning test, n_f, beta) then comes from
-        // these normals, up to 1.5e-6 rad from the faces' own.
+        // these normals, up to 1.5 `rounding` from the faces' own.
         for (int i = 1; i < 4; ++i) {
             bool snapped = false;
             for (int k = 0; k < 3; ++k)
-                if (local[i][k] != 0.0 && std::abs(local[i][k]) <= kRounding) {
+                if (local[i][k] != 0.0 && std::abs(local[i][k]) <= rounding) {
                     local[i][k] = 0.0;
                     snapped = true;
                 }

@@ -32,8 +32,9 @@ struct OrientationResult {
 // or infinite. A set is accepted iff the cones span R^3 (exact test) and a
 // valid n* was built (always, in practice, when margin > ~0.005 rad). Both,
 // and n_f and beta, are computed for the normals in the set's own frame with
-// coordinates within 1e-6 of 0 made 0 (rounding of right angles; see
-// orientation.cpp), so they may differ from the given normals' by ~1e-6 rad.
+// coordinates within opt.rounding (at least 1e-6) of 0 made 0 (rounding of
+// right angles; see orientation.cpp), so they may differ from the given
+// normals' by about that much.
 //
 // `positions` (optional): where each face lies, e.g. its centroid minus the
 // centre of mass over the object's size. Used only when the four normals lie

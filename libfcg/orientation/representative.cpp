@@ -194,7 +194,8 @@ Representative representative_directions(const Quad &n, double alpha, const Span
     // The paper's first criterion, n* = n, when 0 is inside conv(n) by more
     // than rounding: an opposite pair (a box's faces) leaves 0 on a facet, and
     // rounding alone would decide the path and with it the grasps.
-    if (rho_n > std::max(opt.min_inradius, kNormalsInradius)) {
+    const double normals_inradius = std::max(kNormalsInradius, opt.rounding);
+    if (rho_n > std::max(opt.min_inradius, normals_inradius)) {
         r.path = NStarPath::kNormals;
         r.n_star = n;
         r.inradius = rho_n;
@@ -230,7 +231,7 @@ Representative representative_directions(const Quad &n, double alpha, const Span
     // the LP a whole face of optima; the tie-breaking reward picks one
     // steadily, but not a good one, so such sets always get the moves, which
     // climb from it to a local optimum that rounding does not move.
-    const bool degenerate = std::abs(rho_n) <= kNormalsInradius;
+    const bool degenerate = std::abs(rho_n) <= normals_inradius;
     if (rho < wanted || degenerate) {
         p = raise_inradius(n, cap_used, p, centre);
         rho = origin_inradius(p);

@@ -40,6 +40,11 @@ struct RepresentativeOptions {
     // tetrahedra give needle-thin T_i.
     double flat_fraction = 0.05;
     double min_inradius = 1e-9;       // below this 0 is not "strictly" inside
+    // How far (rad) the normals may be from their exact directions by the
+    // mesh's rounding: directions closer than this are taken as parallel,
+    // and frame coordinates smaller as 0 (evaluate_orientation). At least
+    // 1e-6; the planner widens it for faces a float mesh rounds more.
+    double rounding = 1e-6;
 };
 
 // On validated unit normals, alpha = atan(mu), and their spanning test.

@@ -16,6 +16,8 @@ namespace fcg::orientation {
 // orthogonal to d_0 longer than 1e-6, failing that towards the first such
 // of `more_hints`, and is otherwise any_orthogonal(d_0), which does not
 // turn with the set.
-Eigen::Matrix3d set_frame(const Quad &d, int &from, const Quad *hints = nullptr, const Quad *more_hints = nullptr);
+// `parallel` replaces those 1e-6 (directions a float mesh rounds more).
+Eigen::Matrix3d set_frame(const Quad &d, int &from, const Quad *hints = nullptr, const Quad *more_hints = nullptr,
+                          double parallel = 1e-6);
 
 }  // namespace fcg::orientation

@@ -30,11 +30,11 @@ inline Vec3 any_orthogonal(const Vec3 &n) {
 }
 
 // The unit direction from unit n towards r within n's tangent plane, when r
-// has a tangential part longer than 1e-6 (else false, u untouched): how the
+// has a tangential part longer than min_length (else false, u untouched): how the
 // stage's frames and tangent bases take their first axis from the set itself.
-inline bool tangent_towards(const Vec3 &n, const Vec3 &r, Vec3 &u) {
+inline bool tangent_towards(const Vec3 &n, const Vec3 &r, Vec3 &u, double min_length = 1e-6) {
     const Vec3 t = r - r.dot(n) * n;
-    if (!(t.norm() > 1e-6)) return false;
+    if (!(t.norm() > min_length)) return false;
     u = t.normalized();
     return true;
 }

@@ -271,11 +271,32 @@ std::vector<detail::Rotation> search_rotations(const polyhedron::Polyhedron &obj
     return detail::rotation_symmetries(object, shrunk, opt.com, sets * kSymmetryWorkPerSet);
 }
 
-// Faces whose normals are closer than this (rad) count as having one normal:
-// above the ~1e-7 of a mesh stored in floats, far below the 1e-3 within
-// which the mesh reader merges coplanar triangles into one face, so a
-// convex solid has no two such faces.
-constexpr double kSameNormal = 1e-6;
+// Faces whose normals are closer than the set's rounding (set_rounding, at
+// least 1e-6 rad) count as having one normal: above the ~1e-7 of a mesh
+// stored in floats near its origin, far below the 1e-3 within which the
+// mesh reader merges coplanar triangles into one face, so a convex solid has
+// no two such faces.
+
+// How far a face's normal may be off by its mesh's float rounding: vertices
+// rounded to 2^-24 of their largest coordinate tilt the normal of the outline
+// by up to about that over (2 area / perimeter), with a factor 4 to spare.
+double normal_rounding(const polyhedron::Face &f) {
+    double largest = 0, perimeter = 0;
+    for (const auto &loop : f.loops)
+        for (size_t k = 0; k < loop.size(); ++k) {
+            largest = std::max(largest, loop[k].cwiseAbs().maxCoeff());
+            perimeter += (loop[(k + 1) % loop.size()] - loop[k]).norm();
+        }
+    return f.area > 0 ? 4.0 / 16777216.0 * largest * perimeter / (2.0 * f.area) : 0.0;
+}
+
+// A set's tie window for directions: twice its faces' largest normal
+// rounding (its frame comes from two of them), from 1e-6 up to 1e-4 rad.
+double set_rounding(const std::vector<double> &face_rounding, const std::array<uint32_t, 4> &slots) {
+    double r = 0;
+    for (uint32_t s : slots) r = std::max(r, face_rounding[s]);
+    return std::clamp(2.0 * r, 1e-6, 1e-4);
+}
 
 // The placements of a set's faces to try: `slots` first, then those that
 // permute faces of one normal among their slots (two or three faces of one
@@ -284,12 +305,13 @@ struct Placements {
     std::array<std::array<uint32_t, 4>, 6> slots;
     int count = 1;
 };
-Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const orientation::Quad &normals) {
+Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const orientation::Quad &normals,
+                                   double same_normal) {
     Placements p;
     p.slots[0] = slots;
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j) {
-            if (!((normals[i] - normals[j]).norm() < kSameNormal)) continue;
+            if (!((normals[i] - normals[j]).norm() < same_normal)) continue;
             const int have = p.count;  // swap i, j in every placement so far
             for (int k = 0; k < have && p.count < 6; ++k) {
                 std::array<uint32_t, 4> a = p.slots[k];
@@ -312,10 +334,10 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
                                         const std::array<uint32_t, 4> &slots, const orientation::Quad &normals,
                                         const orientation::Quad &positions, const orientation::Quad &axes,
                                         const orientation::OrientationResult &o,
-                                        double mu, const detail::Geometry &g, double &t_orient, double &t_pos,
-                                        double &t_qual) {
+                                        const orientation::RepresentativeOptions &ro, double mu,
+                                        const detail::Geometry &g, double &t_orient, double &t_pos, double &t_qual) {
     std::optional<SetChoice> best;
-    const Placements placements = equal_normal_placements(slots, normals);
+    const Placements placements = equal_normal_placements(slots, normals, ro.rounding);
     for (int pi = 0; pi < placements.count; ++pi) {
         const std::array<uint32_t, 4> &alt = placements.slots[pi];
         std::optional<orientation::OrientationResult> o_alt;
@@ -329,7 +351,7 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
             for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
             if (na != normals) {
                 const auto t0 = Clock::now();
-                o_alt = orientation::evaluate_orientation(na, mu, {}, &positions, &axes);
+                o_alt = orientation::evaluate_orientation(na, mu, ro, &positions, &axes);
                 t_orient += since(t0);
                 if (!o_alt->accepted) continue;
                 oa = &*o_alt;
@@ -370,11 +392,13 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     // on one line.
     std::vector<double> face_area(n, 0.0), face_offset(n);
     std::vector<Eigen::Vector3d> face_position(n);
+    std::vector<double> face_rounding(n);  // normal_rounding() of each face
     for (uint32_t i = 0; i < n; ++i) {
         for (double x : shrunk[i].areas) face_area[i] += x;
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
         face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;
+        face_rounding[i] = normal_rounding(f);
     }
     st.face_sets_total = detail::choose(n, 4);
 
@@ -402,6 +426,10 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         std::sort(slots.begin(), slots.end());  // face order on ties of the canonical order
         orientation::Quad normals, positions, axes;
         for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
+        // Every tie over directions and positions in this set is judged to
+        // its faces' rounding (orientation::RepresentativeOptions::rounding).
+        orientation::RepresentativeOptions ro;
+        ro.rounding = set_rounding(face_rounding, slots);
         {
             std::array<double, 4> area, offset;
             orientation::Quad where;
@@ -409,7 +437,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
                 area[i] = face_area[slots[i]], offset[i] = face_offset[slots[i]];
                 where[i] = face_position[slots[i]];
             }
-            const std::array<int, 4> perm = orientation::canonical_order(normals, area, offset, opt.torque_scale, &where);
+            const std::array<int, 4> perm =
+                orientation::canonical_order(normals, area, offset, opt.torque_scale, &where, ro.rounding);
             const std::array<uint32_t, 4> s0 = slots;
             for (int i = 0; i < 4; ++i) {
                 slots[i] = s0[perm[i]];
@@ -420,12 +449,12 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         }
         const auto t0 = Clock::now();
         const orientation::OrientationResult o =
-            orientation::evaluate_orientation(normals, opt.mu, {}, &positions, &axes);
+            orientation::evaluate_orientation(normals, opt.mu, ro, &positions, &axes);
         L.t_orient += since(t0);
         oriented = o.accepted;
         if (!o.accepted) return std::nullopt;
-        return best_placement(object, shrunk, slots, normals, positions, axes, o, opt.mu, g, L.t_orient, L.t_pos,
-                              L.t_qual);
+        return best_placement(object, shrunk, slots, normals, positions, axes, o, ro, opt.mu, g, L.t_orient,
+                              L.t_pos, L.t_qual);
     };
     ProgressGate progress(options, t_start, st.face_sets_total, workers);
     // The object's rotations: one set per orbit is evaluated, its images

@@ -188,6 +188,52 @@ TEST(Invariance, PoseDoesNotChangeTheGrasps) {
     }
 }
 
+namespace {
+
+// Extrusions whose sets of side faces have normals in one plane or at right
+// angles (`first` of them: those the far-from-the-origin test takes too).
+std::vector<std::pair<std::string, shapes::Mesh>> extrusions() {
+    std::vector<std::array<double, 2>> hexagon;
+    for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3)});
+    // A Z whose slanted bar has two parallel sides.
+    const std::vector<std::array<double, 2>> zigzag = {{0, 0}, {4, 0}, {4, 1}, {1.5, 1}, {3, 3}, {4, 3},
+                                                       {4, 4}, {0, 4}, {0, 3}, {2.5, 3}, {1, 1}, {0, 1}};
+    return {{"box", shapes::box({1, 2, 3}, {0, 0, 0})},
+            {"flat box", shapes::box({2, 1, 0.3}, {0, 0, 0})},
+            {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
+            {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
+            {"cube", shapes::cube(1)},
+            {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
+            {"zigzag prism", shapes::prism(zigzag, 0, 1)}};
+}
+
+// Each mesh turned by the poses 10..15 and moved by `shift`, then rounded
+// to floats: its best epsilon and best Q are its exact mesh's to `tol`.
+void expect_float_poses_keep_the_grasp(const std::vector<std::pair<std::string, shapes::Mesh>> &cases,
+                                       const Eigen::Vector3d &shift, double tol) {
+    for (const auto &[name, mesh] : cases) {
+        const Answer exact = plan(mesh, 1);
+        ASSERT_FALSE(exact.q.empty()) << name;
+        for (uint32_t seed = 10; seed < 16; ++seed) {
+            const Eigen::Matrix3d R = pose_rotation(seed);
+            shapes::Mesh m = mesh;
+            for (auto &v : m.vertices) {
+                const Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + shift;
+                v = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
+            }
+            const Answer a = plan(m, 1);
+            const std::string what = name + " in floats, pose " + std::to_string(seed);
+            ASSERT_FALSE(a.q.empty()) << what;
+            EXPECT_NEAR(a.best_eps / exact.best_eps, 1.0, tol)
+                << what << ": best epsilon " << a.best_eps << ", exact and unturned " << exact.best_eps;
+            EXPECT_NEAR(a.q.back() / exact.q.back(), 1.0, tol)
+                << what << ": best Q " << a.q.back() << ", exact and unturned " << exact.q.back();
+        }
+    }
+}
+
+}  // namespace
+
 // A mesh stored in 32-bit floats (STL always is; assimp reads floats) is
 // only a cube to ~1e-7, and those errors must not choose the grasp. Before
 // the LP got its tie-breaking reward and degenerate sets their moves, the
@@ -195,38 +241,26 @@ TEST(Invariance, PoseDoesNotChangeTheGrasps) {
 // one plane (four sides of an extrusion) or at right angles are so only to
 // ~1e-7 too, and which way such a set's representative directions broke
 // its symmetry went by those errors until the orientation stage made the
-// near-zero coordinates of the set's normals in its own frame exact: the best epsilon of a turned float box spread
-// 1.9x, of a flat one 3x, of a U prism 2x, of a zigzag prism 1.3x, and the
-// best Q of a hexagonal prism 21%, of an L prism 5%.
+// near-zero coordinates of the set's normals in its own frame exact: the
+// best epsilon of a turned float box spread 1.9x, of a flat one 3x, of a U
+// prism 2x, of a zigzag prism 1.3x, and the best Q of a hexagonal prism
+// 21%, of an L prism 5%.
 TEST(Invariance, FloatRoundingDoesNotChooseTheGrasp) {
-    std::vector<std::array<double, 2>> hexagon;
-    for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3)});
-    // A Z whose slanted bar has two parallel sides.
-    const std::vector<std::array<double, 2>> zigzag = {{0, 0}, {4, 0}, {4, 1}, {1.5, 1}, {3, 3}, {4, 3},
-                                                       {4, 4}, {0, 4}, {0, 3}, {2.5, 3}, {1, 1}, {0, 1}};
-    const std::pair<std::string, shapes::Mesh> cases[] = {{"cube", shapes::cube(1)},
-                                                          {"box", shapes::box({1, 2, 3}, {0, 0, 0})},
-                                                          {"flat box", shapes::box({2, 1, 0.3}, {0, 0, 0})},
-                                                          {"hexagonal prism", shapes::prism(hexagon, 0, 1.5)},
-                                                          {"L prism", shapes::prism(shapes::l_shape(), 0, 1)},
-                                                          {"U prism", shapes::prism(shapes::u_shape(), 0, 1)},
-                                                          {"zigzag prism", shapes::prism(zigzag, 0, 1)}};
-    for (const auto &[name, mesh] : cases) {
-        const Answer exact = plan(mesh, 1);
-        ASSERT_FALSE(exact.q.empty()) << name;
-        for (uint32_t seed = 10; seed < 16; ++seed) {
-            shapes::Mesh m = rotated(mesh, seed);
-            for (auto &v : m.vertices)
-                for (double &x : v) x = static_cast<float>(x);
-            const Answer a = plan(m, 1);
-            const std::string what = name + " in floats, pose " + std::to_string(seed);
-            ASSERT_FALSE(a.q.empty()) << what;
-            EXPECT_NEAR(a.best_eps / exact.best_eps, 1.0, 1e-3)
-                << what << ": best epsilon " << a.best_eps << ", exact and unturned " << exact.best_eps;
-            EXPECT_NEAR(a.q.back() / exact.q.back(), 1.0, 1e-3)
-                << what << ": best Q " << a.q.back() << ", exact and unturned " << exact.q.back();
-        }
-    }
+    expect_float_poses_keep_the_grasp(extrusions(), Eigen::Vector3d(0.3, -1.2, 2.5), 1e-3);
+}
+
+// A part far from its file's origin (assembly coordinates): a float's
+// rounding goes with the coordinate, so at ~150 times the part's size its
+// normals are off by ~1e-5 rad, beyond the fixed 1e-6 the orientation stage
+// judged ties to; each set's tie window now follows its faces' rounding
+// (planner.cpp set_rounding). Before, over these poses, an L prism's best Q
+// moved by up to 5% and its best epsilon by 6%, a hexagonal prism's Q by 15%
+// (and 64 times further out than the float test's poses, a box's best Q by
+// 1.4x, a flat box's 17x).
+TEST(Invariance, FloatRoundingFarFromTheOriginDoesNotChooseTheGrasp) {
+    auto cases = extrusions();
+    cases.resize(4);  // box, flat box, hexagonal and L prisms
+    expect_float_poses_keep_the_grasp(cases, Eigen::Vector3d(40, -90, 120), 5e-3);
 }
 
 // The direction in each face's plane that turns the orientation frame when
