@@ -271,15 +271,14 @@ std::vector<detail::Rotation> search_rotations(const polyhedron::Polyhedron &obj
     return detail::rotation_symmetries(object, shrunk, opt.com, sets * kSymmetryWorkPerSet);
 }
 
-// Faces whose normals are closer than the set's rounding (set_rounding, at
-// least 1e-6 rad) count as having one normal: above the ~1e-7 of a mesh
-// stored in floats near its origin, far below the 1e-3 within which the
-// mesh reader merges coplanar triangles into one face, so a convex solid has
-// no two such faces.
-
-// How far a face's normal may be off by its mesh's float rounding: vertices
-// rounded to 2^-24 of their largest coordinate tilt the normal of the outline
-// by up to about that over (2 area / perimeter), with a factor 4 to spare.
+// How far a face's normal may be off by its mesh's float rounding. Each
+// coordinate is rounded by up to 2^-24 of itself (half a unit in the last
+// place), a vertex by up to sqrt(3) times that of the largest coordinate, and
+// the normal of the outline (the sum of its triangles', a sum over all its
+// loops) tilts by at most that times perimeter / area: 2 sqrt(3) = 3.5 in
+// the units below, so 4 covers the worst case. Every mesh is taken as floats
+// (assimp reads every format into floats); for one built from doubles this
+// only widens the tie windows a little.
 double normal_rounding(const polyhedron::Face &f) {
     double largest = 0, perimeter = 0;
     for (const auto &loop : f.loops)
@@ -323,6 +322,11 @@ Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const o
     return p;
 }
 
+// Faces whose normals are closer than the set's rounding (set_rounding)
+// count as having one normal: far below the 1e-3 within which the mesh
+// reader merges coplanar triangles into one face, so a convex solid has no
+// two such faces.
+//
 // Faces of one normal (parallel sides of a non-convex solid) take the
 // force directions of their slots in whatever order they came; the normals
 // cannot say which face should take which, so every placement is tried: the

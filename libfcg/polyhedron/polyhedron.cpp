@@ -23,8 +23,9 @@ void plane_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &
     v = n.cross(u);
 }
 
-// 8 units of a float's last place (2^-24 of the value each): rounded
-// vertices of one plane lie within a few of them of their fitted plane.
+// 8 times the half-unit-in-the-last-place bound of a float (2^-24 of the
+// value): rounded vertices of one plane lie within a few of those of their
+// fitted plane.
 constexpr double kFloatRounding = 8.0 / 16777216.0;
 
 double input_diagonal(const mesh::TriangleMesh &m) {

@@ -191,7 +191,7 @@ TEST(Invariance, PoseDoesNotChangeTheGrasps) {
 namespace {
 
 // Extrusions whose sets of side faces have normals in one plane or at right
-// angles (`first` of them: those the far-from-the-origin test takes too).
+// angles.
 std::vector<std::pair<std::string, shapes::Mesh>> extrusions() {
     std::vector<std::array<double, 2>> hexagon;
     for (int i = 0; i < 6; ++i) hexagon.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3)});
@@ -258,9 +258,7 @@ TEST(Invariance, FloatRoundingDoesNotChooseTheGrasp) {
 // (and 64 times further out than the float test's poses, a box's best Q by
 // 1.4x, a flat box's 17x).
 TEST(Invariance, FloatRoundingFarFromTheOriginDoesNotChooseTheGrasp) {
-    auto cases = extrusions();
-    cases.resize(4);  // box, flat box, hexagonal and L prisms
-    expect_float_poses_keep_the_grasp(cases, Eigen::Vector3d(40, -90, 120), 5e-3);
+    expect_float_poses_keep_the_grasp(extrusions(), Eigen::Vector3d(40, -90, 120), 5e-3);
 }
 
 // The direction in each face's plane that turns the orientation frame when
