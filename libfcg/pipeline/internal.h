@@ -155,7 +155,8 @@ struct Candidate {
     uint64_t order = 0;  // rank of the set in the search order (tie-break)
 };
 // q1, q2, Q from the maxima over all candidates; sorts best first (Q, then order).
-// eps: the length below which every d_c counts as 0 (q1 = 1).
+// eps: the length below which every d_c counts as 0 (q1 = 1): the planner
+// passes the rounding of the mesh's coordinates, at least the geometry's eps.
 void score_and_rank(std::vector<Candidate> &candidates, double eps);
 
 // ---- symmetry.cpp

@@ -1,4 +1,5 @@
 // The pipeline on solids whose answer is known.
+#include <Eigen/Geometry>
 #include <cstdio>
 
 #include "helpers.h"
@@ -37,6 +38,26 @@ TEST(KnownSolids, CubeFrictionlessHasNoGrasp) {
     EXPECT_EQ(r.stats.orientation_ok, 0u);
     EXPECT_TRUE(r.grasps.empty());
     EXPECT_EQ(r.stats.no_grasp_reason, "no face set passed orientation");
+}
+
+// In floats (an STL), turned and far from the origin, the regular
+// tetrahedron's one set has c_d off c_m by the rounding only, and still
+// q1 = 1 and Q = 1: d_c ~1e-7 used to count, giving Q = 0.
+TEST(KnownSolids, FloatTetrahedronKeepsQualityOne) {
+    for (double shift : {0.0, 3.0, 300.0}) {
+        shapes::Mesh m = shapes::tetrahedron(2.0);
+        const Eigen::Matrix3d R = Eigen::Quaterniond(0.7, 0.2, -0.5, 0.4).normalized().toRotationMatrix();
+        for (auto &v : m.vertices) {
+            const Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + shift * Eigen::Vector3d(0.6, 0.64, -0.48);
+            v = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
+        }
+        const auto r = pipeline::plan_grasps(test::to_polyhedron(m), test::opts(0.25));
+        ASSERT_FALSE(r.grasps.empty()) << "shift " << shift;
+        for (const auto &g : r.grasps) {
+            EXPECT_NEAR(g.q1, 1.0, 1e-12) << "shift " << shift;
+            EXPECT_NEAR(g.quality, 1.0, 1e-4) << "shift " << shift;  // q3: the float normals are rounded
+        }
+    }
 }
 
 TEST(KnownSolids, TetrahedronConcurrentAtFaceCentroids) {
