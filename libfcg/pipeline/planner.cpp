@@ -30,6 +30,7 @@
 #include <mutex>
 #include <thread>
 
+#include "common/float_rounding.h"
 #include "common/text.h"
 #include "orientation/canonical_order.h"
 #include "pipeline/internal.h"
@@ -286,7 +287,7 @@ double normal_rounding(const polyhedron::Face &f) {
             largest = std::max(largest, loop[k].cwiseAbs().maxCoeff());
             perimeter += (loop[(k + 1) % loop.size()] - loop[k]).norm();
         }
-    return f.area > 0 ? 4.0 / 16777216.0 * largest * perimeter / (2.0 * f.area) : 0.0;
+    return f.area > 0 ? 4.0 * kFloatRounding * largest * perimeter / (2.0 * f.area) : 0.0;
 }
 
 // A set's tie window for directions: twice its faces' largest normal
@@ -561,7 +562,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         // (score_and_rank): in floats, a regular tetrahedron's one set had
         // d_c ~1e-7, not 0, and Q = 0 for q1 = (d_max - d_c) / d_max.
         const double largest = std::max(object.bounds_min.cwiseAbs().maxCoeff(), object.bounds_max.cwiseAbs().maxCoeff());
-        detail::score_and_rank(candidates, std::max(tol.eps(), 16.0 / 16777216.0 * largest));
+        detail::score_and_rank(candidates, std::max(tol.eps(), 16.0 * kFloatRounding * largest));
         t_qual += since(t0);
     }
     st.time_orientation_s = t_orient;

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/error.h"
+#include "common/float_rounding.h"
 #include "mesh/weld.h"
 #include "polyhedron/face_boundary.h"
 #include "polyhedron/face_merge.h"
@@ -23,10 +24,9 @@ void plane_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &
     v = n.cross(u);
 }
 
-// 8 times the half-unit-in-the-last-place bound of a float (2^-24 of the
-// value): rounded vertices of one plane lie within a few of those of their
-// fitted plane.
-constexpr double kFloatRounding = 8.0 / 16777216.0;
+// Rounded vertices of one plane lie within a few float roundings of their
+// largest coordinate from their fitted plane; 8 are allowed.
+constexpr double kCoplanarRoundings = 8.0;
 
 double input_diagonal(const mesh::TriangleMesh &m) {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
@@ -79,10 +79,10 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     // from its file's origin has triangles off their common plane by more
     // than 1e-6 of its size, and its faces came apart into triangles (a box
     // at 100 sizes from the origin: 12 faces). So the distance allowed is at
-    // least kFloatRounding times the largest coordinate.
+    // least kCoplanarRoundings float roundings of the largest coordinate.
     double largest = 0;
     for (const auto &v : surface.mesh.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
-    const double dist_tol = std::max(options.coplanar_distance * diag, kFloatRounding * largest);
+    const double dist_tol = std::max(options.coplanar_distance * diag, kCoplanarRoundings * kFloatRounding * largest);
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol);
     for (const TriangleRegion &r : regions) {
         Face f;

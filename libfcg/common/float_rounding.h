@@ -1,0 +1,12 @@
+// Every mesh file reaches libfcg through assimp, which reads it into 32-bit
+// floats: each coordinate carries a rounding of up to kFloatRounding times
+// itself (half a unit in the last place). Tolerances that must cover it grow
+// with the coordinates, not with the object: a part far from its file's
+// origin is rounded more, relative to its size, than one at the origin.
+#pragma once
+
+namespace fcg {
+
+constexpr double kFloatRounding = 1.0 / 16777216.0;  // 2^-24
+
+}  // namespace fcg
