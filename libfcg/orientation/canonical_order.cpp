@@ -122,7 +122,7 @@ std::array<int, 4> smallest_order(const Faces &f, const std::array<int, 4> &gree
 std::array<int, 4> canonical_order(const Quad &n, const std::array<double, 4> &size,
                                    const std::array<double, 4> &offset, double scale, const Quad *positions,
                                    double tie) {
-    const Faces f{n, size, offset, scale > 0 ? scale : 1.0, tie > 1e-6 ? tie : 1e-6};
+    const Faces f{n, size, offset, scale > 0 ? scale : 1.0, tie};
     // Greedy: at each step the face with the smallest key given the faces
     // taken so far; ties keep the lower index.
     std::array<int, 4> order{};

@@ -17,12 +17,6 @@ namespace {
 // numbers that differ by the pose.
 OrientationResult evaluate_in_frame(const Quad &n, double alpha, const RepresentativeOptions &opt);
 
-// Frame coordinates of unit normals below this are rounding, and below
-// opt.rounding when that is more. A float mesh's normals are off by about
-// 6e-8 times its largest coordinate over the face's size: ~1e-7 for faces
-// near the origin, more for small faces far from it, for which the planner
-// passes a wider opt.rounding. set_frame takes normals within it as parallel.
-constexpr double kRounding = 1e-6;
 
 }  // namespace
 
@@ -31,7 +25,8 @@ OrientationResult evaluate_orientation(const Quad &normals, double mu, const Rep
     const double alpha = friction_half_angle(mu);
     const Quad world = validated_normals(normals);
     int from = -1;
-    const double rounding = std::max(kRounding, opt.rounding);
+    // Frame coordinates below this are rounding (RepresentativeOptions).
+    const double rounding = opt.rounding;
     const Eigen::Matrix3d f = set_frame(world, from, positions, axes, rounding);
     Quad local;
     for (int i = 0; i < 4; ++i) local[i] = (f.transpose() * world[i]).normalized();

@@ -37,9 +37,6 @@ void tangent_basis(const Vec3 &n, const Quad &refs, const Vec3 &centre, Vec3 &u,
     w = n.cross(u);
 }
 
-// n* = n only when conv(n) holds 0 by more than a float mesh's rounding
-// (an opposite pair puts 0 on a facet, to within ~1e-7).
-constexpr double kNormalsInradius = 1e-6;
 
 // Weight of the tie-breaking reward against t (whose optimum is ~0.05-0.25).
 constexpr double kTieBreakReward = 1e-4;
@@ -193,8 +190,9 @@ Representative representative_directions(const Quad &n, double alpha, const Span
     const double rho_n = origin_inradius(n);
     // The paper's first criterion, n* = n, when 0 is inside conv(n) by more
     // than rounding: an opposite pair (a box's faces) leaves 0 on a facet, and
-    // rounding alone would decide the path and with it the grasps.
-    const double normals_inradius = std::max(kNormalsInradius, opt.rounding);
+    // rounding alone would decide the path and with it the grasps (0 lies
+    // on a facet to within the normals' rounding, opt.rounding).
+    const double normals_inradius = opt.rounding;
     if (rho_n > std::max(opt.min_inradius, normals_inradius)) {
         r.path = NStarPath::kNormals;
         r.n_star = n;

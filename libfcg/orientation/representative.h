@@ -42,8 +42,11 @@ struct RepresentativeOptions {
     double min_inradius = 1e-9;       // below this 0 is not "strictly" inside
     // How far (rad) the normals may be from their exact directions by the
     // mesh's rounding: directions closer than this are taken as parallel,
-    // and frame coordinates smaller as 0 (evaluate_orientation). At least
-    // 1e-6; the planner widens it for faces a float mesh rounds more.
+    // frame coordinates smaller as 0 (evaluate_orientation), and n* = n only
+    // when conv(n) holds 0 by more. A float mesh's normals are off by about
+    // 6e-8 times its largest coordinate over the face's size, ~1e-7 near the
+    // origin: 1e-6 covers that, and the planner widens it (from 1e-6 up) for
+    // faces a float mesh rounds more.
     double rounding = 1e-6;
 };
 

@@ -561,8 +561,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         // c_d within the rounding of the mesh's coordinates of c_m is at c_m
         // (score_and_rank): in floats, a regular tetrahedron's one set had
         // d_c ~1e-7, not 0, and Q = 0 for q1 = (d_max - d_c) / d_max.
-        const double largest = std::max(object.bounds_min.cwiseAbs().maxCoeff(), object.bounds_max.cwiseAbs().maxCoeff());
-        detail::score_and_rank(candidates, std::max(tol.eps(), 16.0 * kFloatRounding * largest));
+        detail::score_and_rank(candidates,
+                               std::max(tol.eps(), 16.0 * kFloatRounding * polyhedron::largest_coordinate(object)));
         t_qual += since(t0);
     }
     st.time_orientation_s = t_orient;

@@ -80,9 +80,8 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     // than 1e-6 of its size, and its faces came apart into triangles (a box
     // at 100 sizes from the origin: 12 faces). So the distance allowed is at
     // least kCoplanarRoundings float roundings of the largest coordinate.
-    double largest = 0;
-    for (const auto &v : surface.mesh.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
-    const double dist_tol = std::max(options.coplanar_distance * diag, kCoplanarRoundings * kFloatRounding * largest);
+    const double dist_tol =
+        std::max(options.coplanar_distance * diag, kCoplanarRoundings * kFloatRounding * largest_coordinate(P));
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol);
     for (const TriangleRegion &r : regions) {
         Face f;

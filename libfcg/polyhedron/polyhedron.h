@@ -2,6 +2,7 @@
 // and convex pieces, and its exact mass properties.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -52,5 +53,11 @@ struct Polyhedron {
 
 // Throws fcg::Error for every way the mesh can be unusable.
 Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions &options);
+
+// The largest |coordinate| of the object's vertices (from its bounds): what
+// a float mesh's rounding grows with (common/float_rounding.h).
+inline double largest_coordinate(const Polyhedron &p) {
+    return std::max(p.bounds_min.cwiseAbs().maxCoeff(), p.bounds_max.cwiseAbs().maxCoeff());
+}
 
 }  // namespace fcg::polyhedron
