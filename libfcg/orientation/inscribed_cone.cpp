@@ -7,29 +7,60 @@
 
 namespace fcg::orientation {
 
+namespace {
+
+// min_j m_j . u, clamped to [-1, 1]: asin is increasing, so the smallest
+// plane slack is asin of this (one asin instead of three).
+double smallest_plane_cosine(const std::array<Vec3, 3> &m, const Vec3 &u) {
+    double c = 1.0;
+    for (const Vec3 &mj : m) c = std::min(c, std::clamp(mj.dot(u), -1.0, 1.0));
+    return c;
+}
+
+}  // namespace
+
 double inscribed_half_angle(const Vec3 &n, double alpha, const std::array<Vec3, 3> &m, const Vec3 &u) {
-    double beta = alpha - angle_between(u, n);
-    for (const Vec3 &mj : m) beta = std::min(beta, std::asin(std::clamp(mj.dot(u), -1.0, 1.0)));
-    return beta;
+    return std::min(alpha - angle_between(u, n), std::asin(smallest_plane_cosine(m, u)));
 }
 
 namespace {
 
 constexpr double kTie = 1e-7;  // rad
 
+// Margin of the cosine tests that skip a candidate: far above their
+// rounding (~1e-16), so a skipped candidate could not have been taken.
+constexpr double kSkipMargin = 1e-12;
+
 struct Best {
     const Vec3 &n;
     double alpha;
     const std::array<Vec3, 3> &m;
     CircularCone cone{Vec3::UnitZ(), -INFINITY};
+    // A candidate is taken only when its half-angle exceeds `need`; a
+    // plane cosine below need_sin, or a cosine to n below need_cos, shows
+    // it cannot (so its asin and atan2, most of the cost, are skipped).
+    double need = -INFINITY, need_sin = -INFINITY, need_cos = -INFINITY;
 
     void consider(const Vec3 &u) {
         const double len = u.norm();
         if (!(len > 1e-300)) return;
         const Vec3 v = u / len;
-        const double beta = inscribed_half_angle(n, alpha, m, v);
+        const double c = smallest_plane_cosine(m, v);
+        if (c < need_sin || v.dot(n) < need_cos) return;
+        const double beta = std::min(alpha - angle_between(v, n), std::asin(c));
         // Ties (symmetric T_i ∩ C_i) go to the first candidate, not to rounding.
-        if (beta > cone.half_angle + kTie) cone = {v, beta};
+        if (beta > need) take(v, beta);
+    }
+
+    void take(const Vec3 &v, double beta) {
+        cone = {v, beta};
+        need = beta + kTie;
+        // asin(c) > need needs c > sin(need) (sin increases on [-pi/2, pi/2]);
+        // alpha - angle(v, n) > need needs angle < alpha - need, i.e.
+        // v . n > cos(alpha - need) (cos decreases on [0, pi]).
+        need_sin = need >= M_PI / 2 ? INFINITY : (need <= -M_PI / 2 ? -INFINITY : std::sin(need) - kSkipMargin);
+        const double g = alpha - need;
+        need_cos = g <= 0 ? INFINITY : (g >= M_PI ? -INFINITY : std::cos(g) - kSkipMargin);
     }
 };
 
