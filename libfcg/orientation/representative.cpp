@@ -1,6 +1,7 @@
 #include "orientation/representative.h"
 
 #include <cmath>
+#include <vector>
 
 #include "orientation/cap_clamp.h"
 #include "orientation/simplex.h"
@@ -45,22 +46,51 @@ constexpr double kTieBreakReward = 1e-4;
 // edges and half-angle `half` around each n_i; forces f_i = sum_k l_ik e_ik,
 // sum_i f_i = 0, sum l = 1, maximise t <= sum_k l_ik for every i. Returns
 // t (0 if infeasible) and the forces.
+// What the LP's columns need that depends only on the edge count: cos and
+// sin of the edges' angles 2 pi k / edges, and each column's tie-breaking
+// reward. The search solves this LP for most face sets, and these were a
+// few hundred sin and cos calls each time. Built once per thread and count.
+struct EdgeTables {
+    int edges = 0;
+    std::vector<double> cos_phi, sin_phi, reward;
+};
+
+const EdgeTables &edge_tables(int edges) {
+    static thread_local std::vector<EdgeTables> cache;
+    for (const EdgeTables &t : cache)
+        if (t.edges == edges) return t;
+    EdgeTables t;
+    t.edges = edges;
+    for (int k = 0; k < edges; ++k) {
+        const double phi = 2 * M_PI * k / edges;
+        t.cos_phi.push_back(std::cos(phi));
+        t.sin_phi.push_back(std::sin(phi));
+    }
+    // A small, fixed, uneven reward per edge makes the optimum unique: the
+    // plain objective has a whole face of optima on symmetric sets (a box's
+    // opposite pairs), and which vertex the simplex ended on followed the
+    // rounding of the input (a mesh of floats is symmetric only to ~1e-7).
+    // Columns are numbered in the set's own order and frame, so the choice
+    // turns and renumbers with the object.
+    for (int col = 0; col < 4 * edges; ++col) t.reward.push_back(kTieBreakReward * (0.5 + 0.5 * std::sin(1.0 + 2.3 * col)));
+    cache.push_back(std::move(t));
+    return cache.back();
+}
+
 double solve_balance_lp(const Quad &n, const Vec3 &centre, double half, int edges, Quad &f) {
     const int nl = 4 * edges;
     const int nv = nl + 1 + 4;  // lambdas, t, slacks s_i
     const int t_col = nl;
+    const EdgeTables &tab = edge_tables(edges);
+    const double cos_half = std::cos(half), sin_half = std::sin(half);
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(8, nv);
     Eigen::VectorXd b = Eigen::VectorXd::Zero(8);
     Eigen::VectorXd c = Eigen::VectorXd::Zero(nv);
-    std::array<std::vector<Vec3>, 4> e;
     for (int i = 0; i < 4; ++i) {
         Vec3 u, w;
         tangent_basis(n[i], n, centre, u, w);
         for (int k = 0; k < edges; ++k) {
-            const double phi = 2 * M_PI * k / edges;
-            const Vec3 ek = std::cos(half) * n[i] +
-                            std::sin(half) * (std::cos(phi) * u + std::sin(phi) * w);
-            e[i].push_back(ek);
+            const Vec3 ek = cos_half * n[i] + sin_half * (tab.cos_phi[k] * u + tab.sin_phi[k] * w);
             const int col = i * edges + k;
             A.block<3, 1>(0, col) = ek;  // rows 0-2: sum of forces = 0
             A(3, col) = 1.0;             // row 3: sum lambda = 1
@@ -71,18 +101,12 @@ double solve_balance_lp(const Quad &n, const Vec3 &centre, double half, int edge
     }
     b(3) = 1.0;
     c(t_col) = 1.0;
-    // A small, fixed, uneven reward per edge makes the optimum unique: the
-    // plain objective has a whole face of optima on symmetric sets (a box's
-    // opposite pairs), and which vertex the simplex ended on followed the
-    // rounding of the input (a mesh of floats is symmetric only to ~1e-7).
-    // Columns are numbered in the set's own order and frame, so the choice
-    // turns and renumbers with the object.
-    for (int col = 0; col < nl; ++col) c(col) = kTieBreakReward * (0.5 + 0.5 * std::sin(1.0 + 2.3 * col));
+    for (int col = 0; col < nl; ++col) c(col) = tab.reward[col];
     const LpSolution s = solve_lp(A, b, c);
     if (s.status != LpSolution::Status::kOptimal) return 0.0;
     for (int i = 0; i < 4; ++i) {
         f[i].setZero();
-        for (int k = 0; k < edges; ++k) f[i] += s.x(i * edges + k) * e[i][k];
+        for (int k = 0; k < edges; ++k) f[i] += s.x(i * edges + k) * A.block<3, 1>(0, i * edges + k);
     }
     return s.x(t_col);
 }
