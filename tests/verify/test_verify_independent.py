@@ -84,14 +84,21 @@ def lp_force_closure(w):
     b_eq = np.zeros(7)
     b_eq[6] = n
     a_ub = np.hstack([-np.eye(n), np.ones((n, 1))])  # t - lambda_i <= 0
-    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(n), A_eq=a_eq, b_eq=b_eq,
-                  bounds=[(0, None)] * n + [(0, 1)], method="highs",
-                  options={"primal_feasibility_tolerance": 1e-10,
-                           "dual_feasibility_tolerance": 1e-10})
-    if res.status == 2:                            # infeasible: 0 not in hull
-        return False
-    assert res.status == 0, res.message
-    return -res.fun > LP_T_MIN
+    tight = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+    # HiGHS's simplex sometimes ends with model status "unknown" (seen on
+    # one machine for set 343, clearly outside: epsilon -5.8e-4); its
+    # interior-point method, then default tolerances, decide such a set.
+    # No answer from any of them fails the test.
+    messages = []
+    for method, options in (("highs", tight), ("highs-ipm", tight), ("highs", {})):
+        res = linprog(c, A_ub=a_ub, b_ub=np.zeros(n), A_eq=a_eq, b_eq=b_eq,
+                      bounds=[(0, None)] * n + [(0, 1)], method=method, options=options)
+        if res.status == 2:                        # infeasible: 0 not in hull
+            return False
+        if res.status == 0:
+            return -res.fun > LP_T_MIN
+        messages.append(f"{method}: {res.message}")
+    pytest.fail("no LP method decided the set: " + "; ".join(messages))
 
 
 def hull_epsilon(w):
