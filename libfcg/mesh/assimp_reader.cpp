@@ -25,11 +25,14 @@
 namespace fcg::mesh {
 namespace {
 
-// Triangulate polygons and join vertices; we skip points and lines ourselves
+// Triangulate polygons. Vertices are joined by libfcg's weld (relative to
+// the object's size), not by assimp's JoinIdenticalVertices: its fixed
+// epsilon merged distinct corners of objects smaller than ~1e-4 file units
+// (a 3e-9 cube lost three of its eight). We skip points and lines ourselves
 // (rather than asking SortByPType to drop them) so that a point cloud is
 // reported as "no triangles" instead of a parse failure. ValidateDataStructure
 // turns broken indices in a file into an import error instead of a crash.
-constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+constexpr unsigned kImportFlags = aiProcess_Triangulate |
                                   aiProcess_SortByPType | aiProcess_ValidateDataStructure;
 
 // For loads from memory: any other file the data names (a material, a

@@ -46,6 +46,10 @@ std::vector<Known> corpus() {
         // Far from the origin, odd proportions.
         {"far box", [] { return fcg::shapes::box({3, 0.5, 7}, {1000, -2000, 3000}); }, 12, 6, 10.5,
          2 * (1.5 + 21 + 3.5), {1000, -2000, 3000}, 0},
+        // A micro-part in metres: assimp's JoinIdenticalVertices, with its
+        // fixed epsilon, merged three of its corners (5 faces, 1/6 the volume).
+        {"micro box", [] { return fcg::shapes::transformed(fcg::shapes::box({3, 1, 2}, {10, -20, 5}), 1e-9, {0, 0, 0}); }, 12, 6, 6e-27,
+         2 * (3e-18 + 6e-18 + 2e-18), {1e-8, -2e-8, 5e-9}, 0},
         {"scaled moved tetrahedron",
          [=] { return fcg::shapes::transformed(fcg::shapes::tetrahedron(1), 250, {-40, 7, 1200}); }, 4, 4,
          250.0 * 250 * 250 / (6 * r2), r3 * 250 * 250, {-40, 7, 1200}, 0},
@@ -97,7 +101,10 @@ TEST_P(KnownShapes, FacesVolumeCentroidBoundsAndFaceGeometry) {
         fcg_object *obj = load(mesh, src, dir);
         ASSERT_NE(obj, nullptr);
         const double size = std::cbrt(k.volume);
-        const double len_tol = rel * (size + 3000);  // coordinates reach 3000 in the far box
+        double largest = 0;  // lengths are as good as the largest coordinate's precision
+        for (const auto &p : mesh.vertices)
+            for (double x : p) largest = std::max(largest, std::abs(x));
+        const double len_tol = rel * (size + largest);
 
         size_t nf = 0;
         ASSERT_EQ(fcg_object_face_count(&nf, obj), FCG_OK);
