@@ -38,9 +38,14 @@ Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m, const Ei
     if (mu == 0.0) return n;
     Eigen::Matrix3Xd edges(3, m);
     const double pi = std::acos(-1.0);
+    // Beyond ~1.3e154 the squared norm of n + mu t overflows and every edge
+    // came out zero (no grasp passed at mu = 1e155); scaling n by 1 / mu
+    // gives the same direction. Below the switch the edges are as they were.
+    const bool huge = mu > 1e100;
     for (int k = 0; k < m; ++k) {
         const double t = 2.0 * pi * k / m;
-        edges.col(k) = (n + mu * (std::cos(t) * u + std::sin(t) * v)).normalized();
+        const Eigen::Vector3d tangent = std::cos(t) * u + std::sin(t) * v;
+        edges.col(k) = (huge ? Eigen::Vector3d(n / mu + tangent) : Eigen::Vector3d(n + mu * tangent)).normalized();
     }
     return edges;
 }

@@ -81,6 +81,18 @@ TEST(VerifyEpsilon, IncreasesWithFriction) {
     }
 }
 
+TEST(VerifyEpsilon, HugeFrictionIsTheLimitOfLargeFriction) {
+    // mu = 1e155 overflowed the cone edges' squared norm: every edge was 0
+    // and no set was force closure. Beyond 1e20 the cones are half-spaces
+    // to double precision, so epsilon no longer changes.
+    for (const Case &c : cases()) {
+        const double e20 = epsilon(c.contacts, options_for(c, 1e20));
+        EXPECT_GT(e20, 0) << c.name;
+        for (double mu : {1e99, 1e101, 1e155, 1e300, 1.7e308})
+            EXPECT_NEAR(epsilon(c.contacts, options_for(c, mu)), e20, 1e-12) << c.name << " mu = " << mu;
+    }
+}
+
 TEST(VerifyEpsilon, DoublingConeEdgesNeverLowersIt) {
     // The edges of the m-edge cone are among those of the 2m-edge cone, so
     // the hull can only grow. (Stops at 8 -> 16: hull size grows fast with
