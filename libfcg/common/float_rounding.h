@@ -8,5 +8,8 @@
 namespace fcg {
 
 constexpr double kFloatRounding = 1.0 / 16777216.0;  // 2^-24
+// The same for doubles (meshes given as double arrays whose coordinates
+// are not all floats: Polyhedron::coordinate_rounding).
+constexpr double kDoubleRounding = 1.0 / 9007199254740992.0;  // 2^-53
 
 }  // namespace fcg

@@ -176,15 +176,16 @@ struct Rotation {
     std::vector<std::vector<int>> piece;      // per face: piece -> piece of the image face
 };
 // The object's rotation symmetries, the identity first. A face outline's
-// point matches its image within 1e-6 of the object's size or of its
-// largest coordinate, whichever is larger (a mesh stored in floats far from
-// its origin is symmetric only to that), a shrunk piece's within 100 times
-// that. Just the identity when there are none, when the ones found do not
-// form a group, beyond 1000 faces or 256 rotations, for an object farther
-// than 100 sizes from its origin, or when the search has compared more than
-// `max_work` points (the cost is bounded by the input, not the clock).
+// point matches its image within 1e-6 of the object's size or of `largest`,
+// the largest |coordinate| of the mesh as built (a mesh stored in floats far
+// from its origin is symmetric only to that; the planner may have moved it
+// since), whichever is larger, a shrunk piece's within 100 times that. Just
+// the identity when there are none, when the ones found do not form a
+// group, beyond 1000 faces or 256 rotations, when `largest` is more than
+// 100 sizes, or when the search has compared more than `max_work` points
+// (the cost is bounded by the input, not the clock).
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com, uint64_t max_work = 10000000);
+                                          const Eigen::Vector3d &com, double largest, uint64_t max_work = 10000000);
 
 // C(n, k), exactly (each partial product is a binomial coefficient).
 inline uint64_t choose(uint64_t n, int k) {

@@ -30,7 +30,6 @@
 #include <mutex>
 #include <thread>
 
-#include "common/float_rounding.h"
 #include "common/text.h"
 #include "orientation/canonical_order.h"
 #include "pipeline/internal.h"
@@ -261,7 +260,8 @@ std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shru
 // grow with `limit`. All of it depends on the options only, never the clock.
 std::vector<detail::Rotation> search_rotations(const polyhedron::Polyhedron &object,
                                                const std::vector<detail::ShrunkFace> &shrunk,
-                                               const detail::Resolved &opt, uint64_t limit) {
+                                               const detail::Resolved &opt, uint64_t limit,
+                                               double largest_coordinate) {
     const uint64_t n = shrunk.size();
     const bool worth_it = n <= kSymmetrySmallFaces ||
                           (limit >= kSymmetryMinSetsPerFace2 * n * n &&
@@ -269,25 +269,25 @@ std::vector<detail::Rotation> search_rotations(const polyhedron::Polyhedron &obj
     if (!worth_it) return {};
     const uint64_t sets = std::clamp<uint64_t>(limit, kSymmetryMinWork / kSymmetryWorkPerSet,
                                                kSymmetryMaxWork / kSymmetryWorkPerSet);
-    return detail::rotation_symmetries(object, shrunk, opt.com, sets * kSymmetryWorkPerSet);
+    return detail::rotation_symmetries(object, shrunk, opt.com, largest_coordinate, sets * kSymmetryWorkPerSet);
 }
 
-// How far a face's normal may be off by its mesh's float rounding. Each
-// coordinate is rounded by up to 2^-24 of itself (half a unit in the last
+// How far a face's normal may be off by its mesh's rounding. Each
+// coordinate is rounded by up to `rounding` of itself (half a unit in the last
 // place), a vertex by up to sqrt(3) times that of the largest coordinate, and
 // the normal of the outline (the sum of its triangles', a sum over all its
 // loops) tilts by at most that times perimeter / area: 2 sqrt(3) = 3.5 in
-// the units below, so 4 covers the worst case. Every mesh is taken as floats
-// (assimp reads every format into floats); for one built from doubles this
-// only widens the tie windows a little.
-double normal_rounding(const polyhedron::Face &f) {
+// the units below, so 4 covers the worst case. `rounding` is the object's
+// coordinate_rounding (2^-24 for floats, as every mesh file is; 2^-53 for
+// doubles).
+double normal_rounding(const polyhedron::Face &f, double rounding) {
     double largest = 0, perimeter = 0;
     for (const auto &loop : f.loops)
         for (size_t k = 0; k < loop.size(); ++k) {
             largest = std::max(largest, loop[k].cwiseAbs().maxCoeff());
             perimeter += (loop[(k + 1) % loop.size()] - loop[k]).norm();
         }
-    return f.area > 0 ? 4.0 * kFloatRounding * largest * perimeter / (2.0 * f.area) : 0.0;
+    return f.area > 0 ? 4.0 * rounding * largest * perimeter / (2.0 * f.area) : 0.0;
 }
 
 // A set's tie window for directions: twice its faces' largest normal
@@ -372,9 +372,10 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
     return best;
 }
 
-}  // namespace
-
-PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
+// plan_grasps on `object`, an exact translate of `original` (the mesh as
+// built, whose coordinates carry the rounding the tie windows must cover).
+PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Polyhedron &original,
+                      const PlanOptions &options) {
     const auto t_start = Clock::now();
     const detail::Resolved opt = detail::resolve_options(object, options);
     PlanResult result;
@@ -403,7 +404,7 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
         face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;
-        face_rounding[i] = normal_rounding(f);
+        face_rounding[i] = normal_rounding(original.faces[shrunk[i].face], original.coordinate_rounding);
     }
     st.face_sets_total = detail::choose(n, 4);
 
@@ -465,7 +466,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     // The object's rotations: one set per orbit is evaluated, its images
     // get the rotated candidate and count as examined (symmetry.cpp).
     const std::vector<detail::Rotation> rotations =
-        options.use_symmetry ? search_rotations(object, shrunk, opt, limit) : std::vector<detail::Rotation>{};
+        options.use_symmetry ? search_rotations(object, shrunk, opt, limit, polyhedron::largest_coordinate(original))
+                             : std::vector<detail::Rotation>{};
     std::optional<detail::SetOrbits> orbits;
     if (rotations.size() > 1) orbits.emplace(rotations, search_order);
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
@@ -562,7 +564,8 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
         // (score_and_rank): in floats, a regular tetrahedron's one set had
         // d_c ~1e-7, not 0, and Q = 0 for q1 = (d_max - d_c) / d_max.
         detail::score_and_rank(candidates,
-                               std::max(tol.eps(), 16.0 * kFloatRounding * polyhedron::largest_coordinate(object)));
+                               std::max(tol.eps(), 16.0 * original.coordinate_rounding *
+                                                       polyhedron::largest_coordinate(original)));
         t_qual += since(t0);
     }
     st.time_orientation_s = t_orient;
@@ -687,6 +690,53 @@ PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &
     }
     st.time_total_s = since(t_start);
     return result;
+}
+
+// How far plan_grasps moves the object: its bounding-box centre rounded to
+// a multiple of a power of two no smaller than its size. That is 0 for an
+// object within about its size of the origin (nothing changes), and for one
+// two sizes or more away every x - shift is exact (Sterbenz: x and the
+// shift are within a factor 2), so the moved object is the same shape.
+Eigen::Vector3d centring_shift(const polyhedron::Polyhedron &P) {
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    if (!(P.length_scale > 0)) return shift;
+    const double unit = std::exp2(std::ceil(std::log2(P.length_scale)));
+    for (int k = 0; k < 3; ++k) shift[k] = std::round(0.5 * (P.bounds_min[k] + P.bounds_max[k]) / unit) * unit;
+    return shift;
+}
+
+polyhedron::Polyhedron moved_by(const polyhedron::Polyhedron &P, const Eigen::Vector3d &shift) {
+    polyhedron::Polyhedron m = P;
+    for (Eigen::Vector3d &v : m.vertices) v -= shift;
+    for (polyhedron::Face &f : m.faces) {
+        f.offset -= f.normal.dot(shift);
+        for (auto *polys : {&f.loops, &f.pieces})
+            for (polyhedron::Polygon3 &poly : *polys)
+                for (Eigen::Vector3d &p : poly) p -= shift;
+    }
+    m.center_of_mass -= shift;
+    m.bounds_min -= shift;
+    m.bounds_max -= shift;
+    return m;
+}
+
+}  // namespace
+
+// The search runs on the object moved near the origin. Its clipping and
+// projections compare distances to eps = 1e-9 of the object's size, which
+// a coordinate of 1e8 rounds by more than (a unit cube given in doubles 1e8
+// from the origin had every face excluded, and 1e6 away its best Q was
+// 17% off the one at the origin). Results go back to the mesh's coordinates.
+PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
+    const Eigen::Vector3d shift = centring_shift(object);
+    if (shift.isZero()) return plan_moved(object, object, options);
+    PlanOptions moved_options = options;
+    if (moved_options.center_of_mass) *moved_options.center_of_mass -= shift;
+    PlanResult r = plan_moved(moved_by(object, shift), object, moved_options);
+    for (Grasp &g : r.grasps)
+        for (Contact &c : g.contacts) c.point += shift;
+    r.stats.center_of_mass += shift;
+    return r;
 }
 
 }  // namespace fcg::pipeline

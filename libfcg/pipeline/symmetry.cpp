@@ -284,9 +284,7 @@ private:
 }  // namespace
 
 std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com, uint64_t max_work) {
-    double largest = 0;
-    for (const Eigen::Vector3d &v : object.vertices) largest = std::max(largest, v.cwiseAbs().maxCoeff());
+                                          const Eigen::Vector3d &com, double largest, uint64_t max_work) {
     // Far from its origin (beyond kMaxFarness sizes) an object's tolerance
     // would grow towards its own size: no symmetry is looked for there.
     const double tol = 1e-6 * std::max(object.length_scale, largest);

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "common/float_rounding.h"
 #include "mesh/weld.h"
 #include "polyhedron/face_boundary.h"
@@ -39,6 +40,56 @@ double input_diagonal(const mesh::TriangleMesh &m) {
     return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
 }
 
+// Coordinates beyond these lose the geometry: squared lengths of cross
+// products (size^4) overflow past ~1e77 and underflow below ~1e-78 (a cube
+// of 1e78 had "a face with no outer boundary", one of 1e-80 normals of
+// length 1.0000056). Floats (every mesh file) never reach them.
+constexpr double kLargestCoordinate = 1e60;
+constexpr double kSmallestSize = 1e-60;
+
+// The finite coordinates of the vertices the triangles use: the largest
+// |coordinate|, and whether they look rounded to floats: every one is a
+// float, and some use all 24 bits (an odd significand). Rounded data does
+// (half of a scan's or a CAD export's coordinates); doubles that merely fit
+// in floats, like integers or halves 1e6 from the origin, do not, and would
+// otherwise get windows as wide as a float's rounding there (0.06).
+struct CoordinateSummary {
+    double largest = 0;
+    bool floats = false;
+};
+CoordinateSummary summarize_coordinates(const mesh::TriangleMesh &m) {
+    CoordinateSummary c;
+    bool all_float = true, full_bits = false;
+    for (const auto &t : m.triangles)
+        for (uint32_t v : t) {
+            if (v >= m.vertices.size()) continue;
+            for (double x : m.vertices[v]) {
+                if (!std::isfinite(x)) continue;
+                c.largest = std::max(c.largest, std::abs(x));
+                if (x == 0) continue;
+                // A normal float: 24 significant bits, exponent in float's
+                // range. (Not by a float cast: gcc may drop the round trip.)
+                int exponent = 0;
+                const double significand = std::ldexp(std::frexp(std::abs(x), &exponent), 24);
+                all_float = all_float && std::floor(significand) == significand && exponent >= -125 &&
+                            exponent <= 128;
+                full_bits = full_bits || std::fmod(significand, 2.0) == 1.0;
+            }
+        }
+    c.floats = all_float && full_bits;
+    return c;
+}
+
+void check_coordinate_range(double largest, double diag) {
+    if (largest > kLargestCoordinate)
+        fail(FCG_E_INVALID_ARGUMENT, "the mesh's coordinates reach " + number_text(largest) +
+                                         ", beyond the supported " + number_text(kLargestCoordinate) +
+                                         ": give it in other units");
+    if (diag > 0 && diag < kSmallestSize)
+        fail(FCG_E_INVALID_ARGUMENT, "the mesh is " + number_text(diag) + " across, below the supported " +
+                                         number_text(kSmallestSize) + ": give it in other units");
+}
+
 void check_options(const BuildOptions &o) {
     auto bad = [](const char *what, double v) {
         fail(FCG_E_INVALID_ARGUMENT, std::string(what) + " must be finite and in range, got " + std::to_string(v));
@@ -61,6 +112,9 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     P.report.input_triangles = input.triangles.size();
     const double diag = input_diagonal(input);
     P.length_scale = diag;
+    const CoordinateSummary coords = summarize_coordinates(input);
+    check_coordinate_range(coords.largest, diag);
+    P.coordinate_rounding = coords.floats ? kFloatRounding : kDoubleRounding;
 
     const mesh::WeldResult welded = mesh::weld_vertices(input, options.weld_tolerance * diag);
     mesh::Surface surface = mesh::repair_surface(welded.mesh, diag, options.bodies, P.report.repair);
@@ -79,9 +133,9 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     // from its file's origin has triangles off their common plane by more
     // than 1e-6 of its size, and its faces came apart into triangles (a box
     // at 100 sizes from the origin: 12 faces). So the distance allowed is at
-    // least kCoplanarRoundings float roundings of the largest coordinate.
-    const double dist_tol =
-        std::max(options.coplanar_distance * diag, kCoplanarRoundings * kFloatRounding * largest_coordinate(P));
+    // least kCoplanarRoundings roundings of the largest coordinate.
+    const double dist_tol = std::max(options.coplanar_distance * diag,
+                                     kCoplanarRoundings * P.coordinate_rounding * largest_coordinate(P));
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol);
     for (const TriangleRegion &r : regions) {
         Face f;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/float_rounding.h"
 #include "mesh/surface_repair.h"
 #include "mesh/triangle_mesh.h"
 
@@ -47,6 +48,13 @@ struct Polyhedron {
     Eigen::Vector3d center_of_mass{0, 0, 0};
     Eigen::Vector3d bounds_min{0, 0, 0}, bounds_max{0, 0, 0};
     double length_scale = 0;  // bounding-box diagonal of the input
+    // Relative rounding of the input's coordinates, what the tie and
+    // distance windows that must cover it grow with: 2^-24 when they look
+    // rounded to floats (all floats, some using all 24 bits: every mesh
+    // file, as assimp reads floats, and doubles that came from floats), else
+    // 2^-53. Taking doubles as floats made windows 1e8 from the origin about
+    // 6 units wide.
+    double coordinate_rounding = kFloatRounding;
     BuildReport report;
     std::vector<std::string> warnings;
 };
@@ -55,7 +63,7 @@ struct Polyhedron {
 Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions &options);
 
 // The largest |coordinate| of the object's vertices (from its bounds): what
-// a float mesh's rounding grows with (common/float_rounding.h).
+// the coordinates' rounding grows with (coordinate_rounding).
 inline double largest_coordinate(const Polyhedron &p) {
     return std::max(p.bounds_min.cwiseAbs().maxCoeff(), p.bounds_max.cwiseAbs().maxCoeff());
 }

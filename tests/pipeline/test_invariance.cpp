@@ -78,13 +78,15 @@ struct Answer {
     double best_eps = 0;
 };
 
-Answer plan(const shapes::Mesh &m, unsigned k) {
+// check: re-check every grasp's geometry (test::expect_valid_grasp, to 1e-8
+// of the size, which points 1e7 or more from the origin round by more).
+Answer plan(const shapes::Mesh &m, unsigned k, bool check = true) {
     const auto obj = test::to_polyhedron(m);
     // The default edge margin too (2% of a pose-free size).
     const auto r = pipeline::plan_grasps(obj, test::opts(0.25, k));
     Answer a;
     for (const auto &g : r.grasps) {
-        test::expect_valid_grasp(obj, g, r.stats.edge_margin);
+        if (check) test::expect_valid_grasp(obj, g, r.stats.edge_margin);
         a.q.push_back(g.quality);
         if (g.type != pipeline::GraspType::kRegulus) a.eps.push_back(g.epsilon);
         a.best_eps = std::max(a.best_eps, g.epsilon);
@@ -219,7 +221,7 @@ void expect_float_poses_keep_the_grasp(const std::vector<std::pair<std::string, 
             shapes::Mesh m = mesh;
             for (auto &v : m.vertices) {
                 const Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + shift;
-                v = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
+                v = {shapes::round_to_float(x.x()), shapes::round_to_float(x.y()), shapes::round_to_float(x.z())};
             }
             const Answer a = plan(m, 1);
             const std::string what = name + " in floats, pose " + std::to_string(seed);
@@ -265,6 +267,24 @@ TEST(Invariance, FloatRoundingFarFromTheOriginDoesNotChooseTheGrasp) {
 // normals and positions cannot (ShrunkFace::axis): a trapezoid's points to
 // its wider side and turns with the face; a rectangle's lies along its long
 // side (its sign is the eigen-solver's); a square has none.
+TEST(Invariance, DoubleMeshesFarFromTheOriginKeepTheirGrasps) {
+    // Given as doubles far from the origin (map coordinates): the search's
+    // distances to eps = 1e-9 of the size rounded by more than eps (1e8
+    // away every face of a unit box was excluded), and doubles that fit in
+    // floats (integers and halves 1e6 away) got windows as wide as a
+    // float's rounding there (a box's best Q 17% off). The planner now moves
+    // the object near the origin, and such doubles keep a double's windows.
+    // Beyond 1e6 the returned points' own rounding exceeds what the grasp
+    // checks here allow, so only Q and epsilon are compared there.
+    for (const auto &[name, m] : extrusions()) {
+        const Answer base = plan(m, 3);
+        for (double off : {1e6, 1e8, 1e10}) {
+            const Answer far = plan(shapes::transformed(m, 1.0, {off, -0.7 * off, 0.3 * off}), 3, off <= 1e6);
+            expect_same(base, far, name + " at " + std::to_string(off), 1e-5);
+        }
+    }
+}
+
 TEST(Invariance, FaceAxesTurnWithTheirFaces) {
     auto axes = [](const shapes::Mesh &m, std::vector<Eigen::Vector3d> &normals) {
         const auto obj = test::to_polyhedron(m);

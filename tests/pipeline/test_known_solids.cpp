@@ -49,7 +49,7 @@ TEST(KnownSolids, FloatTetrahedronKeepsQualityOne) {
         const Eigen::Matrix3d R = Eigen::Quaterniond(0.7, 0.2, -0.5, 0.4).normalized().toRotationMatrix();
         for (auto &v : m.vertices) {
             const Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + shift * Eigen::Vector3d(0.6, 0.64, -0.48);
-            v = {static_cast<float>(x.x()), static_cast<float>(x.y()), static_cast<float>(x.z())};
+            v = {shapes::round_to_float(x.x()), shapes::round_to_float(x.y()), shapes::round_to_float(x.z())};
         }
         const auto r = pipeline::plan_grasps(test::to_polyhedron(m), test::opts(0.25));
         ASSERT_FALSE(r.grasps.empty()) << "shift " << shift;

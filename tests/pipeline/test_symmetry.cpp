@@ -63,7 +63,7 @@ TEST(Symmetry, FindsTheRotationsOfTheSolidAndEachMapsItsVertices) {
     for (const Solid &solid : solids()) {
         SCOPED_TRACE(solid.name);
         const Prepared s = prepare(solid.mesh);
-        const auto rot = pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com);
+        const auto rot = pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com, polyhedron::largest_coordinate(s.object));
         ASSERT_EQ(rot.size(), solid.rotations);
         EXPECT_TRUE(rot[0].R.isIdentity(0));
         std::set<std::vector<uint32_t>> maps;
@@ -103,7 +103,7 @@ TEST(Symmetry, FindsTheRotationsOfTheSolidAndEachMapsItsVertices) {
 
 shapes::Mesh float_rounded(shapes::Mesh m) {
     for (auto &v : m.vertices)
-        for (double &x : v) x = static_cast<float>(x);
+        for (double &x : v) x = shapes::round_to_float(x);
     return m;
 }
 
@@ -121,7 +121,7 @@ shapes::Mesh cube_with_a_cut_corner() {
 
 TEST(Symmetry, RanksAreTheEnumerationsNumbersAndImagesCoverEverySetOnce) {
     const Prepared s = prepare(shapes::prism(shapes::regular_polygon(7), 0, 1));  // 9 faces, 14 rotations
-    const auto rot = pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com);
+    const auto rot = pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com, polyhedron::largest_coordinate(s.object));
     ASSERT_EQ(rot.size(), 14u);
     std::vector<uint32_t> order(s.shrunk.size());
     for (uint32_t i = 0; i < order.size(); ++i) order[i] = (i * 4) % order.size();  // any permutation
@@ -203,7 +203,7 @@ void expect_same_search(const Prepared &s, pipeline::PlanOptions o, const std::s
     }
     ASSERT_EQ(sym.grasps.size(), full.grasps.size());
     // The face sets are images of each other under the solid's rotations.
-    const auto rot = pipeline::detail::rotation_symmetries(object, s.shrunk, s.opt.com);
+    const auto rot = pipeline::detail::rotation_symmetries(object, s.shrunk, s.opt.com, polyhedron::largest_coordinate(object));
     std::map<uint32_t, uint32_t> shrunk_of;
     for (uint32_t i = 0; i < s.shrunk.size(); ++i) shrunk_of[s.shrunk[i].face] = i;
     auto image = [&](const pipeline::detail::Rotation &r, std::array<uint32_t, 4> f) {
@@ -307,7 +307,7 @@ TEST(Symmetry, FloatMeshesKeepTheirRotationsAndABrokenSymmetryLosesThem) {
     for (const Solid &solid : cases) {
         SCOPED_TRACE(solid.name);
         const Prepared s = prepare(solid.mesh);
-        EXPECT_EQ(pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com)
+        EXPECT_EQ(pipeline::detail::rotation_symmetries(s.object, s.shrunk, s.opt.com, polyhedron::largest_coordinate(s.object))
                       .size(),
                   solid.rotations);
     }

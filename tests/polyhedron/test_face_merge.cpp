@@ -21,7 +21,7 @@ polyhedron::Polyhedron float_mesh_at(const shapes::Mesh &m, double distance) {
     mesh::TriangleMesh t;
     for (const auto &v : m.vertices) {
         Eigen::Vector3d x = R * Eigen::Vector3d(v[0], v[1], v[2]) + distance * Eigen::Vector3d(0.6, -0.48, 0.64);
-        for (int k = 0; k < 3; ++k) x[k] = static_cast<float>(x[k]);
+        for (int k = 0; k < 3; ++k) x[k] = shapes::round_to_float(x[k]);
         t.vertices.push_back(x);
     }
     for (const auto &f : m.triangles) t.triangles.push_back({f[0], f[1], f[2]});

@@ -46,6 +46,15 @@ Mesh frame();
 // Apply x -> s * x + t.
 Mesh transformed(Mesh m, double scale, Point translate);
 
+// x rounded to the nearest float, as a file stores it. Through a volatile:
+// gcc 12 at -O2 drops a double -> float -> double round trip under its
+// default -fexcess-precision=fast in C++ (x[k] = float(x[k]) over a 3-vector
+// rounded only the last element).
+inline double round_to_float(double x) {
+    volatile float f = static_cast<float>(x);
+    return f;
+}
+
 // Writers; false on I/O failure.
 bool write_stl_ascii(const Mesh &m, const std::string &path);
 bool write_stl_binary(const Mesh &m, const std::string &path);
