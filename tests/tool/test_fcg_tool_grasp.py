@@ -3,8 +3,12 @@ independently: force closure from scipy's hull of wrenches built in numpy,
 contacts on their faces, four different faces."""
 import json
 import math
+import os
+import resource
+import subprocess
 
 import numpy as np
+import pytest
 
 from conftest import run
 from fcg_checks import wrench_hull_margin
@@ -161,6 +165,58 @@ def test_check_bad_input(tool, tmp_path):
     r = run(tool, "check", str(mesh), str(tmp_path / "air.json"))
     assert r.returncode == 2 and "from the object's surface" in r.stderr
     assert run(tool, "check", str(mesh), str(tmp_path / "missing.json")).returncode == 2
+
+
+OWN_CONTACTS = {"mu": 0.25, "contacts": [[0.5, 0, 0.5], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}
+
+
+def sanitized(tool):
+    with open(tool, "rb") as f:
+        return b"__asan_init" in f.read()
+
+
+def run_limited(tool, *args, address_space=1 << 30):
+    """run() with the address space capped, so that a tool that reads without
+    a limit fails here instead of taking the machine's memory (not under ASan,
+    whose shadow memory needs terabytes of address space)."""
+    def cap():
+        resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
+    return subprocess.run([tool, *args], capture_output=True, text=True, timeout=120,
+                          preexec_fn=None if sanitized(tool) else cap)
+
+
+def test_check_reads_only_regular_files_of_at_most_16_mib(tool, tmp_path):
+    mesh = tmp_path / "cube.obj"
+    mesh.write_text(CUBE_OBJ)
+    r = run_limited(tool, "check", str(mesh), str(tmp_path))
+    assert r.returncode == 2 and f"{tmp_path}: is a directory" in r.stderr, r.stderr
+    r = run_limited(tool, "check", str(mesh), "/dev/zero")
+    assert r.returncode == 2 and "/dev/zero: not a regular file" in r.stderr, (r.returncode, r.stderr)
+    os.mkfifo(tmp_path / "fifo")  # refused, not waited on for a writer
+    r = run_limited(tool, "check", str(mesh), str(tmp_path / "fifo"))
+    assert r.returncode == 2 and "not a regular file" in r.stderr, r.stderr
+    # Exactly 16 MiB (valid JSON padded with spaces) is read; one byte more is not.
+    text = json.dumps(OWN_CONTACTS)
+    (tmp_path / "at.json").write_text(text + " " * ((16 << 20) - len(text)))
+    r = run_limited(tool, "check", str(mesh), str(tmp_path / "at.json"))
+    assert r.returncode == 0 and "force closure" in r.stdout, r.stderr
+    (tmp_path / "over.json").write_text(text + " " * ((16 << 20) + 1 - len(text)))
+    r = run_limited(tool, "check", str(mesh), str(tmp_path / "over.json"))
+    assert r.returncode == 2 and "larger than the limit of 16 MiB" in r.stderr, r.stderr
+    r = run(tool, "check", "--help")
+    assert "at most 16 MiB" in r.stdout
+
+
+def test_out_of_memory_is_exit_2_not_an_abort(tool, tmp_path):
+    # Within the size limit, but 8 million numbers need about 1 GB parsed: with
+    # 256 MB of address space that is std::bad_alloc, which must be a message.
+    if sanitized(tool):  # the one skip: the property does not exist in that build
+        pytest.skip("ASan's operator new reports out of memory and aborts; it never throws std::bad_alloc")
+    mesh = tmp_path / "cube.obj"
+    mesh.write_text(CUBE_OBJ)
+    (tmp_path / "numbers.json").write_text("[" + "0," * ((8 << 20) - 2) + "0]")
+    r = run_limited(tool, "check", str(mesh), str(tmp_path / "numbers.json"), address_space=256 << 20)
+    assert r.returncode == 2 and r.stderr == "fcg-tool: out of memory\n", (r.returncode, r.stderr)
 
 
 def test_time_budget_stops_the_search(tool):

@@ -1,9 +1,13 @@
 // fcg-tool check: score given contact sets on an object (force closure and
 // epsilon), e.g. the output of fcg-tool grasp --json, or a grasp of your own.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -16,6 +20,43 @@
 
 namespace fcg::tool {
 namespace {
+
+// CONTACTS.json is read whole; larger files are refused (grasp --json writes
+// about 1.5 KB a grasp, so this is thousands of grasps).
+constexpr off_t kMaxContactsBytes = 16 << 20;
+constexpr const char *kTooLarge = "larger than the limit of 16 MiB";
+
+// The contents of a regular file of at most kMaxContactsBytes; else false with
+// the reason in `error`. Opened without blocking (a FIFO is refused, not
+// waited on) and checked on the open descriptor.
+bool read_contacts_file(const std::string &path, std::string &text, std::string &error) {
+    const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        error = std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    struct stat st;
+    if (fstat(fd, &st) != 0) error = std::string("cannot stat: ") + std::strerror(errno);
+    else if (S_ISDIR(st.st_mode)) error = "is a directory";
+    else if (!S_ISREG(st.st_mode)) error = "not a regular file";
+    else if (st.st_size > kMaxContactsBytes) error = kTooLarge;
+    if (!error.empty()) {
+        close(fd);
+        return false;
+    }
+    // The file may grow after fstat: stop one byte past the limit.
+    text.reserve(static_cast<size_t>(st.st_size));
+    char chunk[65536];
+    while (error.empty() && text.size() <= static_cast<size_t>(kMaxContactsBytes)) {
+        const ssize_t n = read(fd, chunk, sizeof chunk);
+        if (n > 0) text.append(chunk, static_cast<size_t>(n));
+        else if (n == 0) break;
+        else if (errno != EINTR) error = std::string("cannot read: ") + std::strerror(errno);
+    }
+    close(fd);
+    if (error.empty() && text.size() > static_cast<size_t>(kMaxContactsBytes)) error = kTooLarge;
+    return error.empty();
+}
 
 bool read_point(const JsonValue &v, double out[3]) {
     if (v.kind != JsonValue::Kind::kArray || v.array.size() != 3) return false;
@@ -54,6 +95,7 @@ void check_usage() {
               "  divided by the largest vertex distance). CONTACTS.json is the output of\n"
               "  fcg-tool grasp --json, one grasp {\"contacts\": [{\"point\": [x, y, z]}, ...]}, or an\n"
               "  array of four contacts. mu comes from --mu, else from the document's \"mu\".\n"
+              "  CONTACTS.json must be a regular file of at most 16 MiB.\n"
               "  Exit codes: 0 every set is force closure, 3 some set is not, 2 bad input.");
 }
 
@@ -82,16 +124,13 @@ int check_command(const std::vector<std::string> &args) {
         return kExitBadInput;
     }
     const std::string contacts_path = positional.back();
-    std::ifstream in(contacts_path, std::ios::binary);
-    if (!in) {
-        std::fprintf(stderr, "fcg-tool check: cannot open '%s'\n", contacts_path.c_str());
+    std::string text, error;
+    if (!read_contacts_file(contacts_path, text, error)) {
+        std::fprintf(stderr, "fcg-tool check: %s: %s\n", contacts_path.c_str(), error.c_str());
         return kExitBadInput;
     }
-    std::stringstream buf;
-    buf << in.rdbuf();
     JsonValue doc;
-    std::string error;
-    if (!parse_json(buf.str(), doc, error)) {
+    if (!parse_json(text, doc, error)) {
         std::fprintf(stderr, "fcg-tool check: %s: not valid JSON: %s\n", contacts_path.c_str(), error.c_str());
         return kExitBadInput;
     }

@@ -1,6 +1,7 @@
 // fcg-tool: the command line of libfcg.
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,8 @@ void usage() {
               "4 no answer from fcgd in time (request).");
 }
 
-}  // namespace
-
-int main(int argc, char **argv) {
-    std::vector<std::string> args(argv + 1, argv + argc);
+int run(const std::vector<std::string> &argv) {
+    std::vector<std::string> args(argv);
     if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
         usage();
         return args.empty() ? fcg::tool::kExitBadInput : fcg::tool::kExitOk;
@@ -48,4 +47,16 @@ int main(int argc, char **argv) {
     if (cmd == "request") return fcg::tool::request_command(args);
     std::fprintf(stderr, "fcg-tool: unknown command '%s' (see fcg-tool --help)\n", cmd.c_str());
     return fcg::tool::kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    // Out of memory anywhere (a huge input, say) is bad input, not an abort.
+    try {
+        return run(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const std::bad_alloc &) {
+        std::fprintf(stderr, "fcg-tool: out of memory\n");
+        return fcg::tool::kExitBadInput;
+    }
 }
