@@ -214,3 +214,20 @@ def test_risky_formats_are_refused_by_default(tool, tmp_path):
     (tmp_path / "self.lws").write_text("LWSC\n3\n\nLoadObjectLayer 1 self.lws\n")
     r = run(tool, "faces", str(tmp_path / "self.lws"))
     assert r.returncode == 2 and "known memory-safety bugs" in r.stderr
+
+
+def test_request_bounds_timeout_and_retry(tool):
+    # Refused before LCM is set up; memq:// (in-process) in case they are not.
+    for flag, value, text in (("--timeout", "1e10", "--timeout must be more than 0 and at most 86400 seconds"),
+                              ("--timeout", "86400.5", "at most 86400 seconds, got '86400.5'"),
+                              ("--timeout", "0", "--timeout must be more than 0"),
+                              ("--retry", "1e300", "--retry must be from 0.01 to 86400 seconds, got '1e300'"),
+                              ("--retry", "0.001", "--retry must be from 0.01 to 86400 seconds"),
+                              ("--retry", "-1", "--retry must be from 0.01")):
+        r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "1", flag, value, timeout=30)
+        assert r.returncode == 2 and text in r.stderr, (flag, value, r.returncode, r.stderr)
+    # The bounds themselves are accepted: no daemon on memq://, so no answer.
+    r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "0.2", "--retry", "0.01", timeout=30)
+    assert r.returncode == 4 and "no answer" in r.stderr, r.stderr
+    r = run(tool, "request", "--help")
+    assert "0 < S <= 86400" in r.stdout and "0.01..86400" in r.stdout

@@ -157,6 +157,23 @@ bool write_request_svg(const std::string &mesh, const GraspReport &rep, const st
     return write_output_file("request", file, text);
 }
 
+// --timeout and --retry: bounded, so that the conversion to clock ticks
+// cannot overflow and a retry cannot flood the bus.
+constexpr double kMaxWaitS = 86400, kMinRetryS = 0.01;
+
+// A number of seconds up to kMaxWaitS, and more than 0 (min 0) or at least min.
+bool parse_seconds(const std::string &flag, const std::string &text, double min, double &out) {
+    if (!parse_number("request", flag, text, out)) return false;
+    if ((min == 0 ? out > 0 : out >= min) && out <= kMaxWaitS) return true;
+    if (min == 0)
+        std::fprintf(stderr, "fcg-tool request: %s must be more than 0 and at most %g seconds, got '%s'\n",
+                     flag.c_str(), kMaxWaitS, text.c_str());
+    else
+        std::fprintf(stderr, "fcg-tool request: %s must be from %g to %g seconds, got '%s'\n", flag.c_str(), min,
+                     kMaxWaitS, text.c_str());
+    return false;
+}
+
 }  // namespace
 
 void request_usage() {
@@ -169,8 +186,9 @@ void request_usage() {
               "  --max-grasps N   at most N grasps (default 0: those of the best face set)\n"
               "  --lcm-url URL    LCM provider (default: LCM's own)\n"
               "  --channel-suffix S  the daemon's channel suffix\n"
-              "  --timeout S      give up after S seconds (default 10)\n"
-              "  --retry S        send the request again (same id) every S seconds until answered (default 1)\n"
+              "  --timeout S      give up after S seconds, 0 < S <= 86400 (default 10)\n"
+              "  --retry S        send the request again (same id) every S seconds until answered,\n"
+              "                   0.01..86400 (default 1)\n"
               "  --svg FILE       also write the picture `fcg-tool grasp --svg` draws (the mesh is loaded here)\n"
               "  A message on the reply channel that is not a well-formed grasp_response_t is ignored\n"
               "  with a line on stderr (the first 10; then only counted), and the wait goes on.\n"
@@ -190,8 +208,8 @@ int request_command(const std::vector<std::string> &args) {
         if (flag == "--inline") send_inline = true;
         else if (flag == "--lcm-url") return value(url) ? 1 : -1;
         else if (flag == "--channel-suffix") return value(suffix) ? 1 : -1;
-        else if (flag == "--timeout") return value(v) && parse_number("request", flag, v, timeout) ? 1 : -1;
-        else if (flag == "--retry") return value(v) && parse_number("request", flag, v, retry) ? 1 : -1;
+        else if (flag == "--timeout") return value(v) && parse_seconds(flag, v, 0, timeout) ? 1 : -1;
+        else if (flag == "--retry") return value(v) && parse_seconds(flag, v, kMinRetryS, retry) ? 1 : -1;
         else if (flag == "--max-grasps") return value(v) && parse_count("request", flag, v, 10000, max_grasps) ? 1 : -1;
         else if (flag == "--svg") return (want_svg = true, value(svg)) ? 1 : -1;
         else return 0;
@@ -201,10 +219,6 @@ int request_command(const std::vector<std::string> &args) {
         case ArgsResult::kHelp: request_usage(); return kExitOk;
         case ArgsResult::kError: return kExitBadInput;
         case ArgsResult::kOk: break;
-    }
-    if (timeout <= 0 || retry <= 0) {
-        std::fprintf(stderr, "fcg-tool request: --timeout and --retry must be positive\n");
-        return kExitBadInput;
     }
     if (want_svg && !probe_output_file("request", svg)) return kExitBadInput;
     std::string path;
