@@ -3,12 +3,15 @@ checked against geometry computed here independently (scipy's qhull)."""
 import base64
 import json
 import math
+import os
 import struct
+import subprocess
 
 import numpy as np
 from scipy.spatial import ConvexHull
 
 from conftest import run
+from fcg_meshes import CUBE_OBJ
 
 RHOMBI_VOLUME = (12 + 10 * math.sqrt(2)) / 3
 
@@ -231,3 +234,28 @@ def test_request_bounds_timeout_and_retry(tool):
     assert r.returncode == 4 and "no answer" in r.stderr, r.stderr
     r = run(tool, "request", "--help")
     assert "0 < S <= 86400" in r.stdout and "0.01..86400" in r.stdout
+
+
+def test_failed_writes_to_stdout_are_exit_2(tool, tmp_path):
+    # /dev/full takes no byte (ENOSPC): what was printed was lost, so exit 2,
+    # also where the command alone would say 0 or 3 (no grasp).
+    assert os.path.exists("/dev/full"), "this test needs /dev/full (Linux)"
+    mesh = str(tmp_path / "cube.obj")
+    (tmp_path / "cube.obj").write_text(CUBE_OBJ)
+    contacts = tmp_path / "c.json"
+    contacts.write_text(json.dumps({"mu": 0.25, "contacts": [[0.5, 0, 0.5], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}))
+    for args in (["faces", mesh, "--json"], ["faces", mesh], ["faces"], ["grasp", mesh, "--json"], ["grasp", mesh],
+                 ["grasp", mesh, "--mu", "0"], ["grasp", mesh, "--mu", "0", "--json"], ["check", mesh, str(contacts)],
+                 ["check", mesh, str(contacts), "--json"], ["--help"], ["--version"], ["grasp", "--help"]):
+        with open("/dev/full", "w") as full:
+            r = subprocess.run([tool, *args], stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+        assert r.returncode == 2, (args, r.returncode, r.stderr)
+        assert r.stderr.endswith("fcg-tool: cannot write standard output: No space left on device\n"), (args, r.stderr)
+    # A closed stdout likewise.
+    r = subprocess.run([tool, "faces", mesh], stderr=subprocess.PIPE, text=True, timeout=120,
+                       preexec_fn=lambda: os.close(1))
+    assert r.returncode == 2 and "cannot write standard output: Bad file descriptor" in r.stderr, r.stderr
+    # Nothing printed, nothing to fail: bad input stays exit 2 with its own message only.
+    r = subprocess.run([tool, "faces", str(tmp_path / "missing.stl")], stderr=subprocess.PIPE, text=True,
+                       timeout=120, preexec_fn=lambda: os.close(1))
+    assert r.returncode == 2 and "standard output" not in r.stderr, r.stderr

@@ -1,4 +1,5 @@
 // fcg-tool: the command line of libfcg.
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <new>
@@ -24,7 +25,7 @@ void usage() {
               "  fcg-tool --version        the version of fcg-tool and of the libfcg it runs on\n"
               "\n"
               "With no MESH a command uses the built-in example (a rhombicuboctahedron, 26 faces).\n"
-              "Exit codes: 0 success, 2 bad usage or bad input (the message is on stderr),\n"
+              "Exit codes: 0 success, 2 bad usage, bad input or stdout not written (the message is on stderr),\n"
               "3 no force-closure grasp found (grasp, request) or a set is not force closure (check),\n"
               "4 no answer from fcgd in time (request).");
 }
@@ -49,14 +50,32 @@ int run(const std::vector<std::string> &argv) {
     return fcg::tool::kExitBadInput;
 }
 
+// Every command prints to stdout through stdio: a write that failed (a full
+// disk, a closed stdout) is found here, once, and is exit 2 whatever the
+// command returned (3, no grasp, included: the report was not delivered).
+// `earlier` is errno as the command left it: glibc drops the buffer of a
+// write that failed, so when that was before this flush its reason is only
+// there (printing is each command's last step but freeing and closing).
+int check_stdout(int code, int earlier) {
+    errno = 0;
+    const int err = std::fflush(stdout) == 0 ? 0 : errno;
+    if (err == 0 && !std::ferror(stdout)) return code;
+    const int why = err ? err : earlier;
+    if (why) std::fprintf(stderr, "fcg-tool: cannot write standard output: %s\n", std::strerror(why));
+    else std::fprintf(stderr, "fcg-tool: cannot write standard output\n");
+    return fcg::tool::kExitBadInput;
+}
+
 }  // namespace
 
 int main(int argc, char **argv) {
+    int code;
     // Out of memory anywhere (a huge input, say) is bad input, not an abort.
     try {
-        return run(std::vector<std::string>(argv + 1, argv + argc));
+        code = run(std::vector<std::string>(argv + 1, argv + argc));
     } catch (const std::bad_alloc &) {
         std::fprintf(stderr, "fcg-tool: out of memory\n");
-        return fcg::tool::kExitBadInput;
+        code = fcg::tool::kExitBadInput;
     }
+    return check_stdout(code, errno);
 }
