@@ -217,6 +217,60 @@ def test_out_of_memory_is_exit_2_not_an_abort(tool, tmp_path):
     assert r.returncode == 2 and r.stderr == "fcg-tool: out of memory\n", (r.returncode, r.stderr)
 
 
+def test_check_reads_strict_json(tool, tmp_path):
+    mesh = tmp_path / "cube.obj"
+    mesh.write_text(CUBE_OBJ)
+    c = OWN_CONTACTS["contacts"]
+
+    def check(text):
+        (tmp_path / "c.json").write_bytes(text.encode() if isinstance(text, str) else text)
+        return run(tool, "check", str(mesh), str(tmp_path / "c.json"))
+
+    def refused(text, message):
+        r = check(text)
+        assert r.returncode == 2 and f"not valid JSON: {message}\n" in r.stderr, (text, r.stderr)
+
+    # A key twice is refused where the second one starts (it used to merge
+    # the two arrays into four contacts), also when spelled with escapes.
+    text = json.dumps({"mu": 0.25, "contacts": c[:2]})[:-1] + ', "contacts": ' + json.dumps(c[2:]) + "}"
+    refused(text, f'duplicate key "contacts" at byte {text.rindex(chr(34) + "contacts")}')
+    text = '{"mu": 0.25, "contacts": [], "\\u0063ontacts": []}'
+    refused(text, f"duplicate key \"contacts\" at byte {text.index(chr(92)) - 1}")
+    text = '{"mu": 0.25, "contacts": [{"point": [0, 0, 0], "point": [1, 1, 1]}]}'
+    refused(text, f'duplicate key "point" at byte {text.rindex(chr(34) + "point")}')
+    # Numbers are RFC 8259's: these are not.
+    for bad in (".5", "-.5", "5.", "1.e5", "1e", "1e+", "+1", "-", "Infinity", "NaN"):
+        text = '{"mu": 0.25, "contacts": [[' + bad + ", 0, 0.5]]}"
+        r = check(text)
+        assert r.returncode == 2 and f"at byte {text.index(bad)}\n" in r.stderr, (bad, r.stderr)
+    refused('{"mu": 01}', "invalid number (leading zero) at byte 7")
+    refused('{"mu": -00.5}', "invalid number (leading zero) at byte 7")
+    refused('{"mu": 1e400}', "number out of range at byte 7")
+    # ... and these are, with \u escapes decoded (a key "mu" spelled so).
+    r = check('{"\\u006du": 25e-2, "contacts": [[5E-1, -0, 0.5e+0], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}')
+    assert r.returncode == 0 and "force closure" in r.stdout, r.stderr
+    for lone in ("\\ud800", "\\udc00\\ud800", "\\ud800\\u0041", "\\ud800x"):
+        refused('{"mu": 0.25, "s": "' + lone + '"}', "unpaired surrogate in a \\u escape at byte 19")
+    refused('{"mu": 0.25, "s": "\\u00g0"}', "invalid \\u escape at byte 19")
+    text = '{"\\ud83d\\ude00": 1, "\U0001F600": 2}'  # a surrogate pair is one code point, as UTF-8
+    refused(text, f'duplicate key "\U0001F600" at byte {len(text.encode()) - 10}')
+    # A trailing comma is named, at the comma.
+    text = json.dumps(OWN_CONTACTS)[:-2] + ",]}"
+    refused(text, f"trailing comma at byte {len(text) - 3}")
+    text = json.dumps(OWN_CONTACTS)[:-1] + ",\n}"
+    refused(text, f"trailing comma at byte {len(text) - 3}")
+    refused('{"mu": }', "expected a value at byte 7")
+    # A leading UTF-8 byte order mark is skipped (RFC 8259 8.1 allows it);
+    # offsets still count its three bytes. Anywhere else it is not JSON.
+    bom = b"\xef\xbb\xbf"
+    r = check(bom + json.dumps(OWN_CONTACTS).encode())
+    assert r.returncode == 0 and "force closure" in r.stdout, r.stderr
+    refused(bom + b'{"mu": .5}', "invalid number at byte 10")
+    refused(b" " + bom + b"{}", "expected a value at byte 1")
+    refused(bom, "unexpected end of input at byte 3")
+    assert "byte order mark is skipped" in run(tool, "check", "--help").stdout
+
+
 def test_time_budget_stops_the_search(tool):
     # The 26-face example needs seconds for all 14,950 sets when each is
     # evaluated; a 0.2 s budget must stop it early and say so (a functional

@@ -95,7 +95,8 @@ void check_usage() {
               "  divided by the largest vertex distance). CONTACTS.json is the output of\n"
               "  fcg-tool grasp --json, one grasp {\"contacts\": [{\"point\": [x, y, z]}, ...]}, or an\n"
               "  array of four contacts. mu comes from --mu, else from the document's \"mu\".\n"
-              "  CONTACTS.json must be a regular file of at most 16 MiB.\n"
+              "  CONTACTS.json must be a regular file of at most 16 MiB of strict JSON (RFC 8259: no\n"
+              "  key twice in an object, no trailing comma); a leading UTF-8 byte order mark is skipped.\n"
               "  Exit codes: 0 every set is force closure, 3 some set is not, 2 bad input.");
 }
 

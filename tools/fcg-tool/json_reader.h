@@ -1,5 +1,8 @@
-// A small JSON reader for fcg-tool's inputs (contact sets). Numbers are read
-// with std::from_chars, so the C locale never matters.
+// A small JSON reader for fcg-tool's inputs (contact sets), strict RFC 8259:
+// a key twice in one object, a trailing comma, and numbers such as .5, 5.,
+// 01 or +1 are errors; \u escapes (surrogate pairs too) become UTF-8; a
+// leading UTF-8 byte order mark is skipped. Numbers are read with
+// std::from_chars, so the C locale never matters.
 #pragma once
 
 #include <map>

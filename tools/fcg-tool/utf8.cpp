@@ -24,4 +24,15 @@ size_t utf8_sequence(const std::string &s, size_t i, uint32_t &cp) {
     return len;
 }
 
+void utf8_append(std::string &out, uint32_t cp) {
+    if (cp < 0x80) {
+        out += static_cast<char>(cp);
+        return;
+    }
+    const int len = cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4;
+    static constexpr unsigned kLead[] = {0, 0, 0xC0, 0xE0, 0xF0};
+    out += static_cast<char>(kLead[len] | (cp >> (6 * (len - 1))));
+    for (int k = len - 2; k >= 0; --k) out += static_cast<char>(0x80 | ((cp >> (6 * k)) & 0x3F));
+}
+
 }  // namespace fcg::tool

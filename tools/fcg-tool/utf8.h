@@ -12,6 +12,9 @@ namespace fcg::tool {
 // 0 when the byte at i starts none.
 size_t utf8_sequence(const std::string &s, size_t i, uint32_t &cp);
 
+// Appends code point cp (at most U+10FFFF, no surrogate) as UTF-8.
+void utf8_append(std::string &out, uint32_t cp);
+
 // What stands in for a byte that starts no well-formed sequence: U+FFFD.
 constexpr const char *kReplacementCharacter = "\xEF\xBF\xBD";
 
