@@ -111,12 +111,25 @@ def test_bad_grasp_arguments(tool, tmp_path):
     (tmp_path / "cube.obj").write_text(CUBE_OBJ)
     m = str(tmp_path / "cube.obj")
     for args, text in ((["--mu", "-1"], "mu"), (["--mu", "abc"], "needs a number"), (["--mu", "nan"], "needs a number"),
-                       (["--types", "banana"], "unknown grasp type"), (["--top", "0"], ""), (["--mu"], "needs a value"),
+                       (["--types", "banana"], "unknown grasp type"), (["--mu"], "needs a value"),
+                       (["--top", "0"], "grasp: --top must be a whole number from 1 to 1000000, got '0'\n"),
+                       (["--top", "1000001"], "--top must be a whole number from 1 to 1000000, got '1000001'"),
+                       (["--top", "1.5"], "--top must be a whole number"),
+                       (["--edge-margin", "-5"], "grasp: --edge-margin must be a length >= 0 (leave it out for the "
+                                                 "default), got '-5'\n"),
+                       (["--edge-margin", "-1e-300"], "--edge-margin must be a length >= 0"),
                        (["--frob"], "unknown option")):
         r = run(tool, "grasp", m, *args)
         assert r.returncode == 2, (args, r.returncode, r.stderr)
-        assert text in r.stderr
+        assert text in r.stderr, (args, r.stderr)
+        assert "max_face_sets_returned" not in r.stderr and "edge_margin" not in r.stderr  # the C API's names
     assert run(tool, "grasp", str(tmp_path / "missing.stl")).returncode == 2
+    # The ends of the ranges are taken: an edge margin of 0 is a length, not the default.
+    r = run(tool, "grasp", m, "--edge-margin", "0", "--top", "1000000", "--json")
+    assert r.returncode == 0 and json.loads(r.stdout)["edge_margin"] == 0, r.stderr
+    help_text = run(tool, "grasp", "--help").stdout
+    assert "--top K          grasps for the best K face sets, 1..1000000" in help_text
+    assert "--edge-margin L  contacts stay L >= 0 inside their faces" in help_text
 
 
 def test_check_scores_grasp_output_and_own_contacts(tool, tmp_path):
@@ -156,6 +169,18 @@ def test_check_bad_input(tool, tmp_path):
     (tmp_path / "nomu.json").write_text(json.dumps([[0.5, 0, 0.5]] * 4))
     r = run(tool, "check", str(mesh), str(tmp_path / "nomu.json"))
     assert r.returncode == 2 and "friction coefficient" in r.stderr
+    for mu, kind in (('"0.5"', "a string"), ("null", "null"), ("[0.5]", "an array")):
+        (tmp_path / "mu.json").write_text('{"mu": ' + mu + ', "contacts": [[0.5, 0, 0.5], [0.5, 1, 0.5], '
+                                          '[0, 0.5, 0.5], [1, 0.5, 0.5]]}')
+        r = run(tool, "check", str(mesh), str(tmp_path / "mu.json"))
+        assert r.returncode == 2 and f'mu.json: "mu" must be a number, got {kind}\n' in r.stderr, r.stderr
+        r = run(tool, "check", str(mesh), str(tmp_path / "mu.json"), "--mu", "0.5")  # --mu wins
+        assert r.returncode == 0, r.stderr
+    for value in ("nan", "inf", "abc", ""):  # quoted, as grasp quotes it
+        r = run(tool, "check", str(mesh), str(tmp_path / "nomu.json"), "--mu", value)
+        assert r.returncode == 2 and f"check: --mu needs a number, got '{value}'\n" in r.stderr, r.stderr
+    r = run(tool, "check", str(mesh), str(tmp_path / "nomu.json"), "--mu")
+    assert r.returncode == 2 and "check: --mu needs a value\n" in r.stderr, r.stderr
     (tmp_path / "three.json").write_text(json.dumps({"mu": 0.3, "contacts": [[0.5, 0, 0.5]] * 3}))
     r = run(tool, "check", str(mesh), str(tmp_path / "three.json"))
     assert r.returncode == 2 and "exactly four" in r.stderr

@@ -17,6 +17,7 @@
 #include "json_reader.h"
 #include "json_writer.h"
 #include "object_source.h"
+#include "plan_args.h"
 
 namespace fcg::tool {
 namespace {
@@ -56,6 +57,18 @@ bool read_contacts_file(const std::string &path, std::string &text, std::string 
     close(fd);
     if (error.empty() && text.size() > static_cast<size_t>(kMaxContactsBytes)) error = kTooLarge;
     return error.empty();
+}
+
+const char *kind_name(JsonValue::Kind k) {
+    switch (k) {
+        case JsonValue::Kind::kNull: return "null";
+        case JsonValue::Kind::kBool: return "a boolean";
+        case JsonValue::Kind::kNumber: return "a number";
+        case JsonValue::Kind::kString: return "a string";
+        case JsonValue::Kind::kArray: return "an array";
+        case JsonValue::Kind::kObject: return "an object";
+    }
+    return "something else";
 }
 
 bool read_point(const JsonValue &v, double out[3]) {
@@ -109,12 +122,11 @@ int check_command(const std::vector<std::string> &args) {
         if (a == "--json") json = true;
         else if (a == "--help" || a == "-h") { check_usage(); return kExitOk; }
         else if (a == "--mu") {
-            char *end = nullptr;
-            if (i + 1 >= args.size() || (mu = std::strtod(args[i + 1].c_str(), &end), *end != '\0') || !std::isfinite(mu)) {
-                std::fprintf(stderr, "fcg-tool check: --mu needs a number\n");
+            if (i + 1 >= args.size()) {
+                std::fprintf(stderr, "fcg-tool check: --mu needs a value\n");
                 return kExitBadInput;
             }
-            ++i;
+            if (!parse_number("check", a, args[++i], mu)) return kExitBadInput;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "fcg-tool check: unknown option '%s' (see fcg-tool check --help)\n", a.c_str());
             return kExitBadInput;
@@ -137,8 +149,13 @@ int check_command(const std::vector<std::string> &args) {
     }
     if (std::isnan(mu)) {
         const JsonValue *m = doc.find("mu");
-        if (!m || m->kind != JsonValue::Kind::kNumber) {
+        if (!m) {
             std::fprintf(stderr, "fcg-tool check: no friction coefficient: pass --mu or put \"mu\" in the document\n");
+            return kExitBadInput;
+        }
+        if (m->kind != JsonValue::Kind::kNumber) {
+            std::fprintf(stderr, "fcg-tool check: %s: \"mu\" must be a number, got %s\n", contacts_path.c_str(),
+                         kind_name(m->kind));
             return kExitBadInput;
         }
         mu = m->number;

@@ -18,12 +18,13 @@ bool parse_number(const char *cmd, const std::string &flag, const std::string &t
     return true;
 }
 
-bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double max, uint64_t &out) {
+bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double min, double max,
+                 uint64_t &out) {
     double v;
     if (!parse_number(cmd, flag, text, v)) return false;
-    if (v < 0 || v > max || v != std::floor(v)) {
-        std::fprintf(stderr, "fcg-tool %s: %s needs a whole number from 0 to %.0f, got '%s'\n", cmd, flag.c_str(),
-                     max, text.c_str());
+    if (v < min || v > max || v != std::floor(v)) {
+        std::fprintf(stderr, "fcg-tool %s: %s must be a whole number from %.0f to %.0f, got '%s'\n", cmd,
+                     flag.c_str(), min, max, text.c_str());
         return false;
     }
     out = static_cast<uint64_t>(v);
@@ -31,6 +32,15 @@ bool parse_count(const char *cmd, const std::string &flag, const std::string &te
 }
 
 namespace {
+
+// --edge-margin: a length; leaving the option out gives the library's default.
+bool parse_margin(const char *cmd, const std::string &flag, const std::string &text, double &out) {
+    if (!parse_number(cmd, flag, text, out)) return false;
+    if (out >= 0) return true;
+    std::fprintf(stderr, "fcg-tool %s: %s must be a length >= 0 (leave it out for the default), got '%s'\n", cmd,
+                 flag.c_str(), text.c_str());
+    return false;
+}
 
 bool parse_types(const char *cmd, const std::string &text, uint32_t &mask) {
     mask = 0;
@@ -72,11 +82,11 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
         if (a == "--json") out.json = true;
         else if (a == "--help" || a == "-h") return ArgsResult::kHelp;
         else if (a == "--mu") ok = value(v) && parse_number(cmd, a, v, out.mu);
-        else if (a == "--edge-margin") ok = value(v) && parse_number(cmd, a, v, out.margin);
+        else if (a == "--edge-margin") ok = value(v) && parse_margin(cmd, a, v, out.margin);
         else if (a == "--time-budget") ok = value(v) && parse_number(cmd, a, v, out.budget);
-        else if (a == "--top" && local_plan) ok = value(v) && parse_count(cmd, a, v, 1e6, out.top);
-        else if (a == "--threads" && local_plan) ok = value(v) && parse_count(cmd, a, v, 4096, out.threads);
-        else if (a == "--max-face-sets") ok = value(v) && parse_count(cmd, a, v, 1e18, out.max_sets);
+        else if (a == "--top" && local_plan) ok = value(v) && parse_count(cmd, a, v, 1, 1e6, out.top);
+        else if (a == "--threads" && local_plan) ok = value(v) && parse_count(cmd, a, v, 0, 4096, out.threads);
+        else if (a == "--max-face-sets") ok = value(v) && parse_count(cmd, a, v, 0, 1e18, out.max_sets);
         else if (a == "--types") ok = value(v) && parse_types(cmd, v, out.types);
         else if (!a.empty() && a[0] == '-') {
             const int taken = extra ? extra(a, value) : 0;

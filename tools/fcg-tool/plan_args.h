@@ -14,7 +14,7 @@ namespace fcg::tool {
 struct PlanArgs {
     std::string mesh;
     bool json = false;
-    double mu = 0.25, margin = -1, budget = 0;
+    double mu = 0.25, margin = -1, budget = 0;  // margin < 0: the library's default (no --edge-margin)
     uint64_t top = 1, threads = 0, max_sets = 0;  // --top and --threads: grasp only
     uint32_t types = FCG_GRASP_ALL;
 };
@@ -31,6 +31,8 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
                            const ExtraOption &extra);
 
 bool parse_number(const char *cmd, const std::string &flag, const std::string &text, double &out);
-bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double max, uint64_t &out);
+// A whole number from min to max.
+bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double min, double max,
+                 uint64_t &out);
 
 }  // namespace fcg::tool

@@ -174,6 +174,20 @@ bool parse_seconds(const std::string &flag, const std::string &text, double min,
     return false;
 }
 
+// fcgd's rule (daemon/config.cpp): its channel names, FCG_DAEMON_STATUS and
+// FCG_GRASP_REQUEST + suffix, fit LCM's limit; no fcgd runs with a longer
+// suffix, so a request on one would only wait out --timeout.
+constexpr std::size_t kMaxSuffix = LCM_MAX_CHANNEL_NAME_LENGTH - (sizeof "FCG_DAEMON_STATUS" - 1);
+
+bool check_suffix(const std::string &suffix) {
+    if (suffix.size() <= kMaxSuffix) return true;
+    std::fprintf(stderr,
+                 "fcg-tool request: --channel-suffix '%s' makes channel names longer than LCM's limit of %d "
+                 "(fcgd takes at most %zu characters)\n",
+                 suffix.c_str(), LCM_MAX_CHANNEL_NAME_LENGTH, kMaxSuffix);
+    return false;
+}
+
 }  // namespace
 
 void request_usage() {
@@ -183,9 +197,10 @@ void request_usage() {
               "  Ask fcgd for grasps on MESH and print its answer like `fcg-tool grasp`. MESH is sent\n"
               "  as a path fcgd reads (made absolute), or with --inline as vertex and triangle arrays\n"
               "  (the built-in example always goes inline).\n"
+              "  --mu, --types, --edge-margin, --time-budget, --max-face-sets: as in fcg-tool grasp --help\n"
               "  --max-grasps N   at most N grasps (default 0: those of the best face set)\n"
               "  --lcm-url URL    LCM provider (default: LCM's own)\n"
-              "  --channel-suffix S  the daemon's channel suffix\n"
+              "  --channel-suffix S  the daemon's channel suffix (at most 46 characters, as fcgd)\n"
               "  --timeout S      give up after S seconds, 0 < S <= 86400 (default 10)\n"
               "  --retry S        send the request again (same id) every S seconds until answered,\n"
               "                   0.01..86400 (default 1)\n"
@@ -207,10 +222,10 @@ int request_command(const std::vector<std::string> &args) {
         std::string v;
         if (flag == "--inline") send_inline = true;
         else if (flag == "--lcm-url") return value(url) ? 1 : -1;
-        else if (flag == "--channel-suffix") return value(suffix) ? 1 : -1;
+        else if (flag == "--channel-suffix") return value(suffix) && check_suffix(suffix) ? 1 : -1;
         else if (flag == "--timeout") return value(v) && parse_seconds(flag, v, 0, timeout) ? 1 : -1;
         else if (flag == "--retry") return value(v) && parse_seconds(flag, v, kMinRetryS, retry) ? 1 : -1;
-        else if (flag == "--max-grasps") return value(v) && parse_count("request", flag, v, 10000, max_grasps) ? 1 : -1;
+        else if (flag == "--max-grasps") return value(v) && parse_count("request", flag, v, 0, 10000, max_grasps) ? 1 : -1;
         else if (flag == "--svg") return (want_svg = true, value(svg)) ? 1 : -1;
         else return 0;
         return 1;
