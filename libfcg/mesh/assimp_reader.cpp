@@ -65,13 +65,17 @@ void append_node(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &pa
     const aiMatrix4x4 transform = parent * node.mTransformation;
     // A mirroring transform turns the winding over; undo that so outward stays outward.
     const bool mirrored = transform.Determinant() < 0;
+    // Most files have no transform: take their coordinates as they are
+    // (times the identity, an infinite coordinate made NaNs of the others,
+    // and the error showed (inf, -nan, -nan) for a vertex "inf 1 1").
+    const bool identity = transform.IsIdentity();
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
         if (node.mMeshes[m] >= scene.mNumMeshes) fail(FCG_E_FORMAT, "a node refers to a missing mesh");
         const aiMesh &mesh = *scene.mMeshes[node.mMeshes[m]];
         const std::size_t base = out.vertices.size();
         if (base + mesh.mNumVertices > 0xFFFFFFFFull) fail(FCG_E_FORMAT, "more than 2^32 vertices");
         for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-            const aiVector3D p = transform * mesh.mVertices[v];
+            const aiVector3D p = identity ? mesh.mVertices[v] : transform * mesh.mVertices[v];
             out.vertices.emplace_back(p.x, p.y, p.z);
         }
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
@@ -124,6 +128,16 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
             msg += " (no meshes at all)";
         fail(FCG_E_NO_TRIANGLES, msg);
     }
+    // An infinite coordinate that a triangle uses: say why a finite number
+    // in the file may read so (build_polyhedron reports NaNs and the rest).
+    for (std::size_t t = 0; t < out.triangles.size(); ++t)
+        for (uint32_t v : out.triangles[t])
+            if (v < out.vertices.size() && out.vertices[v].array().isInf().any())
+                fail(FCG_E_NON_FINITE, what + ": vertex " + std::to_string(v) + " (used by triangle " +
+                                           std::to_string(t) + ") has an infinite coordinate " +
+                                           fcg::point_text(out.vertices[v]) +
+                                           ": assimp reads 32-bit floats, so a value beyond +-3.4e38 in the "
+                                           "file reads as infinite");
     return out;
 }
 

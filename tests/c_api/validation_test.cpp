@@ -140,6 +140,33 @@ TEST(Validation, NonFiniteCoordinateInFile) {
     EXPECT_EQ(r.obj, nullptr);
 }
 
+TEST(Validation, InfiniteAndHugeCoordinatesInFileAreNamed) {
+    // A vertex "inf 1 1" was reported as (inf, -nan, -nan): the identity
+    // transform made NaNs of the other coordinates. 1e300 is finite in the
+    // file but not in assimp's floats.
+    TempDir dir;
+    std::string cube;
+    {
+        fcg::shapes::write_stl_ascii(fcg::shapes::cube(1), dir.path("c.stl"));
+        FILE *f = std::fopen(dir.path("c.stl").c_str(), "r");
+        char line[256];
+        while (std::fgets(line, sizeof line, f)) cube += line;
+        std::fclose(f);
+    }
+    const size_t at = cube.find("vertex ");
+    ASSERT_NE(at, std::string::npos);
+    const size_t end = cube.find('\n', at);
+    for (const char *value : {"inf", "1e300"}) {
+        std::string text = cube;
+        text.replace(at, end - at, std::string("vertex ") + value + " 0.5 0.5");
+        const auto r = load_file(dir.write("bad.stl", text));
+        EXPECT_EQ(r.status, FCG_E_NON_FINITE) << value << ": " << r.message;
+        EXPECT_CONTAINS(r.message, "(inf, 0.5, 0.5)");
+        EXPECT_CONTAINS(r.message, "32-bit floats");
+        EXPECT_EQ(r.obj, nullptr);
+    }
+}
+
 TEST(Validation, IndexOutOfRange) {
     Mesh m = fcg::shapes::cube(1);
     m.triangles[5][2] = 8;  // a cube has vertices 0..7
