@@ -120,41 +120,82 @@ bool ear_clip(const std::vector<PVert> &poly, std::vector<std::array<uint32_t, 3
 }
 
 // Hertel–Mehlhorn: drop diagonals while both ends stay convex. Pieces are
-// cycles of point ids; `pts` maps ids to positions.
+// cycles of point ids; `pts` maps ids to positions. Each step merges across
+// the first droppable diagonal in (a, b) order of its directed edges.
+//
+// This finds the same diagonals as rebuilding the edge map and scanning it
+// from the start after every merge (which took minutes for a cap of a few
+// thousand corners), because a merge changes whether an edge can be dropped
+// only at the merged diagonal's two ends: elsewhere each corner keeps its
+// two neighbours. So after a merge only the (at most eight) edges at those
+// ends that lie before it are looked at again, and the scan goes on.
+// Pieces keep their slots, and the emptied ones are dropped at the end,
+// so the pieces come out in the order the rebuilding scan left them.
 std::vector<std::vector<uint32_t>> hertel_mehlhorn(std::vector<std::vector<uint32_t>> pieces,
                                                    const std::vector<Eigen::Vector2d> &pts, double tol) {
-    bool merged_any = true;
-    while (merged_any) {
-        merged_any = false;
-        std::map<std::pair<uint32_t, uint32_t>, std::size_t> directed;  // edge a->b: piece
-        for (std::size_t p = 0; p < pieces.size(); ++p)
-            for (std::size_t k = 0; k < pieces[p].size(); ++k)
-                directed[{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]}] = p;
-        for (const auto &[edge, p] : directed) {
-            auto twin = directed.find({edge.second, edge.first});
-            if (twin == directed.end()) continue;
-            const std::size_t q = twin->second;
-            if (q == p) continue;
-            const auto &P = pieces[p], &Q = pieces[q];
-            const uint32_t a = edge.first, b = edge.second;
-            const std::size_t ia = std::find(P.begin(), P.end(), a) - P.begin();
-            const std::size_t ja = std::find(Q.begin(), Q.end(), a) - Q.begin();
-            const std::size_t jb = std::find(Q.begin(), Q.end(), b) - Q.begin();
-            const std::size_t ib = (ia + 1) % P.size();
-            const uint32_t a_prev = P[(ia + P.size() - 1) % P.size()], a_next = Q[(ja + 1) % Q.size()];
-            const uint32_t b_prev = Q[(jb + Q.size() - 1) % Q.size()], b_next = P[(ib + 1) % P.size()];
-            if (turn(pts[a_prev], pts[a], pts[a_next]) < -tol) continue;
-            if (turn(pts[b_prev], pts[b], pts[b_next]) < -tol) continue;
-            // Merged cycle: P from b round to a, then Q after a round to before b.
-            std::vector<uint32_t> m;
-            for (std::size_t k = 0; k < P.size(); ++k) m.push_back(P[(ib + k) % P.size()]);
-            for (std::size_t k = 1; k + 1 < Q.size(); ++k) m.push_back(Q[(ja + k) % Q.size()]);
-            pieces[p] = std::move(m);
-            pieces.erase(pieces.begin() + static_cast<std::ptrdiff_t>(q));
-            merged_any = true;
-            break;
+    using Edge = std::pair<uint32_t, uint32_t>;
+    std::map<Edge, std::size_t> directed;  // edge a->b: its piece
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+        for (std::size_t k = 0; k < pieces[p].size(); ++k)
+            directed[{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]}] = p;
+    auto position = [](const std::vector<uint32_t> &cycle, uint32_t v) {
+        return static_cast<std::size_t>(std::find(cycle.begin(), cycle.end(), v) - cycle.begin());
+    };
+    // Whether the diagonal a->b of piece p can go (its twin in another piece q).
+    auto droppable = [&](const Edge &edge, std::size_t p, std::size_t &q) {
+        auto twin = directed.find({edge.second, edge.first});
+        if (twin == directed.end()) return false;
+        q = twin->second;
+        if (q == p) return false;
+        const auto &P = pieces[p], &Q = pieces[q];
+        const uint32_t a = edge.first, b = edge.second;
+        const std::size_t ia = position(P, a), ja = position(Q, a), jb = position(Q, b);
+        const std::size_t ib = (ia + 1) % P.size();
+        const uint32_t a_prev = P[(ia + P.size() - 1) % P.size()], a_next = Q[(ja + 1) % Q.size()];
+        const uint32_t b_prev = Q[(jb + Q.size() - 1) % Q.size()], b_next = P[(ib + 1) % P.size()];
+        return turn(pts[a_prev], pts[a], pts[a_next]) >= -tol && turn(pts[b_prev], pts[b], pts[b_next]) >= -tol;
+    };
+    auto it = directed.begin();
+    while (it != directed.end()) {
+        std::size_t q = 0;
+        if (!droppable(it->first, it->second, q)) {
+            ++it;
+            continue;
+        }
+        const Edge edge = it->first;
+        const std::size_t p = it->second;
+        const uint32_t a = edge.first, b = edge.second;
+        // Merged cycle: P from b round to a, then Q after a round to before b.
+        const auto &P = pieces[p], &Q = pieces[q];
+        const std::size_t ib = (position(P, a) + 1) % P.size(), ja = position(Q, a);
+        std::vector<uint32_t> m;
+        for (std::size_t k = 0; k < P.size(); ++k) m.push_back(P[(ib + k) % P.size()]);
+        for (std::size_t k = 1; k + 1 < Q.size(); ++k) m.push_back(Q[(ja + k) % Q.size()]);
+        for (std::size_t k = 0; k < Q.size(); ++k) directed[{Q[k], Q[(k + 1) % Q.size()]}] = p;
+        directed.erase({b, a});
+        it = directed.erase(directed.find(edge));
+        pieces[p] = std::move(m);
+        pieces[q].clear();
+        // The edges at a and b, both ways, that come before the merged one.
+        const auto &M = pieces[p];
+        std::vector<Edge> again;
+        for (uint32_t v : {a, b}) {
+            const std::size_t k = position(M, v);
+            const uint32_t prev = M[(k + M.size() - 1) % M.size()], next = M[(k + 1) % M.size()];
+            for (const Edge &e : {Edge{prev, v}, Edge{v, next}, Edge{v, prev}, Edge{next, v}})
+                if (e < edge && directed.count(e)) again.push_back(e);
+        }
+        std::sort(again.begin(), again.end());
+        for (const Edge &e : again) {
+            std::size_t unused = 0;
+            if (droppable(e, directed.at(e), unused)) {
+                it = directed.find(e);
+                break;
+            }
         }
     }
+    pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const auto &c) { return c.empty(); }),
+                 pieces.end());
     return pieces;
 }
 
