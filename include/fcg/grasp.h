@@ -48,7 +48,8 @@ typedef struct fcg_plan_options {
     uint32_t has_center_of_mass; /* 1: use center_of_mass below instead of the volume centroid */
     uint32_t threads;          /* worker threads; 0: all cores. Results do not depend on
                                   it (a time budget aside) */
-    double center_of_mass[3];
+    double center_of_mass[3];  /* in the mesh's coordinates; finite and at most 1e6 times
+                                  the object's size from its volume centroid */
     double time_budget_s;      /* stop the search after this long; 0: no limit */
     uint64_t max_face_sets;    /* stop after examining this many face sets; 0: no limit */
     fcg_progress_cb progress;  /* NULL (default): no progress reports */

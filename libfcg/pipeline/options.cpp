@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "pipeline/internal.h"
 #include "polyhedron/nearest_face.h"
 
@@ -10,6 +11,8 @@ namespace fcg::pipeline::detail {
 
 namespace {
 [[noreturn]] void bad(const std::string &m) { fail(FCG_E_INVALID_ARGUMENT, "plan_grasps: " + m); }
+// How far from the object (in its sizes) a given centre of mass may be.
+constexpr double kFarthestCenterOfMass = 1e6;
 }  // namespace
 
 Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions &o) {
@@ -27,6 +30,13 @@ Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions
         bad("cone_edges must be in 3..64 (got " + std::to_string(o.cone_edges) + ")");
     if (!std::isfinite(o.edge_margin)) bad("edge_margin must be finite (< 0 selects the default)");
     if (o.center_of_mass && !o.center_of_mass->allFinite()) bad("center_of_mass must be finite");
+    // Torques about a point this far are forces to double precision, and the
+    // work box around it overflowed (1e153 away: "projection direction is a
+    // zero direction"; 1e200: a non-finite box reported as an internal error).
+    if (o.center_of_mass && object.length_scale > 0 &&
+        !((*o.center_of_mass - object.center_of_mass).stableNorm() <= kFarthestCenterOfMass * object.length_scale))
+        bad("center_of_mass is " + number_text((*o.center_of_mass - object.center_of_mass).stableNorm()) + " from the object's centroid, more than " +
+            number_text(kFarthestCenterOfMass) + " times its size (" + number_text(object.length_scale) + ")");
     if (!std::isfinite(o.time_budget_s) || o.time_budget_s < 0)
         bad("time_budget_s must be finite and >= 0 (0: no budget)");
     if (o.progress && (!std::isfinite(o.progress_interval_s) || !(o.progress_interval_s > 0)))

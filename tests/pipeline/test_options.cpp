@@ -32,6 +32,11 @@ TEST(PlanOptions, BadValuesThrow) {
     o = test::opts(0.25); o.max_face_sets_returned = 0; expect_bad(o, "max_face_sets_returned");
     o = test::opts(0.25); o.edge_margin = nan; expect_bad(o, "edge_margin");
     o = test::opts(0.25); o.center_of_mass = Eigen::Vector3d(0, nan, 0); expect_bad(o, "center_of_mass");
+    // Far away: 1e153 gave "projection direction is a zero direction", 1e200
+    // a non-finite work box reported as an internal error.
+    for (double far : {1e153, 1e200, 1e300}) {
+        o = test::opts(0.25); o.center_of_mass = Eigen::Vector3d(far, 0, 0); expect_bad(o, "more than 1000000 times");
+    }
     o = test::opts(0.25); o.time_budget_s = -1; expect_bad(o, "time_budget_s");
     o = test::opts(0.25); o.time_budget_s = nan; expect_bad(o, "time_budget_s");
 }
