@@ -2,12 +2,14 @@
 // thread), the exception barrier, and argument checks.
 #pragma once
 
+#include <atomic>
 #include <cstring>
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <string>
-#include <thread>
 #include <type_traits>
 #include <cstddef>
 
@@ -18,15 +20,24 @@ namespace fcg::capi {
 
 // Per-handle error text, one slot per thread, so a handle shared between
 // threads never hands one thread's message to another. A slot is written only
-// by its own thread; the mutex guards the map's structure.
+// by its own thread; the mutex guards the map's structure. Slots are keyed by
+// a serial number each thread draws once from a counter, never reused (glibc
+// gives a joined thread's std::thread::id to the next thread it starts, which
+// would see the ended thread's message); a slot is dropped once its thread
+// has ended, at the next set() on the handle, so a long-lived handle keeps no
+// more slots than there are live threads that failed on it.
 class ErrorSlots {
 public:
     void set(const std::string &message) const;
     const char *get() const;
 
 private:
+    struct Slot {
+        std::shared_ptr<const std::atomic<bool>> alive;  // false once the slot's thread has ended
+        std::string text;
+    };
     mutable std::mutex mutex_;
-    mutable std::map<std::thread::id, std::string> slots_;
+    mutable std::map<uint64_t, Slot> slots_;
 };
 
 void set_thread_error(const std::string &message);

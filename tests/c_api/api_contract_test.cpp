@@ -118,6 +118,28 @@ TEST(ApiContract, ObjectErrorsArePerThread) {
     fcg_object_destroy(obj);
 }
 
+// glibc gives a joined thread's std::thread::id (its pthread_t) to the next
+// thread it starts, so a handle's per-thread error slots must be keyed by
+// something never reused: the second thread here never failed on obj.
+TEST(ApiContract, ALaterThreadDoesNotInheritAnEndedThreadsError) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(1));
+    ASSERT_NE(obj, nullptr);
+    std::string first, second_obj = "unset", second_thread = "unset";
+    std::thread([&] {
+        double area;
+        if (fcg_object_face_area(&area, obj, 12345) != FCG_E_OUT_OF_RANGE) return;
+        first = fcg_object_last_error(obj);
+    }).join();
+    std::thread([&] {
+        second_obj = fcg_object_last_error(obj);
+        second_thread = fcg_last_error();
+    }).join();
+    EXPECT_CONTAINS(first, "face 12345");
+    EXPECT_EQ(second_obj, "");
+    EXPECT_EQ(second_thread, "");
+    fcg_object_destroy(obj);
+}
+
 // An "older program": its options struct ends after `bodies`.
 struct OldLoadOptions {
     uint32_t struct_size;
