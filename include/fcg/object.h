@@ -87,7 +87,8 @@ FCG_API fcg_status fcg_object_create(fcg_object **out, const double *vertices,
 FCG_API void fcg_object_destroy(fcg_object *obj);
 
 /* The message of the last call on obj that failed on this thread. Never NULL:
- * "" when there was none (and when obj is NULL). */
+ * "" when there was none (and when obj is NULL), "out of memory" when there
+ * was no memory to keep the message. */
 FCG_API const char *fcg_object_last_error(const fcg_object *obj);
 
 /* Fill *out (whose struct_size the caller sets) with the load report. */

@@ -32,8 +32,9 @@ FCG_API const char *fcg_status_string(int status);
 
 /* The message of the last call that failed on this thread, for failures that
  * have no object to hold them (e.g. a load that did not produce an object).
- * Never NULL; "" when no call on this thread has failed yet. Valid until the
- * next failing libfcg call on the same thread. */
+ * Never NULL; "" when no call on this thread has failed yet, and "out of
+ * memory" when there was no memory to keep the message. Valid until the next
+ * failing libfcg call on the same thread. */
 FCG_API const char *fcg_last_error(void);
 
 FCG_END_DECLS

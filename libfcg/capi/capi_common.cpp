@@ -7,7 +7,9 @@
 
 namespace fcg::capi {
 namespace {
+// The thread's last error: `shown` points at `text`, or at kOutOfMemory.
 thread_local std::string thread_error;
+thread_local const char *thread_error_shown = "";
 
 // Who this thread is to the error slots: a serial number, drawn once from a
 // counter (0: none yet), and a flag its slots share that turns false when the
@@ -35,28 +37,57 @@ const std::shared_ptr<std::atomic<bool>> &thread_alive() {
     return self.alive;
 }
 
+// text = prefix + message; the text to show: text, or kOutOfMemory if that fails.
+const char *store(std::string &text, const char *prefix, const char *message) noexcept {
+    try {
+        text.assign(prefix).append(message);
+        return text.c_str();
+    } catch (...) {
+        return kOutOfMemory;
+    }
+}
+
 }  // namespace
 
-void ErrorSlots::set(const std::string &message) const {
+void ErrorSlots::set(const char *prefix, const char *message) const noexcept {
     const uint64_t me = thread_serial();
-    const std::shared_ptr<std::atomic<bool>> &alive = thread_alive();
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (auto it = slots_.begin(); it != slots_.end();)  // the slots of ended threads
-        it = it->second.alive->load(std::memory_order_acquire) ? std::next(it) : slots_.erase(it);
-    Slot &slot = slots_[me];
-    slot.alive = alive;
-    slot.text = message;
+    try {
+        const std::shared_ptr<std::atomic<bool>> &alive = thread_alive();
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (auto it = slots_.begin(); it != slots_.end();)  // the slots of ended threads
+            it = it->second.alive->load(std::memory_order_acquire) ? std::next(it) : slots_.erase(it);
+        Slot &slot = slots_[me];
+        slot.alive = alive;
+        slot.shown = store(slot.text, prefix, message);
+        uint64_t was = me;
+        unstored_.compare_exchange_strong(was, 0);
+    } catch (...) {
+        // No slot could be made (no memory for it, or for the thread's
+        // flag): get() reads kOutOfMemory for this thread. Only one thread
+        // at a time can be remembered so; that is enough short of several
+        // threads running out of memory on one handle at once.
+        unstored_.store(me);
+    }
 }
 
-const char *ErrorSlots::get() const {
+const char *ErrorSlots::get() const noexcept {
     const uint64_t me = thread_serial();
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = slots_.find(me);
-    return it == slots_.end() ? "" : it->second.text.c_str();
+    try {
+        std::lock_guard<std::mutex> lock(mutex_);
+        auto it = slots_.find(me);
+        if (it != slots_.end()) return it->second.shown;
+    } catch (...) {  // std::mutex::lock() failing: there is nothing better to say
+    }
+    return unstored_.load() == me ? kOutOfMemory : "";
 }
 
-void set_thread_error(const std::string &message) { thread_error = message; }
-const char *thread_error_text() { return thread_error.c_str(); }
+fcg_status record_failure(const ErrorSlots *slots, fcg_status code, const char *prefix, const char *message) noexcept {
+    thread_error_shown = store(thread_error, prefix, message);
+    if (slots) slots->set(prefix, message);
+    return code;
+}
+
+const char *thread_error_text() noexcept { return thread_error_shown; }
 
 }  // namespace fcg::capi
 

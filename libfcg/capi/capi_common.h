@@ -18,6 +18,9 @@
 
 namespace fcg::capi {
 
+// What a failed call reports when its message cannot be stored.
+inline constexpr const char kOutOfMemory[] = "out of memory";
+
 // Per-handle error text, one slot per thread, so a handle shared between
 // threads never hands one thread's message to another. A slot is written only
 // by its own thread; the mutex guards the map's structure. Slots are keyed by
@@ -28,43 +31,44 @@ namespace fcg::capi {
 // more slots than there are live threads that failed on it.
 class ErrorSlots {
 public:
-    void set(const std::string &message) const;
-    const char *get() const;
+    // This thread's last error on the handle becomes prefix + message; when
+    // that cannot be stored, kOutOfMemory.
+    void set(const char *prefix, const char *message) const noexcept;
+    const char *get() const noexcept;
 
 private:
     struct Slot {
         std::shared_ptr<const std::atomic<bool>> alive;  // false once the slot's thread has ended
         std::string text;
+        const char *shown = "";  // text, or kOutOfMemory
     };
     mutable std::mutex mutex_;
     mutable std::map<uint64_t, Slot> slots_;
+    // The thread whose slot could not even be made (0: none).
+    mutable std::atomic<uint64_t> unstored_{0};
 };
 
-void set_thread_error(const std::string &message);
-const char *thread_error_text();
+// Records prefix + message as the thread's last error and, when slots is not
+// NULL, the handle's; what cannot be stored reads kOutOfMemory. Returns code.
+fcg_status record_failure(const ErrorSlots *slots, fcg_status code, const char *prefix, const char *message) noexcept;
+const char *thread_error_text() noexcept;
 
 // Runs body() behind the exception barrier. On failure the message goes to
-// the thread's last error and, when slots is not NULL, to the handle's.
+// the thread's last error and, when slots is not NULL, to the handle's. The
+// handlers build no std::string (that could throw out of this noexcept
+// function): the text is put together by record_failure().
 template <class Body>
 fcg_status guarded(const ErrorSlots *slots, Body &&body) noexcept {
-    auto failed = [&](fcg_status code, const std::string &message) noexcept {
-        try {
-            set_thread_error(message);
-            if (slots) slots->set(message);
-        } catch (...) {
-        }
-        return code;
-    };
     try {
         return body();
     } catch (const fcg::Error &e) {
-        return failed(e.code(), e.what());
+        return record_failure(slots, e.code(), "", e.what());
     } catch (const std::bad_alloc &) {
-        return failed(FCG_E_OUT_OF_MEMORY, "out of memory");
+        return record_failure(slots, FCG_E_OUT_OF_MEMORY, "", kOutOfMemory);
     } catch (const std::exception &e) {
-        return failed(FCG_E_INTERNAL, std::string("internal error in libfcg: ") + e.what());
+        return record_failure(slots, FCG_E_INTERNAL, "internal error in libfcg: ", e.what());
     } catch (...) {
-        return failed(FCG_E_INTERNAL, "internal error in libfcg: unknown exception");
+        return record_failure(slots, FCG_E_INTERNAL, "internal error in libfcg: unknown exception", "");
     }
 }
 

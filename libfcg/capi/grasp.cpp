@@ -103,14 +103,7 @@ FCG_API fcg_status fcg_plan_grasps(fcg_plan_result **out, const fcg_object *obj,
 
 FCG_API void fcg_plan_result_destroy(fcg_plan_result *result) { delete result; }
 
-FCG_API const char *fcg_plan_result_last_error(const fcg_plan_result *result) {
-    if (!result) return "";
-    try {
-        return result->errors.get();
-    } catch (...) {
-        return "";
-    }
-}
+FCG_API const char *fcg_plan_result_last_error(const fcg_plan_result *result) { return result ? result->errors.get() : ""; }
 
 FCG_API const char *fcg_plan_result_reason(const fcg_plan_result *result) {
     return result ? result->plan.stats.no_grasp_reason.c_str() : "";

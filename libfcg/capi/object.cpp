@@ -132,14 +132,7 @@ FCG_API fcg_status fcg_object_create(fcg_object **out, const double *vertices, s
 
 FCG_API void fcg_object_destroy(fcg_object *obj) { delete obj; }
 
-FCG_API const char *fcg_object_last_error(const fcg_object *obj) {
-    if (!obj) return "";
-    try {
-        return obj->errors.get();
-    } catch (...) {
-        return "";
-    }
-}
+FCG_API const char *fcg_object_last_error(const fcg_object *obj) { return obj ? obj->errors.get() : ""; }
 
 #define FCG_OBJ_CALL(fn, obj, ...) FCG_HANDLE_CALL(fn, obj, "obj", __VA_ARGS__)
 
