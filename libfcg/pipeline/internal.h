@@ -6,7 +6,7 @@
 //   quality.cpp       C_D per pairing, and q1 q2 q3 over all valid sets
 //   contacts.cpp      contact points of concurrent / flat-pencil / regulus grasps
 //   check.cpp         verification of a constructed grasp
-//   verify_batch.cpp  one set's verifications side by side on threads
+//   verify_batch.cpp  one set's verifications side by side on threads; run_workers
 //   planner.cpp       the search and the stats
 #pragma once
 
@@ -272,5 +272,13 @@ struct VerifyTask {
 // thread count. An exception from verify is rethrown after all threads
 // have stopped (the one a single thread would have met first).
 void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::function<bool(Grasp &)> &verify);
+
+// work(w) once for every w in [0, workers): w = 0 on this thread, the others
+// each on a thread of its own. Those whose thread cannot start (no threads
+// or memory left: std::system_error, std::bad_alloc) run on this thread
+// after w = 0, in order, and no thread is left unjoined. So work must give
+// the same results whatever thread runs it and in whatever order; work must
+// not throw.
+void run_workers(unsigned workers, const std::function<void(unsigned)> &work);
 
 }  // namespace fcg::pipeline::detail

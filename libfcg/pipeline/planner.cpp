@@ -531,13 +531,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             L.error = std::current_exception();
         }
     };
-    if (workers == 1) {
-        work(0);
-    } else {
-        std::vector<std::thread> pool;
-        for (unsigned w = 0; w < workers; ++w) pool.emplace_back(work, w);
-        for (auto &t : pool) t.join();
-    }
+    // Worker w's sets, counts and candidates are its own (locals[w]), and
+    // the candidates are merged by their search order below, so a worker
+    // run on this thread, after others, changes nothing.
+    detail::run_workers(workers, work);
     std::vector<detail::Candidate> candidates;
     bool stopped = false;
     double t_orient = 0, t_pos = 0, t_qual = 0;

@@ -49,17 +49,10 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
             }
         }
     };
+    // A worker whose thread does not start runs on this one after the list
+    // is done, and finds nothing left.
     const size_t helpers = std::min<size_t>(threads > 1 ? threads - 1 : 0, tasks.size() > 1 ? tasks.size() - 1 : 0);
-    std::vector<std::thread> pool;
-    try {
-        pool.reserve(helpers);
-        for (size_t h = 0; h < helpers; ++h) pool.emplace_back(work);
-    } catch (...) {
-        // No more threads (or memory for them): the ones started and this
-        // one finish the list; none is left unjoined.
-    }
-    work();
-    for (std::thread &th : pool) th.join();
+    run_workers(static_cast<unsigned>(helpers) + 1, [&](unsigned) { work(); });
     // The error a single thread would have met first.
     for (size_t i = 0; i < tasks.size(); ++i) {
         if (!errors[i]) continue;
@@ -67,6 +60,19 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
         if (c >= 0 && first_pass[c].load() < i) continue;  // a try one thread would have skipped
         std::rethrow_exception(errors[i]);
     }
+}
+
+void run_workers(unsigned workers, const std::function<void(unsigned)> &work) {
+    std::vector<std::thread> pool;
+    try {
+        pool.reserve(workers > 0 ? workers - 1 : 0);
+        for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    } catch (...) {
+        // No more threads (or memory for them): this one runs the rest.
+    }
+    if (workers > 0) work(0);
+    for (auto w = static_cast<unsigned>(pool.size()) + 1; w < workers; ++w) work(w);
+    for (std::thread &th : pool) th.join();
 }
 
 }  // namespace fcg::pipeline::detail

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "pipeline/internal.h"
 
@@ -121,4 +122,19 @@ TEST(VerifyBatch, RethrowsTheErrorOneThreadWouldMeet) {
     }
     auto empty = make_tasks({});
     EXPECT_NO_THROW(detail::verify_batch(empty, 4, slow_verify));
+}
+
+TEST(RunWorkers, RunsEveryWorkerOnceAndTheFirstOnTheCallingThread) {
+    for (unsigned workers : {0u, 1u, 2u, 7u}) {
+        std::vector<std::atomic<int>> runs(workers);
+        std::thread::id first;
+        detail::run_workers(workers, [&](unsigned w) {
+            ++runs[w];
+            if (w == 0) first = std::this_thread::get_id();
+        });
+        for (unsigned w = 0; w < workers; ++w) EXPECT_EQ(runs[w].load(), 1) << w << " of " << workers;
+        if (workers > 0) {
+            EXPECT_EQ(first, std::this_thread::get_id());
+        }
+    }
 }
