@@ -1,11 +1,31 @@
 #include "mesh/large_stack.h"
 
+#include <locale.h>
 #include <pthread.h>
 
 #include <exception>
+#include <new>
 
 namespace fcg::mesh {
 namespace {
+
+// Runs fn with this thread in the "C" locale, then gives the thread its
+// locale back. assimp's AMF and X3D importers read numbers with strtod,
+// which follows LC_NUMERIC: under a host program's setlocale(LC_ALL, "") to
+// a decimal comma they read "0.5" as 0. A new thread starts in the global
+// locale, whatever the calling thread's uselocale() was.
+void in_c_locale(const std::function<void()> &fn) {
+    const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(0));
+    if (c == static_cast<locale_t>(0)) throw std::bad_alloc();  // its only failure: ENOMEM
+    struct Restore {
+        locale_t c, before;
+        ~Restore() {
+            uselocale(before);
+            freelocale(c);
+        }
+    } restore{c, uselocale(c)};
+    fn();
+}
 
 struct Job {
     const std::function<void()> *fn;
@@ -15,7 +35,7 @@ struct Job {
 void *trampoline(void *arg) {
     auto *job = static_cast<Job *>(arg);
     try {
-        (*job->fn)();
+        in_c_locale(*job->fn);
     } catch (...) {
         job->error = std::current_exception();
     }
@@ -35,7 +55,7 @@ void run_with_large_stack(const std::function<void()> &fn, std::size_t stack_byt
         pthread_attr_destroy(&attr);
     }
     if (!started) {
-        fn();
+        in_c_locale(fn);
         return;
     }
     pthread_join(thread, nullptr);

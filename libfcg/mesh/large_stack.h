@@ -13,7 +13,8 @@ constexpr std::size_t kImportStackBytes = std::size_t{512} << 20;
 
 // Runs fn on a new thread with `stack_bytes` of stack and waits for it; an
 // exception thrown by fn is rethrown here. Falls back to calling fn directly
-// when no such thread can be made.
+// when no such thread can be made. Either way fn runs in the "C" locale
+// (uselocale), so what it parses does not depend on the host's setlocale().
 void run_with_large_stack(const std::function<void()> &fn, std::size_t stack_bytes = kImportStackBytes);
 
 }  // namespace fcg::mesh

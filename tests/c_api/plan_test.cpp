@@ -1,17 +1,9 @@
 // Planning through the C API: options, result accessors, statistics.
 #include <gtest/gtest.h>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "test_support.h"
@@ -77,39 +69,6 @@ TEST(Plan, CubeThroughTheCApi) {
     fcg_object_destroy(obj);
 }
 
-// In this (forked, single-threaded) process, let at most `extra` more threads
-// start: RLIMIT_NPROC counts the tasks of the real user, and binds root
-// only once it is some other user, so root first becomes an unused uid;
-// another user's own processes count as well, so it may start none. Returns
-// how many threads could then start (probed), or -1 (`why` says why).
-int cap_threads(rlim_t extra, std::string &why) {
-    rlimit limit{1, 1};
-    if (geteuid() == 0) {
-        const uid_t uid = 2000000000u + static_cast<uid_t>(getpid()) % 1000000u;
-        if (setgid(uid) != 0 || setuid(uid) != 0) {
-            why = std::string("cannot become an unprivileged user: ") + std::strerror(errno);
-            return -1;
-        }
-        limit = {1 + extra, 1 + extra};
-    }
-    if (setrlimit(RLIMIT_NPROC, &limit) != 0) {
-        why = std::string("setrlimit(RLIMIT_NPROC): ") + std::strerror(errno);
-        return -1;
-    }
-    std::atomic<bool> go{false};
-    std::vector<std::thread> probe;
-    try {
-        for (int i = 0; i < 1000; ++i)
-            probe.emplace_back([&] {
-                while (!go) std::this_thread::yield();
-            });
-    } catch (const std::system_error &) {
-    }
-    go = true;
-    for (auto &t : probe) t.join();
-    return static_cast<int>(probe.size());
-}
-
 struct PlanOutcome {
     fcg_status status = FCG_OK;
     uint64_t counts[7] = {};  // complete, examined, evaluated, orientation_ok, position_ok, concurrent_ok, rejected
@@ -148,45 +107,23 @@ TEST(Plan, ThreadsThatCannotStartLeaveTheResultUnchanged) {
     ASSERT_EQ(want.status, FCG_OK) << fcg_last_error();
     ASSERT_FALSE(want.grasps.empty());
 
-    int fds[2];
-    ASSERT_EQ(pipe(fds), 0);
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {  // the child reports through the pipe and leaves by _exit
-        close(fds[0]);
-        std::string why;
-        const int started = cap_threads(4, why);
-        std::string report = std::to_string(started) + " " + why + "\n";
-        if (started >= 0) {
-            const PlanOutcome got = plan(obj, 100000);
-            report += std::to_string(got.status) + " " + fcg_last_error() + "\n";
-            report.append(reinterpret_cast<const char *>(got.counts), sizeof got.counts);
-            report.append(reinterpret_cast<const char *>(got.grasps.data()), got.grasps.size() * sizeof(fcg_grasp));
-        }
-        const bool written = write(fds[1], report.data(), report.size()) == static_cast<ssize_t>(report.size());
-        _exit(written ? 0 : 1);
-    }
-    close(fds[1]);
-    std::string report;
-    char buf[4096];
-    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) report.append(buf, static_cast<size_t>(n));
-    close(fds[0]);
-    int wstatus = 0;
-    ASSERT_EQ(waitpid(pid, &wstatus, 0), pid);
+    fcg::test::ThreadCap cap;
+    const std::string report = fcg::test::in_child_with_few_threads(4, cap, [&] {
+        const PlanOutcome got = plan(obj, 100000);
+        std::string r = std::to_string(got.status) + " " + fcg_last_error() + "\n";
+        r.append(reinterpret_cast<const char *>(got.counts), sizeof got.counts);
+        r.append(reinterpret_cast<const char *>(got.grasps.data()), got.grasps.size() * sizeof(fcg_grasp));
+        return r;
+    });
     fcg_object_destroy(obj);
-    ASSERT_TRUE(WIFEXITED(wstatus) && WEXITSTATUS(wstatus) == 0)
-        << "the child died (signal " << (WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : 0) << ")";
+    ASSERT_EQ(cap.failure, "");
+    EXPECT_LE(cap.started, 4) << "the thread cap did not bind";
 
-    const size_t line1 = report.find('\n');
-    ASSERT_NE(line1, std::string::npos);
-    const int started = std::stoi(report.substr(0, line1));
-    ASSERT_GE(started, 0) << report.substr(0, line1);
-    EXPECT_LE(started, 4) << "the thread cap did not bind";
-    const size_t line2 = report.find('\n', line1 + 1);
-    ASSERT_NE(line2, std::string::npos);
-    const std::string status_line = report.substr(line1 + 1, line2 - line1 - 1);
+    const size_t line = report.find('\n');
+    ASSERT_NE(line, std::string::npos);
+    const std::string status_line = report.substr(0, line);
     ASSERT_EQ(std::stoi(status_line), FCG_OK) << status_line;
-    const std::string data = report.substr(line2 + 1);
+    const std::string data = report.substr(line + 1);
     ASSERT_GE(data.size(), sizeof want.counts);
     EXPECT_EQ(std::memcmp(data.data(), want.counts, sizeof want.counts), 0) << "the statistics differ";
     ASSERT_EQ((data.size() - sizeof want.counts) % sizeof(fcg_grasp), 0u);

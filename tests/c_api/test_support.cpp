@@ -1,12 +1,22 @@
 #include "test_support.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <clocale>
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <locale>
+#include <stdexcept>
+#include <system_error>
+#include <thread>
 
 namespace fcg::test {
 
@@ -53,6 +63,118 @@ std::string TempDir::write(const std::string &name, const std::string &content) 
     const std::string p = path(name);
     std::ofstream(p, std::ios::binary) << content;
     return p;
+}
+
+CommaLocale::CommaLocale() {
+    const char *name = "de_DE.UTF-8";
+    if (!std::setlocale(LC_ALL, name)) {
+        const std::string command = "localedef -i de_DE -f UTF-8 '" + dir_.path(name) + "' 2>&1";
+        std::string said;
+        int status = -1;
+        if (std::FILE *p = popen(command.c_str(), "r")) {
+            char buf[256];
+            while (std::fgets(buf, sizeof buf, p)) said += buf;
+            status = pclose(p);
+        }
+        setenv("LOCPATH", dir_.path("").c_str(), 1);
+        set_locpath_ = true;
+        if (!std::setlocale(LC_ALL, name)) {
+            error_ = "no locale with a decimal comma: " + std::string(name) + " is not installed, and `" + command +
+                     "` (exit status " + std::to_string(status) + ") did not make one: " + said +
+                     "(localedef comes with libc-bin, the locale sources with the Debian package locales; "
+                     "tools/setup.sh installs them)";
+            return;
+        }
+    }
+    if (std::strcmp(std::localeconv()->decimal_point, ",") != 0) {
+        error_ = std::string(name) + " has the decimal point \"" + std::localeconv()->decimal_point + "\", not \",\"";
+        return;
+    }
+    try {
+        std::locale::global(std::locale(name));
+    } catch (const std::runtime_error &e) {
+        error_ = std::string("std::locale(\"") + name + "\"): " + e.what();
+    }
+}
+
+CommaLocale::~CommaLocale() {
+    std::locale::global(std::locale::classic());
+    std::setlocale(LC_ALL, "C");
+    if (set_locpath_) unsetenv("LOCPATH");  // with LOCPATH set, glibc does not look in its locale archive
+}
+
+namespace {
+
+// In this (forked, single-threaded) process: at most `extra` more threads.
+// Returns how many could then start, or -1 (why says why).
+int cap_threads(rlim_t extra, std::string &why) {
+    rlimit limit{1, 1};
+    if (geteuid() == 0) {
+        const uid_t uid = 2000000000u + static_cast<uid_t>(getpid()) % 1000000u;
+        if (setgid(uid) != 0 || setuid(uid) != 0) {
+            why = std::string("cannot become an unprivileged user: ") + std::strerror(errno);
+            return -1;
+        }
+        limit = {1 + extra, 1 + extra};
+    }
+    if (setrlimit(RLIMIT_NPROC, &limit) != 0) {
+        why = std::string("setrlimit(RLIMIT_NPROC): ") + std::strerror(errno);
+        return -1;
+    }
+    std::atomic<bool> go{false};
+    std::vector<std::thread> probe;
+    try {
+        for (int i = 0; i < 1000; ++i)
+            probe.emplace_back([&] {
+                while (!go) std::this_thread::yield();
+            });
+    } catch (const std::system_error &) {
+    }
+    go = true;
+    for (auto &t : probe) t.join();
+    return static_cast<int>(probe.size());
+}
+
+}  // namespace
+
+std::string in_child_with_few_threads(unsigned extra_threads, ThreadCap &cap, const std::function<std::string()> &fn) {
+    int fds[2];
+    if (pipe(fds) != 0) {
+        cap.failure = std::string("pipe: ") + std::strerror(errno);
+        return "";
+    }
+    const pid_t pid = fork();
+    if (pid == 0) {  // the child: "started why\n" and fn's report into the pipe, then _exit
+        close(fds[0]);
+        std::string why;
+        const int started = cap_threads(extra_threads, why);
+        std::string out = std::to_string(started) + " " + why + "\n";
+        if (started >= 0) out += fn();
+        const bool written = write(fds[1], out.data(), out.size()) == static_cast<ssize_t>(out.size());
+        _exit(written ? 0 : 1);
+    }
+    close(fds[1]);
+    std::string out;
+    char buf[4096];
+    for (ssize_t n; pid > 0 && (n = read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
+    close(fds[0]);
+    int status = 0;
+    if (pid < 0 || waitpid(pid, &status, 0) != pid) {
+        cap.failure = std::string("fork or waitpid: ") + std::strerror(errno);
+        return "";
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        cap.failure = WIFSIGNALED(status) ? "the child died of signal " + std::to_string(WTERMSIG(status))
+                                          : "the child exited with " + std::to_string(WEXITSTATUS(status));
+        return "";
+    }
+    const size_t line = out.find('\n');
+    cap.started = std::atoi(out.c_str());
+    if (line == std::string::npos || cap.started < 0) {
+        cap.failure = "the thread cap: " + out.substr(0, line);
+        return "";
+    }
+    return out.substr(line + 1);
 }
 
 FaceData face_data(const fcg_object *obj, size_t f) {

@@ -3,6 +3,7 @@
 
 #include <fcg/fcg.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,36 @@ public:
 private:
     std::string dir_;
 };
+
+// While it lives, the C and the C++ global locale are one with a decimal
+// comma (de_DE.UTF-8): the installed one, or else one that localedef builds
+// into a temporary folder (found through LOCPATH). error() says why there is
+// none ("" when there is): a test fails then, it does not skip. The
+// destructor sets both back to "C".
+class CommaLocale {
+public:
+    CommaLocale();
+    ~CommaLocale();
+    const std::string &error() const { return error_; }
+
+private:
+    TempDir dir_;
+    std::string error_;
+    bool set_locpath_ = false;
+};
+
+// Runs fn in a forked child that may start at most `extra_threads` more
+// threads, and returns what fn returned there. RLIMIT_NPROC counts the tasks
+// of the real user and binds root only once it is another user, so as root
+// the child first becomes an unused uid; as another user, whose other
+// processes count too, it may start none. cap.started says how many threads
+// could start in the child (probed before fn); cap.failure why the cap could
+// not be set or the child did not exit normally ("" when all went well).
+struct ThreadCap {
+    int started = -1;
+    std::string failure;
+};
+std::string in_child_with_few_threads(unsigned extra_threads, ThreadCap &cap, const std::function<std::string()> &fn);
 
 // Every grasp of a plan result, each struct zeroed before it is filled.
 std::vector<fcg_grasp> grasps_of(const fcg_plan_result *r);
