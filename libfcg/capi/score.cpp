@@ -6,6 +6,7 @@
 
 #include "capi/capi_common.h"
 #include "capi/object_handle.h"
+#include "common/text.h"
 #include "fcg/score.h"
 #include "polyhedron/nearest_face.h"
 #include "verify/wrench_check.h"
@@ -95,10 +96,10 @@ FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t
             if (!p.allFinite()) fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is not finite");
             const auto fp = fcg::polyhedron::nearest_face_point(poly, p);
             if (fp.distance > max_snap)
-                fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is " + std::to_string(fp.distance) +
+                fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is " + fcg::number_text(fp.distance) +
                                                       " from the object's surface (nearest: face " +
                                                       std::to_string(fp.face) + "); points must lie on a face, within " +
-                                                      std::to_string(max_snap));
+                                                      fcg::number_text(max_snap));
             contacts[i].point = fp.point;
             contacts[i].normal = poly.faces[fp.face].normal;
             if (out_faces) out_faces[i] = fp.face;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/text.h"
 #include "geometry/brep.h"
 #include "geometry/validate.h"
 
@@ -102,8 +103,8 @@ Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
         const double dev = std::abs(r.normal.dot(r.points[i]) - off);
         if (dev > tol.planarity())
             fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is not planar: point " + std::to_string(i) + " is " +
-                                             std::to_string(dev) + " off its plane (planarity tolerance " +
-                                             std::to_string(tol.planarity()) + ")");
+                                             number_text(dev) + " off its plane (planarity tolerance " +
+                                             number_text(tol.planarity()) + ")");
     }
 
     // Zero area (all points on a line, within eps) cannot bound a prism, and
@@ -138,7 +139,7 @@ Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
                                              ")");
     if (std::abs(turning - 2.0 * kPi) > 1e-6)
         fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is degenerate or winds more than once (total turning " +
-                                         std::to_string(turning) + " rad, expected 2 pi)");
+                                         number_text(turning) + " rad, expected 2 pi)");
     return r;
 }
 
@@ -160,7 +161,7 @@ PrismSides prismSides(const Polygon3 &polygon, const Vector3d &d, const Toleranc
     // |cos(angle to the normal)| = sin(angle to the plane).
     if (std::abs(c) < std::sin(tol.angle()))
         fail(FCG_E_INVALID_ARGUMENT, "geometry: prism direction is parallel to the polygon's plane (sin of angle " +
-                                         std::to_string(std::abs(c)) + " < " + std::to_string(std::sin(tol.angle())) +
+                                         number_text(std::abs(c)) + " < " + number_text(std::sin(tol.angle())) +
                                          ")");
     // The slab plane of edge (a, b) has normal along (b - a) x d. For a
     // planar counter-clockwise loop, sign(d . n) (e x d) points outward,

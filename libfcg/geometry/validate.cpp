@@ -1,21 +1,16 @@
 #include "geometry/validate.h"
 
 #include <cmath>
-#include <sstream>
 
 #include <Eigen/LU>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace fcg::geometry {
 
 namespace {
-std::string show(const Eigen::Vector3d &v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-    return s.str();
-}
+std::string show(const Eigen::Vector3d &v) { return point_text(v, 17); }
 }  // namespace
 
 void requireFinite(const Eigen::Vector3d &v, const std::string &what) {

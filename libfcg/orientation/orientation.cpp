@@ -1,7 +1,8 @@
 #include "orientation/orientation.h"
 
+#include "common/text.h"
+
 #include <cmath>
-#include <sstream>
 
 #include "orientation/input.h"
 #include "orientation/set_frame.h"
@@ -89,19 +90,15 @@ OrientationResult evaluate_in_frame(const Quad &n, double alpha, const Represent
     r.cap_centre = span.cap.centre;
     r.margin = span.margin;
     if (!span.spans) {
-        std::ostringstream msg;
-        msg << "friction cones do not span R^3: the normals fit in a cap of radius " << span.r_star
-            << " rad <= pi/2 - atan(mu) = " << M_PI / 2 - alpha << " rad";
-        r.reason = msg.str();
+        r.reason = "friction cones do not span R^3: the normals fit in a cap of radius " + number_text(span.r_star) +
+                   " rad <= pi/2 - atan(mu) = " + number_text(M_PI / 2 - alpha) + " rad";
         return r;
     }
     const Representative rep = representative_directions(n, alpha, span, opt);
     r.path = rep.path;
     if (rep.path == NStarPath::kFailed) {
-        std::ostringstream msg;
-        msg << "friction cones span R^3 only barely (margin " << span.margin
-            << " rad): no representative directions with the origin inside their hull";
-        r.reason = msg.str();
+        r.reason = "friction cones span R^3 only barely (margin " + number_text(span.margin) +
+                   " rad): no representative directions with the origin inside their hull";
         return r;
     }
     r.n_star = rep.n_star;

@@ -1,6 +1,5 @@
 // PlanOptions: validation and defaults.
 #include <cmath>
-#include <sstream>
 
 #include "common/error.h"
 #include "common/text.h"
@@ -17,11 +16,7 @@ constexpr double kFarthestCenterOfMass = 1e6;
 
 Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions &o) {
     Resolved r;
-    if (!std::isfinite(o.mu) || o.mu < 0) {
-        std::ostringstream s;
-        s << "mu must be finite and >= 0 (got " << o.mu << ")";
-        bad(s.str());
-    }
+    if (!std::isfinite(o.mu) || o.mu < 0) bad("mu must be finite and >= 0 (got " + number_text(o.mu) + ")");
     if (o.grasp_types == 0 || (o.grasp_types & ~kAllGraspTypes) != 0)
         bad("grasp_types must be a non-zero mask of concurrent (1), flat-pencil (2), regulus (4) (got " +
             std::to_string(o.grasp_types) + ")");

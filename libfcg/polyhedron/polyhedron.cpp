@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "common/float_rounding.h"
+#include "common/text.h"
 #include "mesh/weld.h"
 #include "polyhedron/face_boundary.h"
 #include "polyhedron/face_merge.h"
@@ -92,7 +93,7 @@ void check_coordinate_range(double largest, double diag) {
 
 void check_options(const BuildOptions &o) {
     auto bad = [](const char *what, double v) {
-        fail(FCG_E_INVALID_ARGUMENT, std::string(what) + " must be finite and in range, got " + std::to_string(v));
+        fail(FCG_E_INVALID_ARGUMENT, std::string(what) + " must be finite and in range, got " + number_text(v));
     };
     if (!std::isfinite(o.weld_tolerance) || o.weld_tolerance < 0 || o.weld_tolerance > 1e-2)
         bad("weld_tolerance (relative, 0 to 1e-2)", o.weld_tolerance);

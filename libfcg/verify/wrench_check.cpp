@@ -1,6 +1,6 @@
 #include "verify/wrench_check.h"
 
-#include <sstream>
+#include "common/text.h"
 
 #include "verify/hull_margin.h"
 #include "verify/origin_depth.h"
@@ -14,12 +14,7 @@ namespace {
 // the force-closure decision near the boundary is always qhull's.
 constexpr double kFastPathSlack = 1e-9;
 
-std::string format_epsilon(double eps) {
-    std::ostringstream s;
-    s.precision(3);
-    s << eps;
-    return s.str();
-}
+std::string format_epsilon(double eps) { return number_text(eps, 3); }
 
 }  // namespace
 

@@ -92,4 +92,47 @@ TEST(Locale, MeshesLoadTheSameUnderADecimalCommaWithoutAThreadToSpare) {
     EXPECT_EQ(report, "amf 0.125, x3d 0.125, decimal point ,");
 }
 
+// Numbers in messages are C numbers under a decimal comma, in the C and in
+// the C++ global locale (std::to_string and ostringstream follow them), and
+// small values keep their digits (std::to_string(-1e-9) is "-0.000000").
+TEST(Locale, MessagesShowNumbersAsInC) {
+    const fcg::test::CommaLocale comma;
+    ASSERT_EQ(comma.error(), "");
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(1));
+    ASSERT_NE(obj, nullptr) << fcg_last_error();
+
+    fcg_load_options lo;
+    fcg_load_options_init(&lo, sizeof lo);
+    lo.weld_tolerance = -1e-9;
+    fcg_status st;
+    EXPECT_EQ(fcg::test::from_mesh(fcg::shapes::cube(1), &st, &lo), nullptr);
+    EXPECT_EQ(st, FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "got -1e-09");
+
+    fcg_plan_options po;
+    fcg_plan_options_init(&po, sizeof po);
+    po.mu = -1234.5;
+    fcg_plan_result *r = nullptr;
+    EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "(got -1234.5)");
+
+    fcg_score_options so;
+    fcg_score_options_init(&so, sizeof so);
+    so.mu = 0.5;
+    so.torque_scale = -1234.5;
+    fcg_contact_score cs{};
+    cs.struct_size = sizeof cs;
+    const double points[12] = {0.5, 0.5, 0, 0.5, 0.5, 1, 0, 0.5, 0.5, 1, 0.5, 0.5};
+    const double normals[12] = {0, 0, 1, 0, 0, -1, 1, 0, 0, -1, 0, 0};
+    EXPECT_EQ(fcg_score_contacts(&cs, points, normals, &so), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "(got -1234.5)");
+
+    so.torque_scale = 1;
+    const double off[12] = {0, 0, -0.75, 0, 0, 0.5, -0.5, 0, 0, 0.5, 0, 0};  // the cube is [-0.5, 0.5]^3
+    EXPECT_EQ(fcg_score_contacts_on_object(&cs, nullptr, obj, off, &so), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "point 0 is 0.25 from the object's surface");
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "within 0.00173205081");
+    fcg_object_destroy(obj);
+}
+
 }  // namespace

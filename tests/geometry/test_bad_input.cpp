@@ -43,6 +43,17 @@ TEST(BadInput, Tolerance) {
     expectError([] { (void)Tolerance(1.0, 1e-6, 1e-6, 1e-9); }, FCG_E_INVALID_ARGUMENT, "planarity tolerance");
 }
 
+// Numbers in the messages keep their digits (std::to_string's %f made
+// -1e-9 "-0.000000").
+TEST(BadInput, MessagesShowSmallNumbers) {
+    expectError([] { (void)Tolerance(-1e-9); }, FCG_E_INVALID_ARGUMENT, "got -1e-09");
+    expectError([] { (void)Tolerance(1.0, 1e-6, 1e-6, 2e-7); }, FCG_E_INVALID_ARGUMENT, "got 2e-07");
+    Polygon3 bent = unitSquare();
+    bent.points[2].z() = 4e-6;  // the mean plane is at z = 1e-6
+    expectError([&] { (void)validatePolygon(bent, Tolerance(1.0, 1e-7, 1e-6, 1e-7)); }, FCG_E_INVALID_ARGUMENT,
+                "point 0 is 1e-06 off its plane (planarity tolerance 1e-07)");
+}
+
 TEST(BadInput, PlanesAndBoxes) {
     expectError([] { ConvexPolytope::fromHalfspaces({Plane{Vector3d(kNaN, 0, 0), 1.0}}, kBox, kTol); },
                 FCG_E_NON_FINITE, "plane normal is not finite");
