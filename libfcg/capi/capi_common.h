@@ -86,12 +86,19 @@ inline void require(bool ok, const char *message) {
         return FCG_OK;                                                   \
     })
 
+// The sizes a caller's struct_size may have: at least the field itself, and
+// at most 0xFFFF (no struct of this ABI comes near it; anything larger is an
+// uninitialised field, and would have the library read or write gigabytes).
+inline bool plausible_struct_size(std::size_t struct_size) {
+    return struct_size >= sizeof(uint32_t) && struct_size <= 0xFFFF;
+}
+
 // Options structs: a caller's struct may be older (smaller: the rest keeps its
 // defaults) or newer (larger: accepted only if the fields we do not know are
 // all zero, i.e. left at their defaults by a newer _init()).
 template <class Options>
 void check_struct_size(const Options *in, const char *name) {
-    if (in->struct_size < sizeof(uint32_t))
+    if (!plausible_struct_size(in->struct_size))
         fail(FCG_E_INVALID_ARGUMENT, std::string(name) + ".struct_size is " + std::to_string(in->struct_size) +
                                          ": fill the struct with its _init() function first");
     if (in->struct_size > sizeof(Options)) {
@@ -121,7 +128,7 @@ inline bool has_field(uint32_t struct_size, std::size_t offset, std::size_t size
 template <class Options>
 void init_options(Options *opts, std::size_t struct_size, Options defaults, const char *fn) {
     if (!opts) fail(FCG_E_INVALID_ARGUMENT, std::string(fn) + ": opts is NULL");
-    if (struct_size < sizeof(uint32_t) || struct_size > 0xFFFF)
+    if (!plausible_struct_size(struct_size))
         fail(FCG_E_INVALID_ARGUMENT, std::string(fn) + ": struct_size must be sizeof the options struct");
     std::memset(opts, 0, struct_size);
     std::memcpy(opts, &defaults, struct_size < sizeof defaults ? struct_size : sizeof defaults);

@@ -343,6 +343,52 @@ TEST(ApiContract, ZeroStructSizeAndBadOptionValues) {
     EXPECT_CONTAINS(fcg_last_error(), "bodies");
 }
 
+// A struct_size above 0xFFFF is an uninitialised field, not a struct from a
+// newer libfcg: refused before any byte past the known struct is read (it
+// used to scan up to 4 GiB for a non-zero byte). 0xFFFF itself, with a zero
+// tail, is a newer struct.
+TEST(ApiContract, ImplausibleOptionsStructSizeIsRefused) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(1));
+    ASSERT_NE(obj, nullptr);
+    std::vector<unsigned char> buf(0x10000, 0);  // all of it readable, and zero
+    auto *lo = reinterpret_cast<fcg_load_options *>(buf.data());
+    auto *po = reinterpret_cast<fcg_plan_options *>(buf.data());
+    auto *so = reinterpret_cast<fcg_score_options *>(buf.data());
+    const double pts[12] = {0, 0, 0.5, 0, 0, -0.5, 0.5, 0, 0, -0.5, 0.1, 0};
+    const double nrm[12] = {0, 0, -1, 0, 0, 1, -1, 0, 0, 1, 0, 0};
+    fcg_contact_score cs{};
+    cs.struct_size = sizeof cs;
+    fcg_plan_result *r = nullptr;
+    fcg_status st;
+    for (uint32_t size : {0xFFFFu, 0x10000u, 0xFFFFFFFFu}) {
+        SCOPED_TRACE(size);
+        const fcg_status want = size == 0xFFFF ? FCG_OK : FCG_E_INVALID_ARGUMENT;
+        ASSERT_EQ(fcg_load_options_init(lo, 0xFFFF), FCG_OK);
+        lo->struct_size = size;
+        fcg_object_destroy(fcg::test::from_mesh(fcg::shapes::cube(1), &st, lo));
+        EXPECT_EQ(st, want);
+        auto says_why = [&](const std::string &name) {
+            if (want != FCG_OK) {
+                EXPECT_CONTAINS(fcg_last_error(), name + ".struct_size is " + std::to_string(size) +
+                                                      ": fill the struct with its _init() function first");
+            }
+        };
+        says_why("fcg_load_options");
+        ASSERT_EQ(fcg_plan_options_init(po, 0xFFFF), FCG_OK);
+        po->mu = 0.3;
+        po->struct_size = size;
+        EXPECT_EQ(fcg_plan_grasps(&r, obj, po), want);
+        fcg_plan_result_destroy(r);
+        says_why("fcg_plan_options");
+        ASSERT_EQ(fcg_score_options_init(so, 0xFFFF), FCG_OK);
+        so->mu = 0.5;
+        so->struct_size = size;
+        EXPECT_EQ(fcg_score_contacts(&cs, pts, nrm, so), want);
+        says_why("fcg_score_options");
+    }
+    fcg_object_destroy(obj);
+}
+
 TEST(ApiContract, ReportFillsOnlyWhatTheCallerSized) {
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(1));
     unsigned char buf[sizeof(fcg_mesh_report) + 8];
