@@ -77,7 +77,9 @@ FCG_API void fcg_plan_result_destroy(fcg_plan_result *result);
  * memory" when there was no memory to keep the message. */
 FCG_API const char *fcg_plan_result_last_error(const fcg_plan_result *result);
 
-/* What the search did. Filled as far as the caller's struct_size goes. */
+/* What the search did. Filled as far as the caller's struct_size goes; bytes
+ * past this library's struct, up to struct_size, are zeroed. struct_size
+ * must be 4..0xFFFF, else FCG_E_INVALID_ARGUMENT and nothing is written. */
 typedef struct fcg_plan_stats {
     uint32_t struct_size;         /* set by the caller */
     uint32_t complete;            /* 1 when every face set was examined */
@@ -113,8 +115,9 @@ FCG_API fcg_status fcg_plan_result_stats(fcg_plan_stats *out, const fcg_plan_res
  * returned. Q is relative to the face sets examined (see ALGORITHM.md). */
 FCG_API fcg_status fcg_plan_result_grasp_count(size_t *out, const fcg_plan_result *result);
 
-/* One grasp, filled as far as the caller's struct_size goes. All points and
- * directions are in the object's (the file's) coordinates. */
+/* One grasp, filled as far as the caller's struct_size goes, as
+ * fcg_plan_stats (the bytes past this library's struct are zeroed). All
+ * points and directions are in the object's (the file's) coordinates. */
 typedef struct fcg_grasp {
     uint32_t struct_size;         /* set by the caller */
     uint32_t type;                /* one fcg_grasp_type */

@@ -91,7 +91,9 @@ FCG_API void fcg_object_destroy(fcg_object *obj);
  * was no memory to keep the message. */
 FCG_API const char *fcg_object_last_error(const fcg_object *obj);
 
-/* Fill *out (whose struct_size the caller sets) with the load report. */
+/* Fill *out (whose struct_size the caller sets, 4..0xFFFF) with the load
+ * report, as far as struct_size goes; bytes past this library's struct, up
+ * to struct_size, are zeroed. */
 FCG_API fcg_status fcg_object_report(fcg_mesh_report *out, const fcg_object *obj);
 
 /* Warnings of the load (repairs made, triangles dropped...), in English. */

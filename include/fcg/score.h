@@ -30,7 +30,9 @@ typedef struct fcg_score_options {
 
 FCG_API fcg_status fcg_score_options_init(fcg_score_options *opts, size_t struct_size);
 
-/* The verdict on four contacts; filled as far as the caller's struct_size goes. */
+/* The verdict on four contacts; filled as far as the caller's struct_size
+ * goes; bytes past this library's struct, up to struct_size, are zeroed.
+ * struct_size must be 4..0xFFFF, else FCG_E_INVALID_ARGUMENT. */
 typedef struct fcg_contact_score {
     uint32_t struct_size;   /* set by the caller: sizeof(fcg_contact_score) */
     uint32_t force_closure; /* 1 when the origin is inside the hull of the contact

@@ -135,15 +135,20 @@ void init_options(Options *opts, std::size_t struct_size, Options defaults, cons
     opts->struct_size = static_cast<uint32_t>(struct_size);
 }
 
-// Fill an output struct the caller sized: only as far as its struct_size goes.
+// Fill an output struct the caller sized: only as far as its struct_size
+// goes, and a newer caller's fields this library does not know (the bytes
+// from sizeof(Out) to struct_size) are zeroed, as _init() does for options.
 template <class Out>
 void copy_out(Out *out, const Out &full) {
     const uint32_t size = out->struct_size;
-    if (size < sizeof(uint32_t))
-        fail(FCG_E_INVALID_ARGUMENT, "the output struct's struct_size is not set (set it to sizeof the struct)");
+    if (!plausible_struct_size(size))
+        fail(FCG_E_INVALID_ARGUMENT,
+             "the output struct's struct_size is " + std::to_string(size) + ": set it to sizeof the struct");
+    unsigned char *bytes = reinterpret_cast<unsigned char *>(out);
     const std::size_t n = size < sizeof(Out) ? size : sizeof(Out);
-    std::memcpy(reinterpret_cast<unsigned char *>(out) + sizeof(uint32_t),
-                reinterpret_cast<const unsigned char *>(&full) + sizeof(uint32_t), n - sizeof(uint32_t));
+    std::memcpy(bytes + sizeof(uint32_t), reinterpret_cast<const unsigned char *>(&full) + sizeof(uint32_t),
+                n - sizeof(uint32_t));
+    if (size > sizeof(Out)) std::memset(bytes + sizeof(Out), 0, size - sizeof(Out));
 }
 
 }  // namespace fcg::capi

@@ -324,6 +324,47 @@ TEST(ApiContract, OlderOutputStructsAreFilledOnlyAsFarAsTheyGo) {
     fcg_object_destroy(obj);
 }
 
+// A newer caller's output struct: what this library does not know is zeroed
+// (as _init() zeroes the unknown tail of options), so the caller never reads
+// stale bytes as fields; a struct_size above 0xFFFF is refused, and nothing
+// is written then.
+template <class Out, class Fill>
+void expect_newer_output_struct_zeroed(Fill fill) {
+    alignas(Out) unsigned char buf[sizeof(Out) + 24];
+    std::memset(buf, 0xCD, sizeof buf);
+    reinterpret_cast<Out *>(buf)->struct_size = sizeof(Out) + 16;
+    ASSERT_EQ(fill(reinterpret_cast<Out *>(buf)), FCG_OK) << fcg_last_error();
+    EXPECT_EQ(reinterpret_cast<Out *>(buf)->struct_size, sizeof(Out) + 16);
+    for (size_t i = sizeof(Out); i < sizeof(Out) + 16; ++i) EXPECT_EQ(buf[i], 0) << "byte " << i;
+    for (size_t i = sizeof(Out) + 16; i < sizeof buf; ++i) EXPECT_EQ(buf[i], 0xCD) << "byte " << i << " written";
+    std::memset(buf, 0xCD, sizeof buf);
+    reinterpret_cast<Out *>(buf)->struct_size = 0x10000;
+    EXPECT_EQ(fill(reinterpret_cast<Out *>(buf)), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "struct_size is 65536: set it to sizeof the struct");
+    for (size_t i = sizeof(uint32_t); i < sizeof buf; ++i) ASSERT_EQ(buf[i], 0xCD) << "byte " << i << " written";
+}
+
+TEST(ApiContract, NewerOutputStructsGetTheirUnknownTailZeroed) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
+    ASSERT_NE(obj, nullptr);
+    fcg_plan_options o;
+    fcg_plan_options_init(&o, sizeof o);
+    o.mu = 0.3;
+    fcg_plan_result *r = nullptr;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
+    expect_newer_output_struct_zeroed<fcg_grasp>([&](fcg_grasp *g) { return fcg_plan_result_grasp(g, r, 0); });
+    expect_newer_output_struct_zeroed<fcg_plan_stats>([&](fcg_plan_stats *s) { return fcg_plan_result_stats(s, r); });
+    expect_newer_output_struct_zeroed<fcg_mesh_report>([&](fcg_mesh_report *m) { return fcg_object_report(m, obj); });
+    const double pts[12] = {0, 0, 1, 0, 0, -1, 1, 0, 0, -1, 0.2, 0};
+    fcg_score_options so;
+    fcg_score_options_init(&so, sizeof so);
+    so.mu = 0.5;
+    expect_newer_output_struct_zeroed<fcg_contact_score>(
+        [&](fcg_contact_score *c) { return fcg_score_contacts_on_object(c, nullptr, obj, pts, &so); });
+    fcg_plan_result_destroy(r);
+    fcg_object_destroy(obj);
+}
+
 TEST(ApiContract, ZeroStructSizeAndBadOptionValues) {
     fcg_load_options o;
     std::memset(&o, 0, sizeof o);
