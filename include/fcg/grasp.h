@@ -45,7 +45,8 @@ typedef struct fcg_plan_options {
                                   their faces. < 0: default, 2% of twice the largest
                                   distance from the volume centroid to a vertex
                                   (a box's diagonal; does not change with the pose) */
-    uint32_t has_center_of_mass; /* 1: use center_of_mass below instead of the volume centroid */
+    uint32_t has_center_of_mass; /* 1: use center_of_mass below instead of the volume
+                                    centroid; 0 (default): do not. Other values are refused */
     uint32_t threads;          /* worker threads; 0: all cores. Results do not depend on
                                   it (a time budget aside) */
     double center_of_mass[3];  /* in the mesh's coordinates; finite and at most 1e6 times
@@ -59,7 +60,8 @@ typedef struct fcg_plan_options {
     uint32_t use_symmetry;     /* 1 (default): evaluate one face set of each orbit of the
                                   object's rotation symmetries and give the others its
                                   rotated result (same grasps, up to which of equal
-                                  symmetric copies is returned); 0: evaluate every set */
+                                  symmetric copies is returned); 0: evaluate every set.
+                                  Other values are refused */
 } fcg_plan_options;
 
 FCG_API fcg_status fcg_plan_options_init(fcg_plan_options *opts, size_t struct_size);

@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "fcg/status.h"
+#include "verify/options.h"
 
 namespace fcg::capi {
 namespace {
@@ -88,6 +89,19 @@ fcg_status record_failure(const ErrorSlots *slots, fcg_status code, const char *
 }
 
 const char *thread_error_text() noexcept { return thread_error_shown; }
+
+bool flag_field(uint32_t value, const char *field) {
+    if (value > 1) fail(FCG_E_INVALID_ARGUMENT, std::string(field) + " is " + std::to_string(value) + ": it must be 0 or 1");
+    return value != 0;
+}
+
+int cone_edges_field(uint32_t value, const char *field) {
+    constexpr auto lo = static_cast<uint32_t>(verify::kMinConeEdges), hi = static_cast<uint32_t>(verify::kMaxConeEdges);
+    if (value < lo || value > hi)
+        fail(FCG_E_INVALID_ARGUMENT, std::string(field) + " is " + std::to_string(value) + ": it must be in " +
+                                         std::to_string(lo) + ".." + std::to_string(hi));
+    return static_cast<int>(value);
+}
 
 }  // namespace fcg::capi
 

@@ -76,6 +76,13 @@ inline void require(bool ok, const char *message) {
     if (!ok) fail(FCG_E_INVALID_ARGUMENT, message);
 }
 
+// Option fields, checked with the caller's value in the message. `field` is
+// the name the caller knows, e.g. "fcg_plan_options.use_symmetry".
+// A 0/1 field: any other value is refused (docs/ABI.md).
+bool flag_field(uint32_t value, const char *field);
+// cone_edges: kMinConeEdges..kMaxConeEdges (verify/options.h).
+int cone_edges_field(uint32_t value, const char *field);
+
 // The body of an entry point on a handle `h` (any handle with an `errors`
 // member) named `what` in the messages: a NULL handle is refused, errors
 // go to the handle's last error, the statements run behind the barrier.

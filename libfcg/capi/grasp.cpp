@@ -42,18 +42,15 @@ fcg::pipeline::PlanOptions read_options(const fcg_plan_options *in) {
     p.mu = o.mu;
     p.grasp_types = o.grasp_types;
     p.max_face_sets_returned = o.max_face_sets_returned;
-    p.cone_edges = o.cone_edges > 1000 ? 1000 : static_cast<int>(o.cone_edges);
+    p.cone_edges = fcg::capi::cone_edges_field(o.cone_edges, "fcg_plan_options.cone_edges");
     p.edge_margin = o.edge_margin;
-    if (o.has_center_of_mass)
+    if (fcg::capi::flag_field(o.has_center_of_mass, "fcg_plan_options.has_center_of_mass"))
         p.center_of_mass = Eigen::Vector3d(o.center_of_mass[0], o.center_of_mass[1], o.center_of_mass[2]);
     p.threads = o.threads;
     p.time_budget_s = o.time_budget_s;
     p.max_face_sets = o.max_face_sets;
     p.progress_interval_s = o.progress_interval_s;
-    if (o.use_symmetry > 1)
-        fcg::fail(FCG_E_INVALID_ARGUMENT,
-                  "fcg_plan_options.use_symmetry is " + std::to_string(o.use_symmetry) + ": it must be 0 or 1");
-    p.use_symmetry = o.use_symmetry != 0;
+    p.use_symmetry = fcg::capi::flag_field(o.use_symmetry, "fcg_plan_options.use_symmetry");
     if (o.progress) {
         const fcg_progress_cb cb = o.progress;
         void *const payload = o.progress_payload;

@@ -28,7 +28,7 @@ fcg::verify::WrenchOptions read_options(const fcg_score_options *in) {
     if (std::isnan(o.mu)) fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_options.mu is not set (it has no default)");
     fcg::verify::WrenchOptions w;
     w.mu = o.mu;
-    w.cone_edges = o.cone_edges > 1000 ? 1000 : static_cast<int>(o.cone_edges);
+    w.cone_edges = fcg::capi::cone_edges_field(o.cone_edges, "fcg_score_options.cone_edges");
     w.center = Eigen::Vector3d(o.center_of_mass[0], o.center_of_mass[1], o.center_of_mass[2]);
     w.torque_scale = o.torque_scale;
     return w;

@@ -12,6 +12,18 @@
 
 namespace {
 
+// Four contacts on the faces of the unit cube about the origin, inward
+// normals: force closure with mu 0.5.
+const double kPoints[12] = {0, 0, 0.5, 0, 0, -0.5, 0.5, 0, 0, -0.5, 0.1, 0};
+const double kNormals[12] = {0, 0, -1, 0, 0, 1, -1, 0, 0, 1, 0, 0};
+
+fcg_plan_options plan_options(double mu) {
+    fcg_plan_options o;
+    fcg_plan_options_init(&o, sizeof o);
+    o.mu = mu;
+    return o;
+}
+
 TEST(ApiContract, StatusStringsAreNeverNull) {
     const int codes[] = {FCG_OK, FCG_E_INVALID_ARGUMENT, FCG_E_OUT_OF_RANGE, FCG_E_BUFFER_TOO_SMALL,
                          FCG_E_OUT_OF_MEMORY, FCG_E_STRUCT_VERSION, FCG_E_IO, FCG_E_FORMAT, FCG_E_NO_TRIANGLES,
@@ -262,14 +274,12 @@ TEST(ApiContract, NewerPlanOptionsNeedZeroTail) {
 }
 
 TEST(ApiContract, OlderAndNewerScoreOptions) {
-    const double pts[12] = {0, 0, 0.5, 0, 0, -0.5, 0.5, 0, 0, -0.5, 0.1, 0};
-    const double nrm[12] = {0, 0, -1, 0, 0, 1, -1, 0, 0, 1, 0, 0};
     fcg_score_options full;
     fcg_score_options_init(&full, sizeof full);
     full.mu = 0.5;
     fcg_contact_score want{}, got{};
     want.struct_size = got.struct_size = sizeof want;
-    ASSERT_EQ(fcg_score_contacts(&want, pts, nrm, &full), FCG_OK) << fcg_last_error();
+    ASSERT_EQ(fcg_score_contacts(&want, kPoints, kNormals, &full), FCG_OK) << fcg_last_error();
 
     // An older caller without torque_scale: the default (1) is used.
     const size_t old_size = offsetof(fcg_score_options, torque_scale);
@@ -278,7 +288,7 @@ TEST(ApiContract, OlderAndNewerScoreOptions) {
     auto *old = reinterpret_cast<fcg_score_options *>(buf);
     ASSERT_EQ(fcg_score_options_init(old, old_size), FCG_OK);
     old->mu = 0.5;
-    ASSERT_EQ(fcg_score_contacts(&got, pts, nrm, old), FCG_OK) << fcg_last_error();
+    ASSERT_EQ(fcg_score_contacts(&got, kPoints, kNormals, old), FCG_OK) << fcg_last_error();
     EXPECT_EQ(got.torque_scale, 1.0);
     EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0);
 
@@ -289,7 +299,7 @@ TEST(ApiContract, OlderAndNewerScoreOptions) {
     ASSERT_EQ(fcg_score_options_init(&n.known, sizeof n), FCG_OK);
     n.known.mu = 0.5;
     n.future_field = 2.0;
-    EXPECT_EQ(fcg_score_contacts(&got, pts, nrm, &n.known), FCG_E_STRUCT_VERSION);
+    EXPECT_EQ(fcg_score_contacts(&got, kPoints, kNormals, &n.known), FCG_E_STRUCT_VERSION);
     EXPECT_CONTAINS(fcg_last_error(), "newer libfcg");
 }
 
@@ -347,9 +357,7 @@ void expect_newer_output_struct_zeroed(Fill fill) {
 TEST(ApiContract, NewerOutputStructsGetTheirUnknownTailZeroed) {
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(2));
     ASSERT_NE(obj, nullptr);
-    fcg_plan_options o;
-    fcg_plan_options_init(&o, sizeof o);
-    o.mu = 0.3;
+    const fcg_plan_options o = plan_options(0.3);
     fcg_plan_result *r = nullptr;
     ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
     expect_newer_output_struct_zeroed<fcg_grasp>([&](fcg_grasp *g) { return fcg_plan_result_grasp(g, r, 0); });
@@ -395,8 +403,6 @@ TEST(ApiContract, ImplausibleOptionsStructSizeIsRefused) {
     auto *lo = reinterpret_cast<fcg_load_options *>(buf.data());
     auto *po = reinterpret_cast<fcg_plan_options *>(buf.data());
     auto *so = reinterpret_cast<fcg_score_options *>(buf.data());
-    const double pts[12] = {0, 0, 0.5, 0, 0, -0.5, 0.5, 0, 0, -0.5, 0.1, 0};
-    const double nrm[12] = {0, 0, -1, 0, 0, 1, -1, 0, 0, 1, 0, 0};
     fcg_contact_score cs{};
     cs.struct_size = sizeof cs;
     fcg_plan_result *r = nullptr;
@@ -424,9 +430,46 @@ TEST(ApiContract, ImplausibleOptionsStructSizeIsRefused) {
         ASSERT_EQ(fcg_score_options_init(so, 0xFFFF), FCG_OK);
         so->mu = 0.5;
         so->struct_size = size;
-        EXPECT_EQ(fcg_score_contacts(&cs, pts, nrm, so), want);
+        EXPECT_EQ(fcg_score_contacts(&cs, kPoints, kNormals, so), want);
         says_why("fcg_score_options");
     }
+    fcg_object_destroy(obj);
+}
+
+// 0/1 fields accept 0 and 1 only, and an out-of-range count is reported
+// with the value the caller gave (it was clamped to 1000 before the check).
+TEST(ApiContract, FlagAndCountFieldsAreCheckedWithTheCallersValue) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::cube(1));
+    ASSERT_NE(obj, nullptr);
+    fcg_plan_options po = plan_options(0.5);
+    fcg_plan_result *r = nullptr;
+    po.has_center_of_mass = 2;
+    EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "fcg_plan_options.has_center_of_mass is 2: it must be 0 or 1");
+    po.has_center_of_mass = 1;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_OK) << fcg_last_error();  // centre_of_mass (0, 0, 0)
+    fcg_plan_result_destroy(r);
+    po.has_center_of_mass = 0;
+    po.use_symmetry = 2;
+    EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "fcg_plan_options.use_symmetry is 2: it must be 0 or 1");
+    po.use_symmetry = 1;
+    for (uint32_t edges : {2u, 65u, 70000u, 0xFFFFFFFFu}) {
+        po.cone_edges = edges;
+        EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT) << edges;
+        EXPECT_CONTAINS(fcg_last_error(), "cone_edges is " + std::to_string(edges) + ": it must be in 3..64");
+    }
+
+    fcg_score_options so;
+    fcg_score_options_init(&so, sizeof so);
+    so.mu = 0.5;
+    fcg_contact_score cs{};
+    cs.struct_size = sizeof cs;
+    so.cone_edges = 5000;
+    EXPECT_EQ(fcg_score_contacts(&cs, kPoints, kNormals, &so), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "fcg_score_options.cone_edges is 5000: it must be in 3..64");
+    so.cone_edges = 64;
+    EXPECT_EQ(fcg_score_contacts(&cs, kPoints, kNormals, &so), FCG_OK) << fcg_last_error();
     fcg_object_destroy(obj);
 }
 
