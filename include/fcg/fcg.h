@@ -1,9 +1,14 @@
 /* libfcg: four-finger force-closure grasps of polyhedral objects.
  *
  * Ownership: every handle you create with an fcg_..._create or _load function
- * you destroy with its _destroy function; anything the library returns by
- * pointer (strings, arrays) belongs to the handle it came from and stays valid
- * until that handle is destroyed.
+ * you destroy with its _destroy function. Strings the library returns belong
+ * to it: fcg_status_string() and fcg_version_string() are static;
+ * fcg_object_warning() and fcg_plan_result_reason() stay valid until their
+ * handle is destroyed. Error text is shorter-lived: fcg_last_error() stays
+ * valid until the next call that fails on the same thread, and
+ * fcg_object_last_error() / fcg_plan_result_last_error() until the next call
+ * on that handle that fails on the same thread, or until the handle is
+ * destroyed (and none outlives its thread). Copy a message to keep it.
  *
  * Thread safety: every function may be called from any thread. An fcg_object
  * is immutable once created, so any number of threads may read one at once;

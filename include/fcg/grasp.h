@@ -75,8 +75,11 @@ typedef struct fcg_plan_result fcg_plan_result;
 FCG_API fcg_status fcg_plan_grasps(fcg_plan_result **out, const fcg_object *obj,
                                    const fcg_plan_options *opts);
 FCG_API void fcg_plan_result_destroy(fcg_plan_result *result);
-/* Never NULL; "" when no call on result failed on this thread, "out of
- * memory" when there was no memory to keep the message. */
+/* The message of the last call on result that failed on this thread. Never
+ * NULL; "" when there was none (and when result is NULL), "out of memory"
+ * when there was no memory to keep the message. Valid until the next call on
+ * result that fails on this thread, or until result is destroyed (or the
+ * thread ends): copy it to keep it. */
 FCG_API const char *fcg_plan_result_last_error(const fcg_plan_result *result);
 
 /* What the search did. Filled as far as the caller's struct_size goes; bytes

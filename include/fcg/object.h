@@ -88,7 +88,9 @@ FCG_API void fcg_object_destroy(fcg_object *obj);
 
 /* The message of the last call on obj that failed on this thread. Never NULL:
  * "" when there was none (and when obj is NULL), "out of memory" when there
- * was no memory to keep the message. */
+ * was no memory to keep the message. Valid until the next call on obj that
+ * fails on this thread, or until obj is destroyed (or the thread ends):
+ * copy it to keep it. */
 FCG_API const char *fcg_object_last_error(const fcg_object *obj);
 
 /* Fill *out (whose struct_size the caller sets, 4..0xFFFF) with the load

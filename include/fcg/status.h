@@ -6,8 +6,11 @@
 
 FCG_BEGIN_DECLS
 
-/* Every entry point returns one of these. The values are pinned: a value is
- * never renumbered or reused (see docs/ABI.md); new codes are only appended. */
+/* Every entry point returns one of these, except the few that cannot fail:
+ * fcg_status_string(), the *_last_error() functions, fcg_plan_result_reason(),
+ * the version functions and the _destroy functions. The values are pinned: a
+ * value is never renumbered or reused (see docs/ABI.md); new codes are only
+ * appended. */
 typedef enum fcg_status {
     FCG_OK = 0,
     FCG_E_INVALID_ARGUMENT = 1,   /* NULL pointer, bad size, absurd parameter */
@@ -34,7 +37,8 @@ FCG_API const char *fcg_status_string(int status);
  * have no object to hold them (e.g. a load that did not produce an object).
  * Never NULL; "" when no call on this thread has failed yet, and "out of
  * memory" when there was no memory to keep the message. Valid until the next
- * failing libfcg call on the same thread. */
+ * libfcg call that fails on the same thread (or the thread's end): copy it to
+ * keep it. */
 FCG_API const char *fcg_last_error(void);
 
 FCG_END_DECLS
