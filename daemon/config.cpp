@@ -95,7 +95,8 @@ ParseResult parse_args(int argc, const char *const *argv, Config *out, std::stri
         if (a == "--lcm-url") c.lcm_url = v;
         else if (a == "--channel-suffix") {
             c.channel_suffix = v;
-            if (c.status_channel().size() > LCM_MAX_CHANNEL_NAME_LENGTH) {
+            // The longest of its channels, the fallback reply channel, must fit.
+            if (c.longest_channel().size() > LCM_MAX_CHANNEL_NAME_LENGTH) {
                 *error = "--channel-suffix '" + v + "' makes channel names longer than LCM's limit of 63";
                 ok = false;
             }

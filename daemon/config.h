@@ -29,6 +29,8 @@ struct Config {
     std::string request_channel() const { return "FCG_GRASP_REQUEST" + channel_suffix; }
     std::string response_channel() const { return "FCG_GRASP_RESPONSE" + channel_suffix; }
     std::string status_channel() const { return "FCG_DAEMON_STATUS" + channel_suffix; }
+    // The longest of the three names: FCG_GRASP_RESPONSE (18 characters) + suffix.
+    std::string longest_channel() const { return response_channel(); }
 };
 
 enum class ParseResult { kRun, kExitOk, kBadUsage };

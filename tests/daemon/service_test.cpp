@@ -494,7 +494,7 @@ TEST(FcgdMemq, ALoaderThatCrashesHangsOrLiesCostsOneAnswer) {
     };
     const Case cases[] = {
         {"#!/bin/sh\nkill -SEGV $$\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "killed by signal 11"},
-        {"#!/bin/sh\nexec sleep 60\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "took longer than"},
+        {"#!/bin/sh\nexec sleep 60\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "took longer than 0.5 s"},
         {"#!/bin/sh\nprintf 'FCGLOAD1\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\377\\377\\377\\377\\377\\377\\377\\377'\n",
          FCGMSG_GRASP_RESPONSE_T_TOO_LARGE, "--max-request-triangles"},
         {"#!/bin/sh\necho nonsense\nexit 3\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "exited with status 3"},

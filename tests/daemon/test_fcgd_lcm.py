@@ -200,6 +200,10 @@ def test_command_line():
     for args, part in ((["--workers", "0"], "--workers"), (["--queue", "x"], "--queue"),
                        (["--frobnicate", "1"], "unknown option"), (["--cache"], "needs a value"),
                        (["--log-level", "loud"], "--log-level"), (["--channel-suffix", "x" * 60], "63"),
+                       # FCG_GRASP_RESPONSE + 46 characters is 64, one over LCM's limit.
+                       (["--channel-suffix", "x" * 46], "63"),
+                       # 45 fit: the suffix passes and the bad URL is what fails.
+                       (["--channel-suffix", "x" * 45, "--lcm-url", "bogus://nowhere"], "lcm_create"),
                        (["--lcm-url", "bogus://nowhere"], "lcm_create"),
                        (["--loader", "/nonexistent/fcgd-load"], "loader")):
         r = subprocess.run([exe, *args], capture_output=True, text=True, timeout=60)

@@ -237,15 +237,15 @@ def test_request_bounds_timeout_and_retry(tool):
 
 
 def test_request_checks_its_arguments_as_fcgd_does(tool):
-    # fcgd refuses a channel suffix that makes FCG_DAEMON_STATUS + suffix longer
-    # than LCM's 63 characters; the client used to wait out --timeout for it.
+    # fcgd refuses a channel suffix that makes its longest channel,
+    # FCG_GRASP_RESPONSE + suffix, longer than LCM's 63 characters; the client used to wait out --timeout for it.
     # memq:// (in-process): nothing is sent even when a check is missing.
-    r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "5", "--channel-suffix", "x" * 47, timeout=30)
+    r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "5", "--channel-suffix", "x" * 46, timeout=30)
     assert r.returncode == 2, (r.returncode, r.stderr)
-    assert "--channel-suffix '" + "x" * 47 + "' makes channel names longer than LCM's limit of 63" in r.stderr
-    r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "0.2", "--channel-suffix", "x" * 46, timeout=30)
-    assert r.returncode == 4 and "no answer from fcgd on FCG_GRASP_REQUEST" + "x" * 46 in r.stderr, r.stderr
-    assert "at most 46 characters" in run(tool, "request", "--help").stdout
+    assert "--channel-suffix '" + "x" * 46 + "' makes channel names longer than LCM's limit of 63" in r.stderr
+    r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "0.2", "--channel-suffix", "x" * 45, timeout=30)
+    assert r.returncode == 4 and "no answer from fcgd on FCG_GRASP_REQUEST" + "x" * 45 in r.stderr, r.stderr
+    assert "at most 45 characters" in run(tool, "request", "--help").stdout
     r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "5", "--edge-margin", "-5", timeout=30)
     assert r.returncode == 2 and "--edge-margin must be a length >= 0" in r.stderr, (r.returncode, r.stderr)
 

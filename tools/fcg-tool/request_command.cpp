@@ -174,10 +174,10 @@ bool parse_seconds(const std::string &flag, const std::string &text, double min,
     return false;
 }
 
-// fcgd's rule (daemon/config.cpp): its channel names, FCG_DAEMON_STATUS and
-// FCG_GRASP_REQUEST + suffix, fit LCM's limit; no fcgd runs with a longer
+// fcgd's rule (daemon/config.cpp): all its channel names fit LCM's limit,
+// the longest being FCG_GRASP_RESPONSE + suffix; no fcgd runs with a longer
 // suffix, so a request on one would only wait out --timeout.
-constexpr std::size_t kMaxSuffix = LCM_MAX_CHANNEL_NAME_LENGTH - (sizeof "FCG_DAEMON_STATUS" - 1);
+constexpr std::size_t kMaxSuffix = LCM_MAX_CHANNEL_NAME_LENGTH - (sizeof "FCG_GRASP_RESPONSE" - 1);
 
 bool check_suffix(const std::string &suffix) {
     if (suffix.size() <= kMaxSuffix) return true;
@@ -200,7 +200,7 @@ void request_usage() {
               "  --mu, --types, --edge-margin, --time-budget, --max-face-sets: as in fcg-tool grasp --help\n"
               "  --max-grasps N   at most N grasps (default 0: those of the best face set)\n"
               "  --lcm-url URL    LCM provider (default: LCM's own)\n"
-              "  --channel-suffix S  the daemon's channel suffix (at most 46 characters, as fcgd)\n"
+              "  --channel-suffix S  the daemon's channel suffix (at most 45 characters, as fcgd)\n"
               "  --timeout S      give up after S seconds, 0 < S <= 86400 (default 10)\n"
               "  --retry S        send the request again (same id) every S seconds until answered,\n"
               "                   0.01..86400 (default 1)\n"
