@@ -110,7 +110,10 @@ def test_search_cap_reports_incomplete(tool):
 def test_bad_grasp_arguments(tool, tmp_path):
     (tmp_path / "cube.obj").write_text(CUBE_OBJ)
     m = str(tmp_path / "cube.obj")
-    for args, text in ((["--mu", "-1"], "mu"), (["--mu", "abc"], "needs a number"), (["--mu", "nan"], "needs a number"),
+    for args, text in ((["--mu", "-1"], "grasp: --mu must be a friction coefficient >= 0 (0: frictionless), got '-1'\n"),
+                       (["--time-budget", "-0.5"], "grasp: --time-budget must be a number of seconds >= 0 "
+                                                   "(0: no budget), got '-0.5'\n"),
+                       (["--mu", "abc"], "needs a number"), (["--mu", "nan"], "needs a number"),
                        (["--types", "banana"], "unknown grasp type"), (["--mu"], "needs a value"),
                        (["--top", "0"], "grasp: --top must be a whole number from 1 to 1000000, got '0'\n"),
                        (["--top", "1000001"], "--top must be a whole number from 1 to 1000000, got '1000001'"),
@@ -122,7 +125,9 @@ def test_bad_grasp_arguments(tool, tmp_path):
         r = run(tool, "grasp", m, *args)
         assert r.returncode == 2, (args, r.returncode, r.stderr)
         assert text in r.stderr, (args, r.stderr)
-        assert "max_face_sets_returned" not in r.stderr and "edge_margin" not in r.stderr  # the C API's names
+        # the C API's names
+        for field in ("max_face_sets_returned", "edge_margin", "time_budget_s", "plan_grasps"):
+            assert field not in r.stderr, (args, r.stderr)
     assert run(tool, "grasp", str(tmp_path / "missing.stl")).returncode == 2
     # The ends of the ranges are taken: an edge margin of 0 is a length, not the default.
     r = run(tool, "grasp", m, "--edge-margin", "0", "--top", "1000000", "--json")
@@ -181,6 +186,9 @@ def test_check_bad_input(tool, tmp_path):
         assert r.returncode == 2 and f"check: --mu needs a number, got '{value}'\n" in r.stderr, r.stderr
     r = run(tool, "check", str(mesh), str(tmp_path / "nomu.json"), "--mu")
     assert r.returncode == 2 and "check: --mu needs a value\n" in r.stderr, r.stderr
+    r = run(tool, "check", str(mesh), str(tmp_path / "nomu.json"), "--mu", "-0.1")
+    assert r.returncode == 2 and "check: --mu must be a friction coefficient >= 0 (0: frictionless), got '-0.1'\n" \
+        in r.stderr, r.stderr
     (tmp_path / "three.json").write_text(json.dumps({"mu": 0.3, "contacts": [[0.5, 0, 0.5]] * 3}))
     r = run(tool, "check", str(mesh), str(tmp_path / "three.json"))
     assert r.returncode == 2 and "exactly four" in r.stderr

@@ -235,9 +235,11 @@ def test_unwritable_svg_path(tool, tmp_path):
     assert r.returncode == 2 and r.stdout == ""
     assert "/nonexistent-dir/x.svg" in r.stderr and "No such file or directory" in r.stderr
     assert not os.path.exists("/nonexistent-dir/x.svg") and not os.path.exists("/nonexistent-dir/x.svg.tmp")
-    # The path is checked before planning: a bad --mu is not reached.
-    r = run(tool, "grasp", mesh, "--mu", "-1", "--svg", "/nonexistent-dir/x.svg")
-    assert r.returncode == 2 and "/nonexistent-dir/x.svg" in r.stderr and "mu" not in r.stderr
+    # The path is checked before planning: a search that would find nothing
+    # (exit 3, "no force-closure grasp") is not reached.
+    r = run(tool, "grasp", mesh, "--mu", "0", "--svg", "/nonexistent-dir/x.svg")
+    assert r.returncode == 2 and "/nonexistent-dir/x.svg" in r.stderr and r.stdout == ""
+    assert "force-closure" not in r.stderr, r.stderr
     # A directory is refused before planning too, and nothing is left behind.
     target = tmp_path / "adir"
     target.mkdir()

@@ -126,7 +126,7 @@ int check_command(const std::vector<std::string> &args) {
                 std::fprintf(stderr, "fcg-tool check: --mu needs a value\n");
                 return kExitBadInput;
             }
-            if (!parse_number("check", a, args[++i], mu)) return kExitBadInput;
+            if (!parse_at_least_zero("check", a, args[++i], kMuMeaning, mu)) return kExitBadInput;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "fcg-tool check: unknown option '%s' (see fcg-tool check --help)\n", a.c_str());
             return kExitBadInput;

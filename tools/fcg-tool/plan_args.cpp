@@ -31,6 +31,14 @@ bool parse_count(const char *cmd, const std::string &flag, const std::string &te
     return true;
 }
 
+bool parse_at_least_zero(const char *cmd, const std::string &flag, const std::string &text, const char *what,
+                         double &out) {
+    if (!parse_number(cmd, flag, text, out)) return false;
+    if (out >= 0) return true;
+    std::fprintf(stderr, "fcg-tool %s: %s must be %s, got '%s'\n", cmd, flag.c_str(), what, text.c_str());
+    return false;
+}
+
 namespace {
 
 // --edge-margin: a length; leaving the option out gives the library's default.
@@ -81,9 +89,11 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
         bool ok = true;
         if (a == "--json") out.json = true;
         else if (a == "--help" || a == "-h") return ArgsResult::kHelp;
-        else if (a == "--mu") ok = value(v) && parse_number(cmd, a, v, out.mu);
+        else if (a == "--mu")
+            ok = value(v) && parse_at_least_zero(cmd, a, v, kMuMeaning, out.mu);
         else if (a == "--edge-margin") ok = value(v) && parse_margin(cmd, a, v, out.margin);
-        else if (a == "--time-budget") ok = value(v) && parse_number(cmd, a, v, out.budget);
+        else if (a == "--time-budget")
+            ok = value(v) && parse_at_least_zero(cmd, a, v, "a number of seconds >= 0 (0: no budget)", out.budget);
         else if (a == "--top" && local_plan) ok = value(v) && parse_count(cmd, a, v, 1, 1e6, out.top);
         else if (a == "--threads" && local_plan) ok = value(v) && parse_count(cmd, a, v, 0, 4096, out.threads);
         else if (a == "--max-face-sets") ok = value(v) && parse_count(cmd, a, v, 0, 1e18, out.max_sets);

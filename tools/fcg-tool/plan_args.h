@@ -32,6 +32,11 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
 
 bool parse_number(const char *cmd, const std::string &flag, const std::string &text, double &out);
 // A whole number from min to max.
+// A number >= 0 (--mu, --time-budget), so that the message names the option
+// and says what it is (`what`) rather than the library's field.
+bool parse_at_least_zero(const char *cmd, const std::string &flag, const std::string &text, const char *what,
+                         double &out);
+constexpr const char *kMuMeaning = "a friction coefficient >= 0 (0: frictionless)";
 bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double min, double max,
                  uint64_t &out);
 
