@@ -28,10 +28,12 @@ Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions
     // Torques about a point this far are forces to double precision, and the
     // work box around it overflowed (1e153 away: "projection direction is a
     // zero direction"; 1e200: a non-finite box reported as an internal error).
-    if (o.center_of_mass && object.length_scale > 0 &&
-        !((*o.center_of_mass - object.center_of_mass).stableNorm() <= kFarthestCenterOfMass * object.length_scale))
-        bad("center_of_mass is " + number_text((*o.center_of_mass - object.center_of_mass).stableNorm()) + " from the object's centroid, more than " +
-            number_text(kFarthestCenterOfMass) + " times its size (" + number_text(object.length_scale) + ")");
+    if (o.center_of_mass && object.length_scale > 0) {
+        const double away = (*o.center_of_mass - object.center_of_mass).stableNorm();
+        if (!(away <= kFarthestCenterOfMass * object.length_scale))
+            bad("center_of_mass is " + number_text(away) + " from the object's centroid, more than " +
+                number_text(kFarthestCenterOfMass) + " times its size (" + number_text(object.length_scale) + ")");
+    }
     if (!std::isfinite(o.time_budget_s) || o.time_budget_s < 0)
         bad("time_budget_s must be finite and >= 0 (0: no budget)");
     if (o.progress && (!std::isfinite(o.progress_interval_s) || !(o.progress_interval_s > 0)))

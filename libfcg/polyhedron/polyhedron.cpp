@@ -30,17 +30,6 @@ void plane_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &
 // largest coordinate from their fitted plane; 8 are allowed.
 constexpr double kCoplanarRoundings = 8.0;
 
-double input_diagonal(const mesh::TriangleMesh &m) {
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-    for (const auto &t : m.triangles)
-        for (uint32_t v : t)
-            if (v < m.vertices.size() && m.vertices[v].allFinite()) {
-                lo = lo.cwiseMin(m.vertices[v]);
-                hi = hi.cwiseMax(m.vertices[v]);
-            }
-    return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
-}
-
 // Coordinates beyond these lose the geometry: squared lengths of cross
 // products (size^4) overflow past ~1e77 and underflow below ~1e-78 (a cube
 // of 1e78 had "a face with no outer boundary", one of 1e-80 normals of
@@ -48,22 +37,29 @@ double input_diagonal(const mesh::TriangleMesh &m) {
 constexpr double kLargestCoordinate = 1e60;
 constexpr double kSmallestSize = 1e-60;
 
-// The finite coordinates of the vertices the triangles use: the largest
-// |coordinate|, and whether they look rounded to floats: every one is a
-// float, and some use all 24 bits (an odd significand). Rounded data does
-// (half of a scan's or a CAD export's coordinates); doubles that merely fit
-// in floats, like integers or halves 1e6 from the origin, do not, and would
-// otherwise get windows as wide as a float's rounding there (0.06).
+// One pass over the vertices the triangles use: the diagonal of the box of
+// the finite ones; the largest finite |coordinate|; and whether the
+// coordinates look rounded to floats: every one is a float, and some use all
+// 24 bits (an odd significand). Rounded data does (half of a scan's or a CAD
+// export's coordinates); doubles that merely fit in floats, like integers or
+// halves 1e6 from the origin, do not, and would otherwise get windows as
+// wide as a float's rounding there (0.06).
 struct CoordinateSummary {
+    double diagonal = 0;
     double largest = 0;
     bool floats = false;
 };
 CoordinateSummary summarize_coordinates(const mesh::TriangleMesh &m) {
     CoordinateSummary c;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
     bool all_float = true, full_bits = false;
     for (const auto &t : m.triangles)
         for (uint32_t v : t) {
             if (v >= m.vertices.size()) continue;
+            if (m.vertices[v].allFinite()) {
+                lo = lo.cwiseMin(m.vertices[v]);
+                hi = hi.cwiseMax(m.vertices[v]);
+            }
             for (double x : m.vertices[v]) {
                 if (!std::isfinite(x)) continue;
                 c.largest = std::max(c.largest, std::abs(x));
@@ -77,6 +73,7 @@ CoordinateSummary summarize_coordinates(const mesh::TriangleMesh &m) {
                 full_bits = full_bits || std::fmod(significand, 2.0) == 1.0;
             }
         }
+    c.diagonal = lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
     c.floats = all_float && full_bits;
     return c;
 }
@@ -111,9 +108,9 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     Polyhedron P;
     P.report.input_vertices = input.vertices.size();
     P.report.input_triangles = input.triangles.size();
-    const double diag = input_diagonal(input);
-    P.length_scale = diag;
     const CoordinateSummary coords = summarize_coordinates(input);
+    const double diag = coords.diagonal;
+    P.length_scale = diag;
     check_coordinate_range(coords.largest, diag);
     P.coordinate_rounding = coords.floats ? kFloatRounding : kDoubleRounding;
 
