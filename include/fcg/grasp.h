@@ -134,6 +134,13 @@ typedef struct fcg_grasp {
     double force_directions[4][3];/* n_fi: axes of the independent cones */
     double cone_half_angles[4];   /* beta_i, radians */
     double quality;               /* Q = q1 q2 q3, in [0, 1] */
+    /* q1 = (d_cmax - d_c) / d_cmax: d_c is the distance from the centre of
+     * mass to the centroid of the set's region C_D, d_cmax the largest over
+     * the valid sets examined, so the farthest set has q1 = 0, and when every
+     * valid set is as far (a cube at mu >= 3 has only symmetric copies left)
+     * every Q is 0 and epsilon is what tells the grasps apart; q2 = V_c /
+     * V_cmax (C_D's volume); q3 = V_e / (1/3) (the inradius of the force
+     * directions' hull over its largest value; ALGORITHM.md section 3). */
     double q1, q2, q3;
     double epsilon;               /* Ferrari–Canny epsilon (dimensionless: torques / torque_scale) */
     double regulus_offset;        /* d used for a regulus grasp (length); 0 otherwise */
