@@ -154,10 +154,24 @@ struct Candidate {
     double q1 = 0, q2 = 0, Q = 0;
     uint64_t order = 0;  // rank of the set in the search order (tie-break)
 };
-// q1, q2, Q from the maxima over all candidates; sorts best first (Q, then order).
+// q1, q2, Q from d_max and V_max, the maxima of ranking_distance() and V_c
+// over every valid set the search saw (also those no longer in
+// `candidates`); sorts best first (Q, then order).
 // eps: the length below which every d_c counts as 0 (q1 = 1): the planner
 // passes the rounding of the mesh's coordinates, at least the geometry's eps.
-void score_and_rank(std::vector<Candidate> &candidates, double eps);
+void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max, double v_max);
+
+// ---- candidate_bound.cpp
+// The d_c that q1 uses: 0 within eps of c_m.
+double ranking_distance(const Candidate &c, double eps);
+// Whether the set allows a grasp of one of `types` (GraspType bits); the
+// others are never returned.
+bool admits_types(const Candidate &c, unsigned types);
+// Drops the candidates that at least `levels` others beat by a margin for
+// every d_max >= d0 (the largest ranking_distance so far) and every V_max:
+// none of them can be among the best `levels` at the end, and those kept
+// rank as in the full list. Returns how many were dropped.
+size_t drop_beaten_candidates(std::vector<Candidate> &candidates, double eps, double d0, uint64_t levels);
 
 // ---- symmetry.cpp
 // A rotation about c_m that maps the faces that can hold a finger onto one

@@ -407,6 +407,12 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         face_rounding[i] = normal_rounding(original.faces[shrunk[i].face], original.coordinate_rounding);
     }
     st.face_sets_total = detail::choose(n, 4);
+    // c_d within the rounding of the mesh's coordinates of c_m is at c_m
+    // (score_and_rank): in floats, a regular tetrahedron's one set had
+    // d_c ~1e-7, not 0, and Q = 0 for q1 = (d_max - d_c) / d_max.
+    const double d_eps =
+        std::max(tol.eps(), 16.0 * original.coordinate_rounding * polyhedron::largest_coordinate(original));
+    const size_t drop_at = options.candidate_drop_at;
 
     // ---- search, on `threads` workers: worker w takes the face sets whose
     // lexicographic number is w modulo the worker count; candidates are
@@ -419,8 +425,26 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         std::vector<detail::Candidate> candidates;
         uint64_t examined = 0, evaluated = 0, orientation_ok = 0, position_ok = 0, concurrent_ok = 0;
         double t_orient = 0, t_pos = 0, t_qual = 0;
+        double d_max = 0, v_max = 0;  // over every candidate, dropped or not
+        size_t drop_at = 0, dropped = 0;  // drop_at 0: not set yet
         bool stopped = false;
+        bool interrupted = false;  // by the time budget or the progress callback
         std::exception_ptr error;
+    };
+    // A valid set's candidate: its d_c and V_c count in the maxima; it is
+    // kept if it allows a grasp type asked for, and from time to time those
+    // that can no longer reach the best are dropped.
+    // A worker drops the candidates that can no longer reach the best
+    // K + candidate_slack (drop_beaten_candidates) when it holds
+    // candidate_drop_at of them, or twice what its last drop kept.
+    auto keep_candidate = [&](Local &L, detail::Candidate &&c) {
+        L.d_max = std::max(L.d_max, detail::ranking_distance(c, d_eps));
+        L.v_max = std::max(L.v_max, c.V_c);
+        if (!detail::admits_types(c, opt.types)) return;
+        L.candidates.push_back(std::move(c));
+        if (drop_at == 0 || L.candidates.size() < std::max(drop_at, L.drop_at)) return;
+        L.dropped += detail::drop_beaten_candidates(L.candidates, d_eps, L.d_max, uint64_t{opt.k} + options.candidate_slack);
+        L.drop_at = 2 * L.candidates.size();
     };
     std::vector<Local> locals(workers);
     // One face set, given by its positions in the search order: its faces in
@@ -500,7 +524,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                             progress.poll(w, L.examined, L.position_ok);
                             if ((opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) ||
                                 progress.stop_requested()) {
-                                L.stopped = true;
+                                L.stopped = L.interrupted = true;
                                 break;
                             }
                             uint64_t copies = 1;
@@ -518,11 +542,12 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                             L.position_ok += copies;
                             if (best->geometry.concurrent) L.concurrent_ok += copies;
                             if (!orbits) {
-                                L.candidates.push_back(best->cand);
-                                L.candidates.back().order = order;
+                                detail::Candidate c = best->cand;
+                                c.order = order;
+                                keep_candidate(L, std::move(c));
                             } else {
                                 for (const auto &im : images)
-                                    L.candidates.push_back(detail::rotated(best->cand, rotations[im.rotation], im.rank));
+                                    keep_candidate(L, detail::rotated(best->cand, rotations[im.rotation], im.rank));
                             }
                         }
             }
@@ -536,11 +561,15 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // run on this thread, after others, changes nothing.
     detail::run_workers(workers, work);
     std::vector<detail::Candidate> candidates;
-    bool stopped = false;
-    double t_orient = 0, t_pos = 0, t_qual = 0;
+    bool stopped = false, interrupted = false;
+    double t_orient = 0, t_pos = 0, t_qual = 0, d_max = 0, v_max = 0;
+    size_t dropped = 0;
     for (Local &L : locals) {
         if (L.error) std::rethrow_exception(L.error);
         candidates.insert(candidates.end(), L.candidates.begin(), L.candidates.end());
+        d_max = std::max(d_max, L.d_max);
+        v_max = std::max(v_max, L.v_max);
+        dropped += L.dropped;
         st.face_sets_examined += L.examined;
         st.face_sets_evaluated += L.evaluated;
         st.orientation_ok += L.orientation_ok;
@@ -551,18 +580,14 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         t_pos += L.t_pos;
         t_qual += L.t_qual;
         stopped = stopped || L.stopped;
+        interrupted = interrupted || L.interrupted;
     }
     std::sort(candidates.begin(), candidates.end(),
               [](const detail::Candidate &x, const detail::Candidate &y) { return x.order < y.order; });
     st.complete = !stopped;
     {
         const auto t0 = Clock::now();
-        // c_d within the rounding of the mesh's coordinates of c_m is at c_m
-        // (score_and_rank): in floats, a regular tetrahedron's one set had
-        // d_c ~1e-7, not 0, and Q = 0 for q1 = (d_max - d_c) / d_max.
-        detail::score_and_rank(candidates,
-                               std::max(tol.eps(), 16.0 * original.coordinate_rounding *
-                                                       polyhedron::largest_coordinate(original)));
+        detail::score_and_rank(candidates, d_eps, d_max, v_max);
         t_qual += since(t0);
     }
     st.time_orientation_s = t_orient;
@@ -573,6 +598,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // each set's verifications run side by side on the threads allowed.
     double t_cont = 0, t_ver = 0;
     unsigned sets_done = 0;
+    uint64_t sets_failed = 0;  // candidates taken that gave no grasp
     bool any_type_available = false;
     for (const auto &cand : candidates) {
         if (sets_done >= opt.k) break;
@@ -596,7 +622,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         t_cont += since(t0);
         // Same input as in the search; only Qhull failing where the search's
         // hull measure did not could make the pairing vanish here.
-        if (!ok || sg.pairing != cand.pairing) continue;
+        if (!ok || sg.pairing != cand.pairing) {
+            ++sets_failed;
+            continue;
+        }
 
         // The set's grasps, in the order one thread would verify them:
         // concurrent, flat-pencil, then the regulus offsets d, d/2, ...
@@ -648,7 +677,19 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                                     unsigned(want_f && !kept[kFlatPencilTask]) +
                                     unsigned(want_r && !kept[kRegulusTask]);
         if (produced) ++sets_done;
+        else ++sets_failed;
     }
+    // The candidates kept hold the best K + candidate_slack sets of the
+    // full list; more failures than the slack reach past them, and the
+    // search runs again keeping all. Not after a time budget or a callback
+    // stopped it: the budget is spent, and what such a search examines
+    // depends on the clock anyway; its grasps are the best of those kept.
+    if (dropped > 0 && sets_failed > options.candidate_slack && !interrupted) {
+        PlanOptions keep_all = options;
+        keep_all.candidate_drop_at = 0;
+        return plan_moved(object, original, keep_all);
+    }
+    st.candidates_dropped = dropped;
     st.time_contacts_s = t_cont;
     st.time_verification_s = t_ver;
 

@@ -47,6 +47,15 @@ struct PlanOptions {
     // and give the others its rotated result (the same grasps up to ties
     // between symmetric copies); false: evaluate every set.
     bool use_symmetry = true;
+    // Memory: once a worker holds this many valid sets it drops those that
+    // can no longer be among the best K + candidate_slack (so memory follows
+    // the best sets, not the sets examined; the grasps are the same). The
+    // slack covers best sets that yield no grasp; when more fail, a search
+    // that ran to its end (or its max_face_sets) runs again keeping every
+    // set, one stopped by its time budget or callback keeps what it has.
+    // 0: keep every one.
+    size_t candidate_drop_at = 8192;
+    uint32_t candidate_slack = 256;
 };
 
 struct Contact {
@@ -90,6 +99,8 @@ struct PlanStats {
     // rotations used (1: none).
     uint64_t face_sets_evaluated = 0;
     uint32_t symmetry_order = 1;
+    // Valid sets dropped as unable to reach the best (PlanOptions::candidate_drop_at).
+    uint64_t candidates_dropped = 0;
 };
 
 struct PlanResult {

@@ -40,18 +40,12 @@ bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexP
     return true;
 }
 
-void score_and_rank(std::vector<Candidate> &cs, double eps) {
-    // A c_d within eps of c_m is at c_m: such distances are rounding (a
-    // regular tetrahedron's one set), and (dmax - d_c) / dmax of them would
-    // be 0 or 1 by the pose.
-    auto distance = [eps](const Candidate &c) { return c.d_c > eps ? c.d_c : 0.0; };
-    double dmax = 0, vmax = 0;
-    for (const auto &c : cs) {
-        dmax = std::max(dmax, distance(c));
-        vmax = std::max(vmax, c.V_c);
-    }
+void score_and_rank(std::vector<Candidate> &cs, double eps, double dmax, double vmax) {
+    // A c_d within eps of c_m is at c_m (ranking_distance): such distances
+    // are rounding (a regular tetrahedron's one set), and (dmax - d_c) / dmax
+    // of them would be 0 or 1 by the pose.
     for (auto &c : cs) {
-        c.q1 = dmax > 0 ? (dmax - distance(c)) / dmax : 1.0;
+        c.q1 = dmax > 0 ? (dmax - ranking_distance(c, eps)) / dmax : 1.0;
         c.q2 = vmax > 0 ? c.V_c / vmax : 1.0;
         c.Q = c.q1 * c.q2 * c.q3;
     }
