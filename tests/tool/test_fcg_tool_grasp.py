@@ -339,3 +339,55 @@ def test_symmetry_spares_sets_and_changes_no_number(tool):
     assert r.returncode == 0 and "symmetry:" not in r.stdout
     r = run(tool, "grasp", "--top", "1")
     assert r.returncode == 0 and "symmetry:    24 rotations" in r.stdout
+
+
+def icosphere_stl(path, subdivisions):
+    t = (1 + 5 ** 0.5) / 2
+    v = [np.array(p, float) / np.linalg.norm(p) for p in
+         ([-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
+          [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1])]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
+         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
+         (8, 6, 7), (9, 8, 1)]
+    for _ in range(subdivisions):
+        mids, nf = {}, []
+
+        def mid(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mids:
+                m = v[a] + v[b]
+                v.append(m / np.linalg.norm(m))
+                mids[key] = len(v) - 1
+            return mids[key]
+        for a, b, c in f:
+            ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = nf
+    with open(path, "w") as out:
+        out.write("solid s\n")
+        for tri in f:
+            out.write("facet normal 0 0 0\nouter loop\n")
+            for i in tri:
+                out.write("vertex %.9g %.9g %.9g\n" % tuple(v[i]))
+            out.write("endloop\nendfacet\n")
+        out.write("endsolid s\n")
+    return len(f)
+
+
+def test_a_long_search_keeps_memory_to_the_best_sets(tool, tmp_path):
+    # A 320-face sphere has 428 million face sets, over half of them valid at
+    # mu 0.5. Keeping every valid set's candidate until the search ended took
+    # about 170 MB per second of search (3.5 GB in 20 s, 2 threads); the
+    # search now keeps those that can still be among the best.
+    mesh = tmp_path / "sphere320.stl"
+    assert icosphere_stl(mesh, 2) == 320
+    p = subprocess.Popen([tool, "grasp", str(mesh), "--mu", "0.5", "--edge-margin", "0.01", "--time-budget", "4",
+                          "--threads", "2", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    out = p.stdout.read()
+    err = p.stderr.read()
+    _, status, usage = os.wait4(p.pid, 0)  # this child's own peak RSS (KiB)
+    p.returncode = os.waitstatus_to_exitcode(status)
+    assert p.returncode == 0, err
+    s = json.loads(out)["search"]
+    assert s["complete"] is False and s["valid"] > 100000, s
+    assert usage.ru_maxrss < 250 * 1024, (usage.ru_maxrss, s["valid"])
