@@ -182,6 +182,28 @@ def test_warnings_reach_the_json(tool, tmp_path):
     assert "warning:" in r.stdout and "inside out" in r.stdout
 
 
+def test_grasp_reports_the_load_warnings_too(tool, tmp_path):
+    # Two bodies (an assembly STL, say): grasps on the larger one, and both
+    # outputs of grasp say so, as faces does; a clean mesh has none.
+    big = CUBE_OBJ
+    small = "".join(f"v {3 + x * 0.5} {y * 0.5} {z * 0.5}\n" for x, y, z in
+                    ((0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1), (1, 1, 1), (0, 1, 1)))
+    faces = [line for line in CUBE_OBJ.splitlines() if line.startswith("f ")]
+    shifted = "".join("f " + " ".join(str(int(i) + 8) for i in f.split()[1:]) + "\n" for f in faces)
+    (tmp_path / "two.obj").write_text(big + small + shifted)
+    r = run(tool, "grasp", "--json", str(tmp_path / "two.obj"))
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert len(doc["warnings"]) == 1 and "2 disconnected bodies" in doc["warnings"][0], doc["warnings"]
+    assert doc["faces"] == 6
+    r = run(tool, "grasp", str(tmp_path / "two.obj"))
+    assert r.returncode == 0 and "\nwarning:     the mesh holds 2 disconnected bodies" in r.stdout, r.stdout
+    (tmp_path / "cube.obj").write_text(CUBE_OBJ)
+    r = run(tool, "grasp", "--json", str(tmp_path / "cube.obj"))
+    assert json.loads(r.stdout)["warnings"] == []
+    assert "warning" not in run(tool, "grasp", str(tmp_path / "cube.obj")).stdout
+
+
 def test_collada_unit_is_reported_not_applied(tool, tmp_path):
     p = tmp_path / "cm.dae"
     cube_dae(p, unit_meter=0.01)

@@ -21,18 +21,6 @@ void points_json(JsonWriter &j, const std::vector<double> &pts) {
     j.end_array();
 }
 
-std::vector<std::string> warnings(const fcg_object *obj) {
-    size_t n = 0;
-    fcg_object_warning_count(&n, obj);
-    std::vector<std::string> w;
-    for (size_t i = 0; i < n; ++i) {
-        const char *s = "";
-        fcg_object_warning(&s, obj, i);
-        w.push_back(s);
-    }
-    return w;
-}
-
 // The object-level figures both outputs print.
 struct Summary {
     fcg_mesh_report rep{};
@@ -68,7 +56,7 @@ void print_json(const ObjectSource &src) {
     j.key("center_of_mass").vec3(com);
     j.key("bounds").begin_array().vec3(lo).vec3(hi).end_array();
     j.key("warnings").begin_array();
-    for (const auto &w : warnings(obj)) j.value(w);
+    for (const auto &w : object_warnings(obj)) j.value(w);
     j.end_array();
     j.key("report").begin_object();
     j.key("input_vertices").value(static_cast<uint64_t>(rep.input_vertices));
@@ -122,7 +110,7 @@ void print_human(const ObjectSource &src) {
     std::printf("center of mass: (%.10g, %.10g, %.10g)\n", com[0], com[1], com[2]);
     std::printf("bounds:         (%.10g, %.10g, %.10g) to (%.10g, %.10g, %.10g)\n", lo[0], lo[1], lo[2], hi[0], hi[1],
                 hi[2]);
-    const auto w = warnings(obj);
+    const auto w = object_warnings(obj);
     if (w.empty()) std::printf("warnings:       none\n");
     for (const auto &s : w) std::printf("warning:        %s\n", s.c_str());
     std::printf("\n%5s %14s  %-32s %8s %5s %6s\n", "face", "area", "inward normal", "vertices", "holes", "pieces");

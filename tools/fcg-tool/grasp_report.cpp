@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "json_writer.h"
+#include "object_source.h"
 
 namespace fcg::tool {
 
@@ -22,6 +23,8 @@ GraspReport report_of_plan(const std::string &mesh, double mu, const fcg_object 
     size_t nf = 0, ng = 0;
     fcg_object_face_count(&nf, obj);
     rep.faces = nf;
+    rep.warnings_known = true;
+    rep.warnings = object_warnings(obj);
     rep.stats.struct_size = sizeof rep.stats;
     fcg_plan_result_stats(&rep.stats, r);
     rep.reason = fcg_plan_result_reason(r);
@@ -43,6 +46,11 @@ void print_report_json(const GraspReport &rep) {
     j.key("mesh").value(rep.mesh);
     j.key("mu").value(rep.mu);
     j.key("faces").value(static_cast<uint64_t>(nf));
+    if (rep.warnings_known) {
+        j.key("warnings").begin_array();
+        for (const std::string &w : rep.warnings) j.value(w);
+        j.end_array();
+    }
     j.key("center_of_mass").vec3(s.center_of_mass);
     j.key("torque_scale").value(s.torque_scale);
     j.key("edge_margin").value(s.edge_margin);
@@ -104,6 +112,7 @@ void print_report_human(const GraspReport &rep) {
     const fcg_plan_stats &s = rep.stats;
     const size_t nf = rep.faces, ng = rep.grasps.size();
     std::printf("mesh:        %s (%zu faces)\n", rep.mesh.c_str(), nf);
+    for (const std::string &w : rep.warnings) std::printf("warning:     %s\n", w.c_str());
     std::printf("mu:          %g\n", rep.mu);
     std::printf("search:      %llu of %llu face sets%s; %llu pass orientation, %llu valid by position (%llu concurrent)\n",
                 static_cast<unsigned long long>(s.face_sets_examined),

@@ -18,6 +18,11 @@ struct GraspReport {
     fcg_plan_stats stats{};  // only the fields printed are used
     std::string reason;      // why no grasp ("" when there are grasps)
     std::vector<fcg_grasp> grasps;
+    // The library's warnings on loading the mesh (a body dropped, a unit the
+    // file declared...); known only when the mesh was loaded here, not for
+    // an answer of fcgd, whose message has no such field.
+    bool warnings_known = false;
+    std::vector<std::string> warnings;
 };
 
 GraspReport report_of_plan(const std::string &mesh, double mu, const fcg_object *obj, const fcg_plan_result *r);

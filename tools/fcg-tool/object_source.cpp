@@ -28,4 +28,16 @@ bool load_object(const std::string &path, ObjectSource &out) {
     return true;
 }
 
+std::vector<std::string> object_warnings(const fcg_object *obj) {
+    size_t n = 0;
+    fcg_object_warning_count(&n, obj);
+    std::vector<std::string> w;
+    for (size_t i = 0; i < n; ++i) {
+        const char *s = "";
+        fcg_object_warning(&s, obj, i);
+        w.push_back(s);
+    }
+    return w;
+}
+
 }  // namespace fcg::tool

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <fcg/fcg.h>
 
@@ -16,6 +17,10 @@ struct ObjectSource {
 // the size of the paper's example objects). On failure prints the error to
 // stderr and returns false.
 bool load_object(const std::string &path, ObjectSource &out);
+
+// What the library warned about while loading it (a dropped body, a
+// repaired winding, a unit the file declared): fcg_object_warning().
+std::vector<std::string> object_warnings(const fcg_object *obj);
 
 constexpr const char *kExampleName = "builtin:rhombicuboctahedron";
 
