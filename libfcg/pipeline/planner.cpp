@@ -717,6 +717,9 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                 st.no_grasp_reason +=
                     "; an edge_margin of at most " + number_text(*fits, 6) + " leaves four faces room for a finger";
         }
+        else if (st.face_sets_examined == 0 && !st.complete)
+            st.no_grasp_reason = "the search stopped before it examined a face set: the time budget went on "
+                                 "preparing the faces (or the progress callback stopped it)";
         else if (st.orientation_ok == 0)
             st.no_grasp_reason = "no face set passed orientation";
         else if (st.position_ok == 0)
@@ -725,6 +728,9 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             st.no_grasp_reason = "no valid face set admits the requested grasp types";
         else
             st.no_grasp_reason = "every constructed grasp failed verification";
+        if (!st.complete && st.face_sets_examined > 0 && n >= 4)
+            st.no_grasp_reason += " (the search stopped after " + std::to_string(st.face_sets_examined) + " of " +
+                                  std::to_string(st.face_sets_total) + " face sets)";
     }
     st.time_total_s = since(t_start);
     return result;

@@ -127,6 +127,26 @@ TEST(PlanOptions, MaxFaceSetsStopsEarly) {
     EXPECT_EQ(r.stats.face_sets_examined, 3u);
 }
 
+// A search stopped early says so in its reason: how far it got, or that the
+// time budget went before the first set (preparing 1,000 faces takes longer
+// than a microsecond).
+TEST(PlanOptions, AStoppedSearchSaysHowFarItGot) {
+    const auto cube = test::to_polyhedron(shapes::cube(1.0));
+    auto o = test::opts(0.0);
+    o.max_face_sets = 3;
+    EXPECT_EQ(pipeline::plan_grasps(cube, o).stats.no_grasp_reason,
+              "no face set passed orientation (the search stopped after 3 of 15 face sets)");
+    const auto sphere = test::to_polyhedron(shapes::uv_sphere(20, 52));
+    auto b = test::opts(0.25);
+    b.edge_margin = 0;
+    b.time_budget_s = 1e-6;
+    const auto r = pipeline::plan_grasps(sphere, b);
+    ASSERT_EQ(r.stats.face_sets_examined, 0u);
+    EXPECT_EQ(r.stats.no_grasp_reason,
+              "the search stopped before it examined a face set: the time budget went on preparing the faces (or "
+              "the progress callback stopped it)");
+}
+
 // Frictionless contacts: the regular tetrahedron's normals span R^3 without
 // friction, so its one face set passes orientation and position, but four
 // frictionless contacts give four wrenches, which cannot span R^6: every
