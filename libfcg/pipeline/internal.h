@@ -161,6 +161,14 @@ struct Candidate {
 // passes the rounding of the mesh's coordinates, at least the geometry's eps.
 void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max, double v_max);
 
+// ---- spread_order.cpp
+// The search order of the faces (indices into `shrunk`): farthest-point
+// order of their normals from the largest shrunk face.
+std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk);
+// Farthest-point order of unit vectors from `first` by 1 - cos, ties to the
+// lower index.
+std::vector<uint32_t> farthest_point_order(const std::vector<Eigen::Vector3d> &normals, size_t first);
+
 // ---- candidate_bound.cpp
 // The d_c that q1 uses: 0 within eps of c_m.
 double ranking_distance(const Candidate &c, double eps);

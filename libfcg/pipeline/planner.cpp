@@ -104,57 +104,6 @@ std::array<int, 4> piece_counts(const std::vector<detail::ShrunkFace> &shrunk, c
     return counts;
 }
 
-// The order in which faces enter the search: farthest-point order of their
-// normals (start: the largest shrunk face; next: the face whose normal is
-// farthest from every normal taken so far; ties: the lower index). Sets are
-// enumerated lexicographically in this order, so the first sets have
-// well-spread normals and a capped or time-budgeted search meets valid sets
-// at once instead of after every set of neighbouring faces. A complete
-// search examines the same sets whatever the order; the order only breaks
-// ties between equal Q.
-std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const std::vector<detail::ShrunkFace> &shrunk) {
-    const size_t n = shrunk.size();
-    std::vector<uint32_t> order;
-    if (n == 0) return order;
-    order.reserve(n);
-    size_t first = 0;
-    double area = -1;
-    for (size_t i = 0; i < n; ++i) {
-        double a = 0;
-        for (double x : shrunk[i].areas) a += x;
-        if (a > area) area = a, first = i;
-    }
-    // O(n^2) over the faces not yet taken, kept in index order in flat
-    // arrays (for 1,000 faces this is part of the time to the first grasp).
-    std::vector<uint32_t> left;
-    std::vector<double> x, y, z, closest;  // normal and smallest 1 - cos to a face taken so far
-    for (size_t i = 0; i < n; ++i) {
-        if (i == first) continue;
-        const Eigen::Vector3d &v = object.faces[shrunk[i].face].normal;
-        left.push_back(static_cast<uint32_t>(i));
-        x.push_back(v.x());
-        y.push_back(v.y());
-        z.push_back(v.z());
-        closest.push_back(3.0);
-    }
-    order.push_back(static_cast<uint32_t>(first));
-    Eigen::Vector3d m = object.faces[shrunk[first].face].normal;
-    while (!left.empty()) {
-        const size_t count = left.size();
-        size_t best = 0;
-        for (size_t k = 0; k < count; ++k) {
-            // The same arithmetic as 1 - m.dot(normal): (mx x + my y) + mz z.
-            closest[k] = std::min(closest[k], 1.0 - (m.x() * x[k] + m.y() * y[k] + m.z() * z[k]));
-            if (closest[k] > closest[best]) best = k;  // ties: the lower index
-        }
-        order.push_back(left[best]);
-        m = Eigen::Vector3d(x[best], y[best], z[best]);
-        for (auto *v : {&x, &y, &z, &closest}) v->erase(v->begin() + static_cast<long>(best));
-        left.erase(left.begin() + static_cast<long>(best));
-    }
-    return order;
-}
-
 // PlanOptions::progress: whichever worker finds a report due makes it, one
 // at a time (the others skip rather than wait), from counts every worker
 // publishes as it goes; a callback asking to stop raises a flag that every
@@ -391,7 +340,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
 
     const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
-    const std::vector<uint32_t> search_order = spread_order(object, shrunk);
+    const std::vector<uint32_t> search_order = detail::spread_order(object, shrunk);
     // Per face, for the order of each set's faces: shrunk area, plane offset
     // from c_m, and where the face lies (its centroid from c_m, over the
     // object's size), which also turns the frame of a set whose normals lie
