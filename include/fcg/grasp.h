@@ -117,7 +117,8 @@ FCG_API fcg_status fcg_plan_result_stats(fcg_plan_stats *out, const fcg_plan_res
 
 /* Grasps, best first (by Q, then type: concurrent, flat-pencil, regulus). For
  * the best face sets every type the set allows (and the options ask for) is
- * returned. Q is relative to the face sets examined (see ALGORITHM.md). */
+ * returned. Q is relative to the face sets examined (q1 and q2 divide by
+ * maxima over them; see fcg_grasp). */
 FCG_API fcg_status fcg_plan_result_grasp_count(size_t *out, const fcg_plan_result *result);
 
 /* One grasp, filled as far as the caller's struct_size goes, as
@@ -140,7 +141,7 @@ typedef struct fcg_grasp {
      * valid set is as far (a cube at mu >= 3 has only symmetric copies left)
      * every Q is 0 and epsilon is what tells the grasps apart; q2 = V_c /
      * V_cmax (C_D's volume); q3 = V_e / (1/3) (the inradius of the force
-     * directions' hull over its largest value; ALGORITHM.md section 3). */
+     * directions' hull over its largest value, 1/3, not the paper's 0.5). */
     double q1, q2, q3;
     double epsilon;               /* Ferrari–Canny epsilon (dimensionless: torques / torque_scale) */
     double regulus_offset;        /* d used for a regulus grasp (length); 0 otherwise */

@@ -267,6 +267,7 @@ def test_request_checks_its_arguments_as_fcgd_does(tool):
     assert "--channel-suffix '" + "x" * 46 + "' makes channel names longer than LCM's limit of 63" in r.stderr
     r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "0.2", "--channel-suffix", "x" * 45, timeout=30)
     assert r.returncode == 4 and "no answer from fcgd on FCG_GRASP_REQUEST" + "x" * 45 in r.stderr, r.stderr
+    assert "either none is running on this --lcm-url and --channel-suffix, or its search takes longer" in r.stderr
     assert "at most 45 characters" in run(tool, "request", "--help").stdout
     r = run(tool, "request", "--lcm-url", "memq://", "--timeout", "5", "--edge-margin", "-5", timeout=30)
     assert r.returncode == 2 and "--edge-margin must be a length >= 0" in r.stderr, (r.returncode, r.stderr)

@@ -165,6 +165,20 @@ def test_check_scores_grasp_output_and_own_contacts(tool, tmp_path):
     assert r.returncode == 3
 
 
+def test_check_asks_for_the_mesh_a_grasp_output_names(tool, tmp_path):
+    (tmp_path / "cube.obj").write_text(CUBE_OBJ)
+    r = run(tool, "grasp", str(tmp_path / "cube.obj"), "--json")
+    (tmp_path / "g.json").write_text(r.stdout)
+    r = run(tool, "check", str(tmp_path / "g.json"))  # no MESH: not scored on the built-in example
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert f"g.json was planned on the mesh '{tmp_path / 'cube.obj'}'" in r.stderr, r.stderr
+    assert run(tool, "check", str(tmp_path / "cube.obj"), str(tmp_path / "g.json")).returncode == 0
+    r = run(tool, "grasp", "--json")  # the built-in example's own output checks without MESH
+    (tmp_path / "ex.json").write_text(r.stdout)
+    r = run(tool, "check", str(tmp_path / "ex.json"))
+    assert r.returncode == 0, r.stderr
+
+
 def test_check_bad_input(tool, tmp_path):
     mesh = tmp_path / "cube.obj"
     mesh.write_text(CUBE_OBJ)

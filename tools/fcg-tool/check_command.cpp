@@ -102,7 +102,8 @@ bool read_contacts(const JsonValue &g, double points[12], std::string &error) {
 
 void check_usage() {
     std::puts("usage: fcg-tool check [MESH] CONTACTS.json [--mu M] [--json]\n"
-              "  Score contact sets on MESH (default: the built-in example): each point is snapped\n"
+              "  Score contact sets on MESH (default: the built-in example; a grasp --json output\n"
+              "  whose \"mesh\" names another mesh needs MESH): each point is snapped\n"
               "  to its nearest face (whose inward normal it takes) and the four contacts are\n"
               "  checked in wrench space (8-edge friction cones, torques about the centre of mass\n"
               "  divided by the largest vertex distance). CONTACTS.json is the output of\n"
@@ -171,6 +172,18 @@ int check_command(const std::vector<std::string> &args) {
         return kExitBadInput;
     }
 
+    // No MESH: the built-in example, unless the document (grasp --json
+    // output) says it was planned on another mesh, which is then asked for:
+    // its contacts would only be reported far from the example's surface.
+    if (positional.size() == 1)
+        if (const JsonValue *m = doc.find("mesh");
+            m && m->kind == JsonValue::Kind::kString && m->string != kExampleName) {
+            std::fprintf(stderr,
+                         "fcg-tool check: %s was planned on the mesh '%s' (its \"mesh\"): give that mesh, "
+                         "fcg-tool check MESH %s\n",
+                         contacts_path.c_str(), m->string.c_str(), contacts_path.c_str());
+            return kExitBadInput;
+        }
     ObjectSource src;
     if (!load_object(positional.size() == 2 ? positional[0] : "", src)) return kExitBadInput;
     fcg_score_options o;

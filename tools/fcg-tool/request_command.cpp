@@ -289,8 +289,12 @@ int request_command(const std::vector<std::string> &args) {
         }
         if (w.answered) break;
         if (now >= deadline) {
-            std::fprintf(stderr, "fcg-tool request: no answer from fcgd on %s within %g s\n", request_channel.c_str(),
-                         timeout);
+            std::fprintf(stderr,
+                         "fcg-tool request: no answer from fcgd on %s within %g s: either none is running on this "
+                         "--lcm-url and --channel-suffix, or its search takes longer (fcgd searches up to its "
+                         "--max-time-budget, 60 s by default): give --time-budget S below --timeout, or a longer "
+                         "--timeout\n",
+                         request_channel.c_str(), timeout);
             exit_code = kExitNoAnswer;
             break;
         }
