@@ -28,7 +28,11 @@ def run(*args, timeout=120):
 
 
 def without_times(doc):
+    """The document without its times, and without the load warnings that
+    only a mesh loaded in the tool's own process has (fcgd's answer has no
+    such field): grasp prints them, request cannot."""
     doc["search"].pop("time_s")
+    doc.pop("warnings", None)
     return doc
 
 
