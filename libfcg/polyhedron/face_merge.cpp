@@ -7,17 +7,28 @@
 
 namespace fcg::polyhedron {
 
+namespace {
+// A triangle's rounding tilt is capped here: a triangle tilted more than
+// this is not flat to its rounding, whatever its corners' distances.
+constexpr double kLargestTilt = 0.05;
+}  // namespace
+
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
-                                           double distance_tol) {
+                                           double distance_tol, double vertex_rounding) {
     const auto &V = surface.vertices;
     const auto &T = surface.triangles;
     const std::size_t n = T.size();
     std::vector<Eigen::Vector3d> normal(n);
-    std::vector<double> area(n);
+    std::vector<double> area(n), tilt(n, 0.0);
     for (std::size_t t = 0; t < n; ++t) {
         const Eigen::Vector3d c = (V[T[t][1]] - V[T[t][0]]).cross(V[T[t][2]] - V[T[t][0]]);
         area[t] = 0.5 * c.norm();
         normal[t] = c.normalized();
+        if (vertex_rounding > 0 && area[t] > 0) {
+            const double perimeter = (V[T[t][1]] - V[T[t][0]]).norm() + (V[T[t][2]] - V[T[t][1]]).norm() +
+                                     (V[T[t][0]] - V[T[t][2]]).norm();
+            tilt[t] = std::min(kLargestTilt, 4.0 * vertex_rounding * perimeter / (2.0 * area[t]));
+        }
     }
     std::unordered_map<uint64_t, std::array<uint32_t, 2>> edge_tris;
     edge_tris.reserve(n * 2);
@@ -43,7 +54,11 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         const Eigen::Vector3d sn = normal[seed];
         const double sd = sn.dot(V[T[seed][0]]);
         auto coplanar = [&](uint32_t u) {
-            if (normal[u].dot(sn) < cos_tol) return false;
+            const double c = normal[u].dot(sn);
+            if (c < cos_tol) {
+                const double widened = angle_tol + tilt[u] + tilt[seed];
+                if (widened == angle_tol || c < std::cos(std::min(widened, M_PI / 2))) return false;
+            }
             for (uint32_t v : T[u])
                 if (std::abs(sn.dot(V[v]) - sd) > distance_tol) return false;
             return true;

@@ -19,8 +19,13 @@ struct TriangleRegion {
 // its normal is within `angle_tol` radians of the seed's and its corners lie
 // within `distance_tol` of the seed's plane; judging against the seed (not the
 // growing region) stops a finely tessellated curve from merging by drift.
-// The surface must be closed and manifold (every edge in two triangles).
+// `vertex_rounding` is how far the coordinates may be off by rounding (a
+// float's half unit in the last place of the largest coordinate): the
+// normal of a thin triangle tilts by up to ~4 vertex_rounding / its height,
+// and that much is added to `angle_tol` for it and for the seed (the corners
+// must still lie within distance_tol of the plane). The surface must be
+// closed and manifold (every edge in two triangles).
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
-                                           double distance_tol);
+                                           double distance_tol, double vertex_rounding = 0);
 
 }  // namespace fcg::polyhedron

@@ -134,7 +134,8 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     // least kCoplanarRoundings roundings of the largest coordinate.
     const double dist_tol = std::max(options.coplanar_distance * diag,
                                      kCoplanarRoundings * P.coordinate_rounding * largest_coordinate(P));
-    const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol);
+    const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol,
+                                        P.coordinate_rounding * largest_coordinate(P));
     for (const TriangleRegion &r : regions) {
         Face f;
         f.normal = -r.outward_normal;
