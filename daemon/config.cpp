@@ -1,9 +1,11 @@
 #include "config.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 
 #include <fcg/fcg.h>
 #include <lcm/lcm.h>
@@ -84,6 +86,17 @@ ParseResult parse_args(int argc, const char *const *argv, Config *out, std::stri
         }
         if (a.rfind("--", 0) != 0) {
             *error = "unexpected argument '" + a + "' (see fcgd --help)";
+            return ParseResult::kBadUsage;
+        }
+        // Every option takes a value; an unknown one is named as unknown
+        // even when it comes last.
+        static const char *const kOptions[] = {
+            "--lcm-url",   "--channel-suffix",        "--daemon-id",       "--workers",        "--queue",
+            "--cache",     "--reply-cache",           "--max-request-triangles", "--max-time-budget",
+            "--shutdown-grace", "--heartbeat",        "--loader",          "--load-timeout",   "--load-memory-mb",
+            "--load-cpu-s", "--log-level"};
+        if (std::find(std::begin(kOptions), std::end(kOptions), a) == std::end(kOptions)) {
+            *error = "unknown option '" + a + "' (see fcgd --help)";
             return ParseResult::kBadUsage;
         }
         if (i + 1 >= argc) {

@@ -199,6 +199,7 @@ def test_command_line():
     assert r.returncode == 0 and r.stdout.startswith("fcgd ")
     for args, part in ((["--workers", "0"], "--workers"), (["--queue", "x"], "--queue"),
                        (["--frobnicate", "1"], "unknown option"), (["--cache"], "needs a value"),
+                       (["--verbose"], "unknown option '--verbose'"),  # last, and still named unknown
                        (["--log-level", "loud"], "--log-level"), (["--channel-suffix", "x" * 60], "63"),
                        # FCG_GRASP_RESPONSE + 46 characters is 64, one over LCM's limit.
                        (["--channel-suffix", "x" * 46], "63"),
