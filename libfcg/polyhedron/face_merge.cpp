@@ -8,9 +8,11 @@
 namespace fcg::polyhedron {
 
 namespace {
-// A triangle's rounding tilt is capped here: a triangle tilted more than
-// this is not flat to its rounding, whatever its corners' distances.
-constexpr double kLargestTilt = 0.05;
+// The angle allowed for rounding, the triangle's and the seed's together,
+// is capped here (ten times the default merge angle): facets of a finely
+// tessellated cylinder far from the origin differ by more and stay apart,
+// as do real chamfers.
+constexpr double kLargestTilt = 0.01;
 }  // namespace
 
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
@@ -27,7 +29,10 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         if (vertex_rounding > 0 && area[t] > 0) {
             const double perimeter = (V[T[t][1]] - V[T[t][0]]).norm() + (V[T[t][2]] - V[T[t][1]]).norm() +
                                      (V[T[t][0]] - V[T[t][2]]).norm();
-            tilt[t] = std::min(kLargestTilt, 4.0 * vertex_rounding * perimeter / (2.0 * area[t]));
+            // Each corner off by up to sqrt(3) vertex_rounding across the
+            // plane tilts the normal by that over the corner's height, and
+            // the three heights are 2 area / the opposite edges.
+            tilt[t] = std::sqrt(3.0) * vertex_rounding * perimeter / (2.0 * area[t]);
         }
     }
     std::unordered_map<uint64_t, std::array<uint32_t, 2>> edge_tris;
@@ -56,7 +61,7 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         auto coplanar = [&](uint32_t u) {
             const double c = normal[u].dot(sn);
             if (c < cos_tol) {
-                const double widened = angle_tol + tilt[u] + tilt[seed];
+                const double widened = angle_tol + std::min(kLargestTilt, tilt[u] + tilt[seed]);
                 if (widened == angle_tol || c < std::cos(std::min(widened, M_PI / 2))) return false;
             }
             for (uint32_t v : T[u])

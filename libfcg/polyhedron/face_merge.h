@@ -21,9 +21,10 @@ struct TriangleRegion {
 // growing region) stops a finely tessellated curve from merging by drift.
 // `vertex_rounding` is how far the coordinates may be off by rounding (a
 // float's half unit in the last place of the largest coordinate): the
-// normal of a thin triangle tilts by up to ~4 vertex_rounding / its height,
-// and that much is added to `angle_tol` for it and for the seed (the corners
-// must still lie within distance_tol of the plane). The surface must be
+// normal of a thin triangle tilts by up to sqrt(3) vertex_rounding times
+// the sum of 1 / its heights, and that much for it and for the seed, at most
+// 0.01 rad in all, is added to `angle_tol` (the corners must still lie
+// within distance_tol of the plane). The surface must be
 // closed and manifold (every edge in two triangles).
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
                                            double distance_tol, double vertex_rounding = 0);

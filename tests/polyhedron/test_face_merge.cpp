@@ -80,3 +80,22 @@ TEST(FaceMerge, ThinTrianglesFarFromTheOriginKeepTheirFaces) {
                         << c.name << " in floats, " << distance << " from the origin, turned " << q.coeffs().transpose();
                 }
 }
+
+// The allowance is capped (0.01 rad in all): a cylinder's facets, 0.025 rad
+// apart, are never merged however far out (an uncapped allowance merged up to
+// five of them 1,000 sizes out). Facets 1/40,000 of the largest coordinate
+// wide may come apart there (the README's limit is about 1/1,000), so far
+// out only "no fewer faces" is asked; near, the exact count.
+TEST(FaceMerge, CylinderFacetsFarFromTheOriginAreNeverMerged) {
+    const shapes::Mesh cylinder = shapes::prism(shapes::regular_polygon(256), 0, 2);
+    const Eigen::Quaterniond turns[] = {{0.8, -0.3, 0.4, 0.35}, {0.3, 0.9, -0.2, 0.25}, {0.5, 0.5, 0.5, -0.1}};
+    for (const auto &q : turns) {
+        for (double distance : {0.0}) {
+            EXPECT_EQ(float_mesh_at(cylinder, distance, q).faces.size(), 258u) << distance << " from the origin";
+        }
+        for (double distance : {5.0, 100.0, 1000.0, 2000.0}) {
+            EXPECT_GE(float_mesh_at(cylinder, distance, q).faces.size(), 258u) << distance << " from the origin";
+        }
+    }
+}
+
