@@ -630,14 +630,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     }
     // The candidates kept hold the best K + candidate_slack sets of the
     // full list; more failures than the slack reach past them, and the
-    // search runs again keeping all. Not after a time budget or a callback
-    // stopped it: the budget is spent, and what such a search examines
-    // depends on the clock anyway; its grasps are the best of those kept.
-    if (dropped > 0 && sets_failed > options.candidate_slack && !interrupted) {
-        PlanOptions keep_all = options;
-        keep_all.candidate_drop_at = 0;
-        return plan_moved(object, original, keep_all);
-    }
+    // search runs again keeping all (below). Not after a time budget or a
+    // callback stopped it: what such a search examines depends on the clock
+    // anyway, and its grasps are the best of those kept.
+    const bool run_again = dropped > 0 && sets_failed > options.candidate_slack && !interrupted;
     st.candidates_dropped = dropped;
     st.time_contacts_s = t_cont;
     st.time_verification_s = t_ver;
@@ -682,6 +678,20 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                                   std::to_string(st.face_sets_total) + " face sets)";
     }
     st.time_total_s = since(t_start);
+    if (run_again) {
+        // Within what is left of the time budget; should that stop it short
+        // of the sets this run examined, this run's grasps stand.
+        PlanOptions keep_all = options;
+        keep_all.candidate_drop_at = 0;
+        if (options.time_budget_s > 0) {
+            if (st.time_total_s >= options.time_budget_s) return result;
+            keep_all.time_budget_s = options.time_budget_s - st.time_total_s;
+        }
+        PlanResult again = plan_moved(object, original, keep_all);
+        if (again.stats.face_sets_examined < st.face_sets_examined) return result;
+        again.stats.time_total_s += st.time_total_s;
+        return again;
+    }
     return result;
 }
 

@@ -181,6 +181,12 @@ TEST(CandidateBound, MoreFailuresThanTheSlackRunTheSearchAgain) {
     EXPECT_EQ(again.stats.no_grasp_reason, all.stats.no_grasp_reason);
     EXPECT_EQ(again.stats.verification_rejected, all.stats.verification_rejected);
     EXPECT_EQ(again.stats.position_ok, all.stats.position_ok);
+    // With a time budget the second run gets what the first left of it.
+    o.time_budget_s = 60;
+    const pipeline::PlanResult budgeted = pipeline::plan_grasps(P, o);
+    EXPECT_EQ(budgeted.stats.candidates_dropped, 0u);
+    EXPECT_TRUE(budgeted.stats.complete);
+    EXPECT_EQ(budgeted.stats.verification_rejected, all.stats.verification_rejected);
 }
 
 }  // namespace
