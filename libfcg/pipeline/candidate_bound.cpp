@@ -56,7 +56,9 @@ size_t drop_beaten_candidates(std::vector<Candidate> &cs, double eps, double d0,
     std::vector<double> a(n), b(n);
     for (size_t i = 0; i < n; ++i) {
         a[i] = cs[i].V_c * cs[i].q3;
-        b[i] = (d0 - ranking_distance(cs[i], eps)) * a[i];
+        // d0 = 0: every set so far has d = 0, so q1 = 1 for it whatever
+        // d_max becomes, and a alone ranks them (both ends are the same).
+        b[i] = d0 > 0 ? (d0 - ranking_distance(cs[i], eps)) * a[i] : a[i];
     }
     // i in descending a; the sets with a >= (1 + kMargin) a_i are a prefix
     // of that order, added to the counter (by the rank of b) as i goes down.

@@ -77,6 +77,27 @@ TEST(CandidateBound, KeptSetsRankAsTheBestOfTheFullList) {
     EXPECT_GT(dropped_total, 100000u);
 }
 
+TEST(CandidateBound, SetsAllAtTheCentreOfMassRankByVolumeAndDirections) {
+    // Every d_c within eps of c_m (d0 = 0): q1 = 1 for all of them, whatever
+    // d_max the search ends with, so V_c q3 alone ranks them.
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double eps = 1e-9;
+    std::vector<Candidate> all(3000);
+    double v0 = 0;
+    for (size_t i = 0; i < all.size(); ++i) {
+        all[i].order = i;
+        all[i].d_c = u(rng) * eps;
+        all[i].V_c = u(rng);
+        all[i].q3 = 0.1 + 0.9 * u(rng);
+        v0 = std::max(v0, all[i].V_c);
+    }
+    std::vector<Candidate> kept = all;
+    EXPECT_GT(pipeline::detail::drop_beaten_candidates(kept, eps, 0.0, 20), 2900u);
+    for (double d_max : {0.0, 0.5, 3.0})
+        EXPECT_EQ(ranked_orders(kept, eps, d_max, v0, 20), ranked_orders(all, eps, d_max, v0, 20)) << d_max;
+}
+
 TEST(CandidateBound, EqualSetsAreNeverDroppedForEachOther) {
     // 100 symmetric copies of one set: none beats another, all are kept.
     std::vector<Candidate> cs(100);
