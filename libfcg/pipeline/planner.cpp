@@ -323,9 +323,10 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
 
 // plan_grasps on `object`, an exact translate of `original` (the mesh as
 // built, whose coordinates carry the rounding the tie windows must cover).
+// t_start: when plan_grasps began (the time budget counts from it, also
+// for a second run).
 PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Polyhedron &original,
-                      const PlanOptions &options) {
-    const auto t_start = Clock::now();
+                      const PlanOptions &options, Clock::time_point t_start) {
     const detail::Resolved opt = detail::resolve_options(object, options);
     PlanResult result;
     PlanStats &st = result.stats;
@@ -381,11 +382,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         std::exception_ptr error;
     };
     // A valid set's candidate: its d_c and V_c count in the maxima; it is
-    // kept if it allows a grasp type asked for, and from time to time those
-    // that can no longer reach the best are dropped.
-    // A worker drops the candidates that can no longer reach the best
-    // K + candidate_slack (drop_beaten_candidates) when it holds
-    // candidate_drop_at of them, or twice what its last drop kept.
+    // kept if it allows a grasp type asked for. A worker drops those that
+    // can no longer reach the best K + candidate_slack
+    // (drop_beaten_candidates) when it holds candidate_drop_at of them, or
+    // twice what its last drop kept.
     auto keep_candidate = [&](Local &L, detail::Candidate &&c) {
         L.d_max = std::max(L.d_max, detail::ranking_distance(c, d_eps));
         L.v_max = std::max(L.v_max, c.V_c);
@@ -678,19 +678,15 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                                   std::to_string(st.face_sets_total) + " face sets)";
     }
     st.time_total_s = since(t_start);
-    if (run_again) {
-        // Within what is left of the time budget; should that stop it short
-        // of the sets this run examined, this run's grasps stand.
+    if (run_again && !(options.time_budget_s > 0 && st.time_total_s >= options.time_budget_s)) {
+        // The same options (so the same choices, symmetry included), the
+        // same start (so what is left of the time budget); should the budget
+        // stop it short of the sets this run examined, this run's grasps stand.
         PlanOptions keep_all = options;
         keep_all.candidate_drop_at = 0;
-        if (options.time_budget_s > 0) {
-            if (st.time_total_s >= options.time_budget_s) return result;
-            keep_all.time_budget_s = options.time_budget_s - st.time_total_s;
-        }
-        PlanResult again = plan_moved(object, original, keep_all);
-        if (again.stats.face_sets_examined < st.face_sets_examined) return result;
-        again.stats.time_total_s += st.time_total_s;
-        return again;
+        PlanResult again = plan_moved(object, original, keep_all, t_start);
+        if (again.stats.face_sets_examined >= st.face_sets_examined) return again;
+        st.time_total_s = since(t_start);
     }
     return result;
 }
@@ -731,11 +727,12 @@ polyhedron::Polyhedron moved_by(const polyhedron::Polyhedron &P, const Eigen::Ve
 // from the origin had every face excluded, and 1e6 away its best Q was
 // 17% off the one at the origin). Results go back to the mesh's coordinates.
 PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options) {
+    const auto t_start = Clock::now();
     const Eigen::Vector3d shift = centring_shift(object);
-    if (shift.isZero()) return plan_moved(object, object, options);
+    if (shift.isZero()) return plan_moved(object, object, options, t_start);
     PlanOptions moved_options = options;
     if (moved_options.center_of_mass) *moved_options.center_of_mass -= shift;
-    PlanResult r = plan_moved(moved_by(object, shift), object, moved_options);
+    PlanResult r = plan_moved(moved_by(object, shift), object, moved_options, t_start);
     for (Grasp &g : r.grasps)
         for (Contact &c : g.contacts) c.point += shift;
     r.stats.center_of_mass += shift;

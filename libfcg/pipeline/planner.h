@@ -52,9 +52,9 @@ struct PlanOptions {
     // the best sets, not the sets examined; the grasps are the same). The
     // slack covers best sets that yield no grasp; when more fail, a search
     // that ran to its end (or its max_face_sets) runs again keeping every
-    // set, within what is left of its time budget (if that runs out first,
-    // the first run's grasps stand); one stopped by its time budget or
-    // callback keeps what it has. 0: keep every one.
+    // set, with the same options and within what is left of its time budget
+    // (if that runs out first, the first run's grasps stand); one stopped by
+    // its time budget or callback keeps what it has. 0: keep every one.
     size_t candidate_drop_at = 8192;
     uint32_t candidate_slack = 256;
 };
