@@ -9,12 +9,12 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "fcgmsg_grasp_response_t.h"
 #include "loader_protocol.h"
+#include "number_text.h"
 
 extern char **environ;
 
@@ -25,13 +25,6 @@ ObjectPtr adopt_object(fcg_object *obj) {
 }
 
 namespace {
-
-// "20" or "0.5", not std::to_string's "20.000000".
-std::string seconds_text(double s) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", s);
-    return b;
-}
 
 using Clock = std::chrono::steady_clock;
 
@@ -114,7 +107,7 @@ ObjectPtr load_mesh_isolated(const LoaderLimits &limits, const std::string &path
     while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
     }
     if (end == ReadEnd::kTimeout) {
-        why->message = "loading the mesh took longer than " + seconds_text(limits.timeout_s) + " s";
+        why->message = "loading the mesh took longer than " + number_text(limits.timeout_s) + " s";
         return nullptr;
     }
     if (end == ReadEnd::kTooLarge) {

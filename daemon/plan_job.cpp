@@ -4,6 +4,8 @@
 #include <cmath>
 #include <new>
 
+#include "number_text.h"
+
 namespace fcgd {
 namespace {
 
@@ -14,12 +16,6 @@ struct Failure {
     std::string message;
 };
 
-std::string num(double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, "%g", v);
-    return b;
-}
-
 // The first field that is out of range, if any.
 bool check_fields(const Request &q, const Config &c, Failure *f) {
     auto bad = [&](const std::string &m) {
@@ -29,7 +25,7 @@ bool check_fields(const Request &q, const Config &c, Failure *f) {
     const bool inline_mesh = !q.vertices.empty() || !q.triangles.empty();
     if (!q.mesh_path.empty() && inline_mesh) return bad("give mesh_path or an inline mesh, not both");
     if (q.mesh_path.empty() && !inline_mesh) return bad("no mesh: set mesh_path, or vertices and triangles");
-    if (!std::isfinite(q.mu) || q.mu < 0) return bad("mu must be a finite number >= 0, got " + num(q.mu));
+    if (!std::isfinite(q.mu) || q.mu < 0) return bad("mu must be a finite number >= 0, got " + number_text(q.mu));
     if (q.max_grasps < 0 || q.max_grasps > 10000)
         return bad("max_grasps must be 0 (default) to 10000, got " + std::to_string(q.max_grasps));
     if (q.grasp_types < 0 || q.grasp_types > 7)
@@ -40,7 +36,7 @@ bool check_fields(const Request &q, const Config &c, Failure *f) {
         for (double x : q.center_of_mass)
             if (!std::isfinite(x)) return bad("center_of_mass must be finite");
     if (!std::isfinite(q.time_budget_s) || q.time_budget_s < 0)
-        return bad("time_budget_s must be a finite number >= 0, got " + num(q.time_budget_s));
+        return bad("time_budget_s must be a finite number >= 0, got " + number_text(q.time_budget_s));
     if (q.max_face_sets < 0) return bad("max_face_sets must be >= 0, got " + std::to_string(q.max_face_sets));
     const std::size_t nt = q.triangles.size() / 3, nv = q.vertices.size() / 3;
     if (nt > static_cast<std::size_t>(c.max_request_triangles) ||

@@ -41,15 +41,6 @@ bool parse_at_least_zero(const char *cmd, const std::string &flag, const std::st
 
 namespace {
 
-// --edge-margin: a length; leaving the option out gives the library's default.
-bool parse_margin(const char *cmd, const std::string &flag, const std::string &text, double &out) {
-    if (!parse_number(cmd, flag, text, out)) return false;
-    if (out >= 0) return true;
-    std::fprintf(stderr, "fcg-tool %s: %s must be a length >= 0 (leave it out for the default), got '%s'\n", cmd,
-                 flag.c_str(), text.c_str());
-    return false;
-}
-
 bool parse_types(const char *cmd, const std::string &text, uint32_t &mask) {
     mask = 0;
     std::size_t start = 0;
@@ -91,7 +82,8 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
         else if (a == "--help" || a == "-h") return ArgsResult::kHelp;
         else if (a == "--mu")
             ok = value(v) && parse_at_least_zero(cmd, a, v, kMuMeaning, out.mu);
-        else if (a == "--edge-margin") ok = value(v) && parse_margin(cmd, a, v, out.margin);
+        else if (a == "--edge-margin")  // leaving it out gives the library's default
+            ok = value(v) && parse_at_least_zero(cmd, a, v, "a length >= 0 (leave it out for the default)", out.margin);
         else if (a == "--time-budget")
             ok = value(v) && parse_at_least_zero(cmd, a, v, "a number of seconds >= 0 (0: no budget)", out.budget);
         else if (a == "--top" && local_plan) ok = value(v) && parse_count(cmd, a, v, 1, 1e6, out.top);
