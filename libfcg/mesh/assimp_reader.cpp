@@ -21,6 +21,7 @@
 #include "common/text.h"
 #include "mesh/import_guard.h"
 #include "mesh/large_stack.h"
+#include "mesh/reader_message.h"
 
 namespace fcg::mesh {
 namespace {
@@ -142,7 +143,7 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
 }
 
 [[noreturn]] void import_failed(const Assimp::Importer &importer, const std::string &what) {
-    std::string why = importer.GetErrorString();
+    std::string why = shortened_reader_message(importer.GetErrorString());
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     // A point cloud fails assimp's validation ("Mesh contains no faces").
     if (why.find("contains no faces") != std::string::npos)

@@ -335,3 +335,21 @@ TEST(Validation, RiskyFormatsNeedTheFlag) {
 }
 
 }  // namespace
+
+// assimp 5.2.5 quotes the rest of the file when a number does not parse;
+// the message keeps its start and what went wrong, not megabytes of mesh.
+TEST(Validation, UnparsableNumberGivesAShortMessage) {
+    TempDir dir;
+    std::string stl = "solid s\n";
+    for (int i = 0; i < 20000; ++i)
+        stl += "facet normal 0 0 0\nouter loop\nvertex np.float64(0.5) np.float64(0.25) np.float64(1)\n"
+               "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+    stl += "endsolid s\n";
+    const auto r = load_file(dir.write("numpy.stl", stl));
+    EXPECT_EQ(r.status, FCG_E_FORMAT);
+    EXPECT_EQ(r.obj, nullptr);
+    EXPECT_CONTAINS(r.message, "numpy.stl");
+    EXPECT_CONTAINS(r.message, "np.float64(0.5)");
+    EXPECT_CONTAINS(r.message, "as a real number");
+    EXPECT_LT(r.message.size(), 600u) << r.message;
+}
