@@ -24,8 +24,15 @@ typedef struct fcg_score_options {
                                    normalised, a the axis with the smallest |n_i|),
                                    so epsilon does not change when the grasp is moved */
     double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
-    double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0) */
+    double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0)
+                                   (fcg_score_contacts_on_object: see has_center_of_mass) */
     double torque_scale;        /* > 0: torques are divided by it (a length); default 1 */
+    uint32_t has_center_of_mass; /* fcg_score_contacts_on_object only: 1: torques about
+                                    center_of_mass (finite, at most 1e6 times the object's
+                                    size from its volume centroid), divided by the largest
+                                    distance from it to a vertex, as fcg_plan_grasps does
+                                    with fcg_plan_options.has_center_of_mass; 0 (default):
+                                    the object's volume centroid. Other values are refused */
 } fcg_score_options;
 
 FCG_API fcg_status fcg_score_options_init(fcg_score_options *opts, size_t struct_size);
@@ -57,8 +64,9 @@ FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double point
 /* Score four points on obj: each point is snapped to the nearest point of its
  * nearest face, whose inward normal it takes; a point farther than 1e-3 of the
  * bounding-box diagonal from every face is refused (FCG_E_INVALID_ARGUMENT).
- * Torques are about obj's centre of mass and divided by the largest distance
- * from it to a vertex; opts->center_of_mass and torque_scale are not used.
+ * Torques are about obj's volume centroid (or, with opts->has_center_of_mass,
+ * opts->center_of_mass) and divided by the largest distance from that point
+ * to a vertex; opts->torque_scale is not used.
  * out_faces (may be NULL) receives the face id of each point. */
 FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t out_faces[4],
                                                 const fcg_object *obj, const double points[12],

@@ -8,6 +8,7 @@
 #include "capi/object_handle.h"
 #include "common/text.h"
 #include "fcg/score.h"
+#include "pipeline/planner.h"
 #include "polyhedron/nearest_face.h"
 #include "verify/wrench_check.h"
 
@@ -16,7 +17,12 @@ using fcg::capi::require;
 
 namespace {
 
-fcg::verify::WrenchOptions read_options(const fcg_score_options *in) {
+struct ScoreOptions {
+    fcg::verify::WrenchOptions wrench;
+    bool has_center_of_mass = false;
+};
+
+ScoreOptions read_options(const fcg_score_options *in) {
     require(in != nullptr, "fcg_score_options is NULL: fill one with fcg_score_options_init() and set mu");
     fcg::capi::check_struct_size(in, "fcg_score_options");
     fcg_score_options o;
@@ -25,13 +31,17 @@ fcg::verify::WrenchOptions read_options(const fcg_score_options *in) {
     FCG_COPY_FIELD(o, in, mu);
     FCG_COPY_FIELD(o, in, center_of_mass);
     FCG_COPY_FIELD(o, in, torque_scale);
+    FCG_COPY_FIELD(o, in, has_center_of_mass);
     if (std::isnan(o.mu)) fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_options.mu is not set (it has no default)");
     fcg::verify::WrenchOptions w;
     w.mu = o.mu;
     w.cone_edges = fcg::capi::cone_edges_field(o.cone_edges, "fcg_score_options.cone_edges");
     w.center = Eigen::Vector3d(o.center_of_mass[0], o.center_of_mass[1], o.center_of_mass[2]);
     w.torque_scale = o.torque_scale;
-    return w;
+    ScoreOptions r;
+    r.wrench = w;
+    r.has_center_of_mass = fcg::capi::flag_field(o.has_center_of_mass, "fcg_score_options.has_center_of_mass");
+    return r;
 }
 
 fcg_status score(fcg_contact_score *out, const std::vector<fcg::verify::Contact> &contacts,
@@ -67,7 +77,7 @@ FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double point
     return guarded(nullptr, [&] {
         require(out != nullptr, "fcg_score_contacts: out is NULL");
         require(points != nullptr && normals != nullptr, "fcg_score_contacts: points or normals is NULL");
-        const auto w = read_options(opts);
+        const auto w = read_options(opts).wrench;
         std::vector<fcg::verify::Contact> contacts(4);
         for (int i = 0; i < 4; ++i) {
             contacts[i].point = Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
@@ -85,10 +95,17 @@ FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t
         require(out != nullptr, "fcg_score_contacts_on_object: out is NULL");
         require(obj != nullptr, "fcg_score_contacts_on_object: obj is NULL");
         require(points != nullptr, "fcg_score_contacts_on_object: points is NULL");
-        auto w = read_options(opts);
+        const ScoreOptions so = read_options(opts);
+        auto w = so.wrench;
         const auto &poly = obj->poly;
-        w.center = poly.center_of_mass;
-        w.torque_scale = fcg::polyhedron::largest_vertex_distance(poly, poly.center_of_mass);
+        if (so.has_center_of_mass) {
+            // The planner's limits, so any centre a plan accepts scores its grasps.
+            if (const std::string why = fcg::pipeline::center_of_mass_problem(poly, w.center); !why.empty())
+                fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_options." + why);
+        } else {
+            w.center = poly.center_of_mass;
+        }
+        w.torque_scale = fcg::polyhedron::largest_vertex_distance(poly, w.center);
         const double max_snap = 1e-3 * poly.length_scale;
         std::vector<fcg::verify::Contact> contacts(4);
         for (int i = 0; i < 4; ++i) {

@@ -13,6 +13,26 @@ namespace {
 // How far from the object (in its sizes) a given centre of mass may be.
 constexpr double kFarthestCenterOfMass = 1e6;
 }  // namespace
+}  // namespace fcg::pipeline::detail
+
+namespace fcg::pipeline {
+
+std::string center_of_mass_problem(const polyhedron::Polyhedron &object, const Eigen::Vector3d &center) {
+    if (!center.allFinite()) return "center_of_mass must be finite";
+    // Torques about a point this far are forces to double precision, and the
+    // work box around it overflowed (1e153 away: "projection direction is a
+    // zero direction"; 1e200: a non-finite box reported as an internal error).
+    const double away = (center - object.center_of_mass).stableNorm();
+    if (object.length_scale > 0 && !(away <= detail::kFarthestCenterOfMass * object.length_scale))
+        return "center_of_mass is " + number_text(away) + " from the object's centroid, more than " +
+               number_text(detail::kFarthestCenterOfMass) + " times its size (" + number_text(object.length_scale) +
+               ")";
+    return "";
+}
+
+}  // namespace fcg::pipeline
+
+namespace fcg::pipeline::detail {
 
 Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions &o) {
     Resolved r;
@@ -24,16 +44,8 @@ Resolved resolve_options(const polyhedron::Polyhedron &object, const PlanOptions
     if (o.cone_edges < 3 || o.cone_edges > 64)
         bad("cone_edges must be in 3..64 (got " + std::to_string(o.cone_edges) + ")");
     if (!std::isfinite(o.edge_margin)) bad("edge_margin must be finite (< 0 selects the default)");
-    if (o.center_of_mass && !o.center_of_mass->allFinite()) bad("center_of_mass must be finite");
-    // Torques about a point this far are forces to double precision, and the
-    // work box around it overflowed (1e153 away: "projection direction is a
-    // zero direction"; 1e200: a non-finite box reported as an internal error).
-    if (o.center_of_mass && object.length_scale > 0) {
-        const double away = (*o.center_of_mass - object.center_of_mass).stableNorm();
-        if (!(away <= kFarthestCenterOfMass * object.length_scale))
-            bad("center_of_mass is " + number_text(away) + " from the object's centroid, more than " +
-                number_text(kFarthestCenterOfMass) + " times its size (" + number_text(object.length_scale) + ")");
-    }
+    if (o.center_of_mass)
+        if (const std::string why = center_of_mass_problem(object, *o.center_of_mass); !why.empty()) bad(why);
     if (!std::isfinite(o.time_budget_s) || o.time_budget_s < 0)
         bad("time_budget_s must be finite and >= 0 (0: no budget)");
     if (o.progress && (!std::isfinite(o.progress_interval_s) || !(o.progress_interval_s > 0)))

@@ -112,4 +112,10 @@ struct PlanResult {
 // Throws fcg::Error (FCG_E_INVALID_ARGUMENT) for bad options.
 PlanResult plan_grasps(const polyhedron::Polyhedron &object, const PlanOptions &options);
 
+// What is wrong with `center` as a given centre of mass of `object` (not
+// finite, or more than 1e6 times its size from its volume centroid: torques
+// about such a point are forces to double precision), "" when nothing.
+// plan_grasps and fcg_score_contacts_on_object accept the same points.
+std::string center_of_mass_problem(const polyhedron::Polyhedron &object, const Eigen::Vector3d &center);
+
 }  // namespace fcg::pipeline

@@ -558,7 +558,7 @@
         <var-decl name='center_of_mass' type-id='ea00fd49' visibility='default'/>
       </data-member>
     </class-decl>
-    <class-decl name='fcg_score_options' size-in-bits='384' is-struct='yes' visibility='default' id='c1fff247'>
+    <class-decl name='fcg_score_options' size-in-bits='448' is-struct='yes' visibility='default' id='c1fff247'>
       <data-member access='public' layout-offset-in-bits='0'>
         <var-decl name='struct_size' type-id='8f92235e' visibility='default'/>
       </data-member>
@@ -573,6 +573,9 @@
       </data-member>
       <data-member access='public' layout-offset-in-bits='320'>
         <var-decl name='torque_scale' type-id='a0eb0f08' visibility='default'/>
+      </data-member>
+      <data-member access='public' layout-offset-in-bits='384'>
+        <var-decl name='has_center_of_mass' type-id='8f92235e' visibility='default'/>
       </data-member>
     </class-decl>
     <typedef-decl name='fcg_contact_score' type-id='64394825' id='3f8a7f56'/>

@@ -47,6 +47,7 @@ int main(void) {
     FIELD(fcg_score_options, mu);
     FIELD(fcg_score_options, center_of_mass);
     FIELD(fcg_score_options, torque_scale);
+    FIELD(fcg_score_options, has_center_of_mass);
 
     STRUCT(fcg_contact_score);
     FIELD(fcg_contact_score, struct_size);

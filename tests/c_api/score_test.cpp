@@ -2,7 +2,9 @@
 // snapping onto an object, and bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 
 #include "test_support.h"
@@ -89,6 +91,96 @@ TEST(Score, OnObjectSnapsPointsToFaces) {
     p[0] = 5;
     EXPECT_EQ(fcg_score_contacts_on_object(&s, faces, obj, p, &o), FCG_E_INVALID_ARGUMENT);
     EXPECT_CONTAINS(fcg_object_last_error(obj), "point 0 is");
+    fcg_object_destroy(obj);
+}
+
+// A plan with a centre of mass of its own, scored back on the object about
+// that centre: the plan's epsilon, torques divided by the largest distance
+// from that centre to a vertex; without has_center_of_mass (or from a caller
+// whose struct ends before it) the volume centroid, as before.
+TEST(Score, OnObjectTakesTheCentreOfMassAPlanWasGiven) {
+    const fcg::shapes::Mesh box = fcg::shapes::box({2, 1, 0.5}, {0, 0, 0});
+    fcg_object *obj = fcg::test::from_mesh(box);
+    ASSERT_NE(obj, nullptr);
+    const double com[3] = {0.3, -0.1, 0.05};
+    fcg_plan_options po;
+    fcg_plan_options_init(&po, sizeof po);
+    po.mu = 0.5;
+    po.has_center_of_mass = 1;
+    for (int k = 0; k < 3; ++k) po.center_of_mass[k] = com[k];
+    fcg_plan_result *r = nullptr;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_OK) << fcg_last_error();
+    size_t count = 0;
+    fcg_plan_result_grasp_count(&count, r);
+    ASSERT_GT(count, 0u);
+    double farthest = 0;
+    for (const auto &v : box.vertices)
+        farthest = std::max(farthest, std::hypot(v[0] - com[0], v[1] - com[1], v[2] - com[2]));
+    for (size_t i = 0; i < count; ++i) {
+        fcg_grasp g{};
+        g.struct_size = sizeof g;
+        ASSERT_EQ(fcg_plan_result_grasp(&g, r, i), FCG_OK);
+        fcg_score_options o;
+        fcg_score_options_init(&o, sizeof o);
+        EXPECT_EQ(o.has_center_of_mass, 0u);
+        o.mu = 0.5;
+        o.has_center_of_mass = 1;
+        for (int k = 0; k < 3; ++k) o.center_of_mass[k] = com[k];
+        fcg_contact_score s{};
+        s.struct_size = sizeof s;
+        ASSERT_EQ(fcg_score_contacts_on_object(&s, nullptr, obj, (const double *)g.points, &o), FCG_OK)
+            << fcg_object_last_error(obj);
+        EXPECT_EQ(s.force_closure, 1u) << "grasp " << i;
+        EXPECT_NEAR(s.epsilon, g.epsilon, 1e-9) << "grasp " << i;
+        EXPECT_NEAR(s.torque_scale, farthest, 1e-12);
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(s.center_of_mass[k], com[k]);
+        // About the centroid instead: another torque scale and epsilon.
+        fcg_contact_score c{};
+        c.struct_size = sizeof c;
+        o.has_center_of_mass = 0;
+        ASSERT_EQ(fcg_score_contacts_on_object(&c, nullptr, obj, (const double *)g.points, &o), FCG_OK);
+        EXPECT_NEAR(c.torque_scale, std::hypot(1.0, 0.5, 0.25), 1e-12);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(c.center_of_mass[k], 0, 1e-12);
+        EXPECT_GT(std::abs(c.epsilon - s.epsilon), 1e-6) << "grasp " << i;
+        // A caller whose struct ends before the field: the centroid, whatever lies beyond.
+        fcg_contact_score old{};
+        old.struct_size = sizeof old;
+        o.has_center_of_mass = 1;
+        o.struct_size = offsetof(fcg_score_options, has_center_of_mass);
+        ASSERT_EQ(fcg_score_contacts_on_object(&old, nullptr, obj, (const double *)g.points, &o), FCG_OK);
+        EXPECT_EQ(old.epsilon, c.epsilon);
+    }
+    fcg_plan_result_destroy(r);
+    fcg_object_destroy(obj);
+}
+
+TEST(Score, OnObjectRefusesABadCentreOfMass) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::tetrahedron(2 * std::sqrt(2.0)));
+    ASSERT_NE(obj, nullptr);
+    double p[12], n[12];
+    tetra_contacts(p, n);
+    fcg_contact_score s{};
+    s.struct_size = sizeof s;
+    auto o = options(0.25);
+    o.has_center_of_mass = 2;
+    EXPECT_EQ(fcg_score_contacts_on_object(&s, nullptr, obj, p, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "has_center_of_mass is 2: it must be 0 or 1");
+    o.has_center_of_mass = 1;
+    o.center_of_mass[1] = NAN;
+    EXPECT_EQ(fcg_score_contacts_on_object(&s, nullptr, obj, p, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "center_of_mass must be finite");
+    o.center_of_mass[1] = 1e9;
+    EXPECT_EQ(fcg_score_contacts_on_object(&s, nullptr, obj, p, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "more than 1000000 times its size");
+    // The same point the planner takes is refused by it the same way.
+    fcg_plan_options po;
+    fcg_plan_options_init(&po, sizeof po);
+    po.mu = 0.25;
+    po.has_center_of_mass = 1;
+    po.center_of_mass[1] = 1e9;
+    fcg_plan_result *r = nullptr;
+    EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "more than 1000000 times its size");
     fcg_object_destroy(obj);
 }
 

@@ -22,7 +22,7 @@ class MeshReport(ctypes.Structure):
 
 class ScoreOptions(ctypes.Structure):
     _fields_ = [("struct_size", c_uint32), ("cone_edges", c_uint32), ("mu", c_double),
-                ("center_of_mass", c_double * 3), ("torque_scale", c_double)]
+                ("center_of_mass", c_double * 3), ("torque_scale", c_double), ("has_center_of_mass", c_uint32)]
 
 
 class ContactScore(ctypes.Structure):

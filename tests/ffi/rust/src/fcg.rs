@@ -53,6 +53,7 @@ pub struct ScoreOptions {
     pub mu: f64,
     pub center_of_mass: [f64; 3],
     pub torque_scale: f64,
+    pub has_center_of_mass: u32,
 }
 
 #[repr(C)]

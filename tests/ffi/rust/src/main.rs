@@ -51,7 +51,8 @@ fn print_layout() {
             inside_out => "inside_out", bodies_dropped => "bodies_dropped", faces => "faces",
             convex_pieces => "convex_pieces");
     layout!(ScoreOptions, "fcg_score_options", struct_size => "struct_size", cone_edges => "cone_edges",
-            mu => "mu", center_of_mass => "center_of_mass", torque_scale => "torque_scale");
+            mu => "mu", center_of_mass => "center_of_mass", torque_scale => "torque_scale",
+            has_center_of_mass => "has_center_of_mass");
     layout!(ContactScore, "fcg_contact_score", struct_size => "struct_size", force_closure => "force_closure",
             epsilon => "epsilon", torque_scale => "torque_scale", center_of_mass => "center_of_mass");
     layout!(PlanOptions, "fcg_plan_options", struct_size => "struct_size", grasp_types => "grasp_types",
