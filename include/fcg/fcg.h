@@ -9,6 +9,8 @@
  * fcg_object_last_error() / fcg_plan_result_last_error() until the next call
  * on that handle that fails on the same thread, or until the handle is
  * destroyed (and none outlives its thread). Copy a message to keep it.
+ * A plan result holds copies of all it reports: it stays valid after the
+ * object it was planned on is destroyed.
  *
  * Thread safety: every function may be called from any thread. An fcg_object
  * is immutable once created, so any number of threads may read one at once;

@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "json_reader.h"
 #include "json_writer.h"
+#include "load_args.h"
 #include "object_source.h"
 #include "plan_args.h"
 
@@ -101,33 +102,46 @@ bool read_contacts(const JsonValue &g, double points[12], std::string &error) {
 }  // namespace
 
 void check_usage() {
-    std::puts("usage: fcg-tool check [MESH] CONTACTS.json [--mu M] [--json]\n"
+    std::puts("usage: fcg-tool check [MESH] CONTACTS.json [--mu M] [--center-of-mass X,Y,Z] [--cone-edges N]\n"
+              "                      [--json] [load options]\n"
               "  Score contact sets on MESH (default: the built-in example; a grasp --json output\n"
               "  whose \"mesh\" names another mesh needs MESH): each point is snapped\n"
               "  to its nearest face (whose inward normal it takes) and the four contacts are\n"
-              "  checked in wrench space (8-edge friction cones, torques about the centre of mass\n"
-              "  divided by the largest vertex distance). CONTACTS.json is the output of\n"
+              "  checked in wrench space (friction cones of --cone-edges edges, torques about the\n"
+              "  centre of mass divided by its largest vertex distance). CONTACTS.json is the output of\n"
               "  fcg-tool grasp --json, one grasp {\"contacts\": [{\"point\": [x, y, z]}, ...]}, or an\n"
-              "  array of four contacts. mu comes from --mu, else from the document's \"mu\".\n"
+              "  array of four contacts. mu, the centre of mass, the cone edges and the load options\n"
+              "  come from the command line, else from the document (\"mu\", \"center_of_mass\",\n"
+              "  \"cone_edges\", \"load\": what grasp --json records), else the defaults (volume\n"
+              "  centroid, 8 edges, as fcg-tool grasp loads).\n"
               "  CONTACTS.json must be a regular file of at most 16 MiB of strict JSON (RFC 8259: no\n"
               "  key twice in an object, no trailing comma); a leading UTF-8 byte order mark is skipped.\n"
               "  Exit codes: 0 every set is force closure, 3 some set is not, 2 bad input.");
+    std::fputs(kLoadOptionsHelp, stdout);
 }
 
 int check_command(const std::vector<std::string> &args) {
     std::vector<std::string> positional;
-    bool json = false;
-    double mu = NAN;
+    bool json = false, com_given = false, edges_given = false;
+    double mu = NAN, com[3] = {0, 0, 0};
+    uint64_t cone_edges = 8;
+    LoadArgs load;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
+        auto value = [&](std::string &v) { return take_value("check", args, i, v); };
+        std::string v;
         if (a == "--json") json = true;
         else if (a == "--help" || a == "-h") { check_usage(); return kExitOk; }
         else if (a == "--mu") {
-            if (i + 1 >= args.size()) {
-                std::fprintf(stderr, "fcg-tool check: --mu needs a value\n");
-                return kExitBadInput;
-            }
-            if (!parse_at_least_zero("check", a, args[++i], kMuMeaning, mu)) return kExitBadInput;
+            if (!value(v) || !parse_at_least_zero("check", a, v, kMuMeaning, mu)) return kExitBadInput;
+        } else if (a == "--center-of-mass") {
+            if (!value(v) || !parse_point("check", a, v, com)) return kExitBadInput;
+            com_given = true;
+        } else if (a == "--cone-edges") {
+            if (!value(v) || !parse_count("check", a, v, 3, 64, cone_edges)) return kExitBadInput;
+            edges_given = true;
+        } else if (const int taken = parse_load_option("check", a, value, load)) {
+            if (taken < 0) return kExitBadInput;
         } else if (!a.empty() && a[0] == '-') {
             std::fprintf(stderr, "fcg-tool check: unknown option '%s' (see fcg-tool check --help)\n", a.c_str());
             return kExitBadInput;
@@ -184,16 +198,43 @@ int check_command(const std::vector<std::string> &args) {
                          contacts_path.c_str(), m->string.c_str(), contacts_path.c_str());
             return kExitBadInput;
         }
+    // What the document says of how it was planned, where the command line is silent.
+    if (const JsonValue *l = doc.find("load"); l && !load.given && !read_load_object(*l, load.options, error)) {
+        std::fprintf(stderr, "fcg-tool check: %s: %s\n", contacts_path.c_str(), error.c_str());
+        return kExitBadInput;
+    }
+    if (const JsonValue *c = doc.find("center_of_mass"); c && !com_given) {
+        if (!read_point(*c, com)) {
+            std::fprintf(stderr, "fcg-tool check: %s: \"center_of_mass\" must be [x, y, z]\n", contacts_path.c_str());
+            return kExitBadInput;
+        }
+        com_given = true;
+    }
+    if (const JsonValue *e = doc.find("cone_edges"); e && !edges_given) {
+        if (e->kind != JsonValue::Kind::kNumber || !(e->number >= 3 && e->number <= 64) ||
+            e->number != std::floor(e->number)) {
+            std::fprintf(stderr, "fcg-tool check: %s: \"cone_edges\" must be a whole number from 3 to 64\n",
+                         contacts_path.c_str());
+            return kExitBadInput;
+        }
+        cone_edges = static_cast<uint64_t>(e->number);
+    }
     ObjectSource src;
-    if (!load_object(positional.size() == 2 ? positional[0] : "", src)) return kExitBadInput;
+    if (!load_object(positional.size() == 2 ? positional[0] : "", src, &load.options)) return kExitBadInput;
     fcg_score_options o;
     fcg_score_options_init(&o, sizeof o);
     o.mu = mu;
+    o.cone_edges = static_cast<uint32_t>(cone_edges);
+    o.has_center_of_mass = com_given ? 1 : 0;
+    for (int k = 0; k < 3; ++k) o.center_of_mass[k] = com[k];
     JsonWriter j;
     j.begin_object();
     j.key("fcg_version").value(fcg_version_string());
     j.key("mesh").value(src.name);
     j.key("mu").value(mu);
+    j.key("cone_edges").value(cone_edges);
+    j.key("load");
+    write_load_object(j, load.options);
     j.key("results").begin_array();
     bool all_fc = true;
     int status = kExitOk;
@@ -221,6 +262,7 @@ int check_command(const std::vector<std::string> &args) {
             j.key("force_closure").value(s.force_closure != 0);
             j.key("epsilon").value(s.epsilon);
             j.key("torque_scale").value(s.torque_scale);
+            j.key("center_of_mass").vec3(s.center_of_mass);
             j.end_object();
         } else {
             std::printf("grasp %zu: faces %u %u %u %u: %s, epsilon %.6g\n", g, faces[0], faces[1], faces[2], faces[3],

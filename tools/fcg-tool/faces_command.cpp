@@ -8,8 +8,10 @@
 #include "commands.h"
 #include "face_info.h"
 #include "json_writer.h"
+#include "load_args.h"
 #include "object_source.h"
 #include "output_file.h"
+#include "plan_args.h"
 #include "svg_writer.h"
 
 namespace fcg::tool {
@@ -127,7 +129,7 @@ void print_human(const ObjectSource &src) {
 }  // namespace
 
 void faces_usage() {
-    std::puts("usage: fcg-tool faces [MESH] [--json] [--svg FILE]\n"
+    std::puts("usage: fcg-tool faces [MESH] [--json] [--svg FILE] [load options]\n"
               "  Load MESH (any format assimp reads; default: the built-in example) and print\n"
               "  what libfcg made of it: triangles in, faces out, volume, centre of mass,\n"
               "  bounds, warnings and a table of faces (inward normals, polygons).\n"
@@ -137,14 +139,19 @@ void faces_usage() {
               "               elevation 30 deg, and azimuth 215, elevation -30): the ids that\n"
               "               fcg-tool grasp prints. Written to a new temporary file beside FILE, then\n"
               "               renamed; '-' is refused.");
+    std::fputs(kLoadOptionsHelp, stdout);
 }
 
 int faces_command(const std::vector<std::string> &args) {
     std::string mesh, svg;
     bool json = false, want_svg = false;
+    LoadArgs load;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
-        if (a == "--json") json = true;
+        auto value = [&](std::string &v) { return take_value("faces", args, i, v); };
+        if (const int taken = parse_load_option("faces", a, value, load)) {
+            if (taken < 0) return kExitBadInput;
+        } else if (a == "--json") json = true;
         else if (a == "--svg") {
             if (i + 1 >= args.size()) {
                 std::fprintf(stderr, "fcg-tool faces: --svg needs a value\n");
@@ -165,7 +172,7 @@ int faces_command(const std::vector<std::string> &args) {
     }
     if (want_svg && !probe_output_file("faces", svg)) return kExitBadInput;
     ObjectSource src;
-    if (!load_object(mesh, src)) return kExitBadInput;
+    if (!load_object(mesh, src, &load.options)) return kExitBadInput;
     if (want_svg && !write_output_file("faces", svg, faces_svg(svg_object(src.name, src.object)))) {
         fcg_object_destroy(src.object);
         return kExitBadInput;

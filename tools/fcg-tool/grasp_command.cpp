@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "grasp_report.h"
+#include "load_args.h"
 #include "object_source.h"
 #include "output_file.h"
 #include "plan_args.h"
@@ -21,7 +22,8 @@ namespace fcg::tool {
 void grasp_usage() {
     std::puts("usage: fcg-tool grasp [MESH] [--mu 0.25] [--types concurrent,flat-pencil,regulus] [--top K]\n"
               "                      [--edge-margin L] [--time-budget S] [--max-face-sets N] [--threads N] [--json]\n"
-              "                      [--no-symmetry] [--progress] [--svg FILE]\n"
+              "                      [--center-of-mass X,Y,Z] [--cone-edges N] [--no-symmetry] [--progress]\n"
+              "                      [--svg FILE] [load options]\n"
               "  Plan four-finger force-closure grasps (Prado & Suarez 2005) on MESH (default: the\n"
               "  built-in example). Every grasp printed passed a wrench-space force-closure check.\n"
               "  --mu             friction coefficient (default 0.25)\n"
@@ -29,6 +31,9 @@ void grasp_usage() {
               "  --top K          grasps for the best K face sets, 1..1000000 (default 1)\n"
               "  --edge-margin L  contacts stay L >= 0 inside their faces (default 2% of the object's size: twice its largest centroid-vertex distance)\n"
               "  --time-budget S  stop searching after S seconds; --max-face-sets N after N face sets\n"
+              "  --center-of-mass X,Y,Z  the object's centre of mass in the file's coordinates (default:\n"
+              "                   the volume centroid, uniform density); torques are taken about it\n"
+              "  --cone-edges N   edges of the friction cones the verification inscribes, 3..64 (default 8)\n"
               "  --no-symmetry    evaluate every face set; by default one set per orbit of the object's\n"
               "                   rotation symmetries is evaluated and the others get its rotated\n"
               "                   result (the same grasps, up to which symmetric copy is printed)\n"
@@ -47,13 +52,16 @@ void grasp_usage() {
               "  Ctrl-C stops the search early and prints the best grasps of the face sets examined so far\n"
               "  (\"complete\": false in the JSON); a second Ctrl-C kills the process.\n"
               "  Exit codes: 0 grasps found, 3 no force-closure grasp (the reason is printed), 2 bad input.");
+    std::fputs(kLoadOptionsHelp, stdout);
 }
 
 int grasp_command(const std::vector<std::string> &args) {
     PlanArgs p;
+    LoadArgs load;
     std::string svg;
     bool want_svg = false, progress = false, symmetry = true;
     const auto extra = [&](const std::string &flag, const std::function<bool(std::string &)> &value) {
+        if (const int taken = parse_load_option("grasp", flag, value, load)) return taken;
         if (flag == "--progress") {
             progress = true;
             return 1;
@@ -75,7 +83,7 @@ int grasp_command(const std::vector<std::string> &args) {
     const double mu = p.mu;
     if (want_svg && !probe_output_file("grasp", svg)) return kExitBadInput;
     ObjectSource src;
-    if (!load_object(mesh, src)) return kExitBadInput;
+    if (!load_object(mesh, src, &load.options)) return kExitBadInput;
     fcg_plan_options o;
     fcg_plan_options_init(&o, sizeof o);
     o.mu = mu;
@@ -86,6 +94,9 @@ int grasp_command(const std::vector<std::string> &args) {
     o.threads = static_cast<uint32_t>(p.threads);
     o.max_face_sets = p.max_sets;
     o.use_symmetry = symmetry ? 1 : 0;
+    o.cone_edges = static_cast<uint32_t>(p.cone_edges);
+    o.has_center_of_mass = p.has_com ? 1 : 0;
+    for (int k = 0; k < 3; ++k) o.center_of_mass[k] = p.com[k];
     fcg_plan_result *r = nullptr;
     fcg_status planned;
     {
@@ -102,7 +113,7 @@ int grasp_command(const std::vector<std::string> &args) {
         fcg_object_destroy(src.object);
         return kExitBadInput;
     }
-    const GraspReport rep = report_of_plan(src.name, mu, src.object, r);
+    const GraspReport rep = report_of_plan(src.name, load.options, o, src.object, r);
     // The picture first: when it cannot be written, nothing is printed as if all went well.
     if (want_svg && !write_output_file("grasp", svg, grasp_svg(svg_object(src.name, src.object), rep))) {
         fcg_plan_result_destroy(r);

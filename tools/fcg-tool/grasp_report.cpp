@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "json_writer.h"
+#include "load_args.h"
 #include "object_source.h"
 
 namespace fcg::tool {
@@ -16,10 +17,14 @@ const char *grasp_type_name(uint32_t t) {
     return "unknown";
 }
 
-GraspReport report_of_plan(const std::string &mesh, double mu, const fcg_object *obj, const fcg_plan_result *r) {
+GraspReport report_of_plan(const std::string &mesh, const fcg_load_options &load, const fcg_plan_options &plan,
+                           const fcg_object *obj, const fcg_plan_result *r) {
     GraspReport rep;
     rep.mesh = mesh;
-    rep.mu = mu;
+    rep.mu = plan.mu;
+    rep.options_known = true;
+    rep.load = load;
+    rep.cone_edges = plan.cone_edges;
     size_t nf = 0, ng = 0;
     fcg_object_face_count(&nf, obj);
     rep.faces = nf;
@@ -51,9 +56,14 @@ void print_report_json(const GraspReport &rep) {
         for (const std::string &w : rep.warnings) j.value(w);
         j.end_array();
     }
+    if (rep.options_known) {
+        j.key("load");
+        write_load_object(j, rep.load);
+    }
     j.key("center_of_mass").vec3(s.center_of_mass);
     j.key("torque_scale").value(s.torque_scale);
     j.key("edge_margin").value(s.edge_margin);
+    if (rep.options_known) j.key("cone_edges").value(static_cast<uint64_t>(rep.cone_edges));
     j.key("search").begin_object();
     j.key("complete").value(s.complete != 0);
     j.key("face_sets_total").value(static_cast<uint64_t>(s.face_sets_total));

@@ -23,9 +23,15 @@ struct GraspReport {
     // an answer of fcgd, whose message has no such field.
     bool warnings_known = false;
     std::vector<std::string> warnings;
+    // How the mesh was loaded and the grasps verified, for a plan made here
+    // (check reads them back); unknown for an answer of fcgd.
+    bool options_known = false;
+    fcg_load_options load{};
+    uint32_t cone_edges = 0;
 };
 
-GraspReport report_of_plan(const std::string &mesh, double mu, const fcg_object *obj, const fcg_plan_result *r);
+GraspReport report_of_plan(const std::string &mesh, const fcg_load_options &load, const fcg_plan_options &plan,
+                           const fcg_object *obj, const fcg_plan_result *r);
 
 void print_report_json(const GraspReport &rep);
 void print_report_human(const GraspReport &rep);

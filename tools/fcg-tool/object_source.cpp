@@ -7,7 +7,7 @@
 
 namespace fcg::tool {
 
-bool load_object(const std::string &path, ObjectSource &out) {
+bool load_object(const std::string &path, ObjectSource &out, const fcg_load_options *options) {
     fcg_status st;
     if (path.empty()) {
         const auto mesh = fcg::shapes::rhombicuboctahedron(1.0);
@@ -16,10 +16,10 @@ bool load_object(const std::string &path, ObjectSource &out) {
         for (const auto &p : mesh.vertices) v.insert(v.end(), p.begin(), p.end());
         for (const auto &tri : mesh.triangles) t.insert(t.end(), tri.begin(), tri.end());
         out.name = kExampleName;
-        st = fcg_object_create(&out.object, v.data(), mesh.vertices.size(), t.data(), mesh.triangles.size(), nullptr);
+        st = fcg_object_create(&out.object, v.data(), mesh.vertices.size(), t.data(), mesh.triangles.size(), options);
     } else {
         out.name = path;
-        st = fcg_object_load_file(&out.object, path.c_str(), nullptr);
+        st = fcg_object_load_file(&out.object, path.c_str(), options);
     }
     if (st != FCG_OK) {
         std::fprintf(stderr, "fcg-tool: %s: %s (%s)\n", out.name.c_str(), fcg_last_error(), fcg_status_string(st));

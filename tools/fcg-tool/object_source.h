@@ -14,9 +14,9 @@ struct ObjectSource {
 };
 
 // Empty path: the built-in example (a rhombicuboctahedron of edge 1, 26 faces,
-// the size of the paper's example objects). On failure prints the error to
-// stderr and returns false.
-bool load_object(const std::string &path, ObjectSource &out);
+// the size of the paper's example objects). options: NULL for the defaults.
+// On failure prints the error to stderr and returns false.
+bool load_object(const std::string &path, ObjectSource &out, const fcg_load_options *options = nullptr);
 
 // What the library warned about while loading it (a dropped body, a
 // repaired winding, a unit the file declared): fcg_object_warning().

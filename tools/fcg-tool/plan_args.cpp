@@ -7,6 +7,15 @@
 
 namespace fcg::tool {
 
+bool take_value(const char *cmd, const std::vector<std::string> &args, size_t &i, std::string &v) {
+    if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "fcg-tool %s: %s needs a value\n", cmd, args[i].c_str());
+        return false;
+    }
+    v = args[++i];
+    return true;
+}
+
 bool parse_number(const char *cmd, const std::string &flag, const std::string &text, double &out) {
     char *end = nullptr;
     errno = 0;
@@ -39,6 +48,23 @@ bool parse_at_least_zero(const char *cmd, const std::string &flag, const std::st
     return false;
 }
 
+bool parse_point(const char *cmd, const std::string &flag, const std::string &text, double out[3]) {
+    std::size_t start = 0;
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t comma = text.find(',', start);
+        const bool last = k == 2;
+        if ((comma == std::string::npos) != last) {
+            std::fprintf(stderr, "fcg-tool %s: %s needs three numbers X,Y,Z, got '%s'\n", cmd, flag.c_str(),
+                         text.c_str());
+            return false;
+        }
+        const std::string part = text.substr(start, last ? std::string::npos : comma - start);
+        if (!parse_number(cmd, flag, part, out[k])) return false;
+        start = comma + 1;
+    }
+    return true;
+}
+
 namespace {
 
 bool parse_types(const char *cmd, const std::string &text, uint32_t &mask) {
@@ -68,14 +94,7 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
                            const ExtraOption &extra) {
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
-        auto value = [&](std::string &v) {
-            if (i + 1 >= args.size()) {
-                std::fprintf(stderr, "fcg-tool %s: %s needs a value\n", cmd, a.c_str());
-                return false;
-            }
-            v = args[++i];
-            return true;
-        };
+        auto value = [&](std::string &v) { return take_value(cmd, args, i, v); };
         std::string v;
         bool ok = true;
         if (a == "--json") out.json = true;
@@ -88,6 +107,8 @@ ArgsResult parse_plan_args(const char *cmd, const std::vector<std::string> &args
             ok = value(v) && parse_at_least_zero(cmd, a, v, "a number of seconds >= 0 (0: no budget)", out.budget);
         else if (a == "--top" && local_plan) ok = value(v) && parse_count(cmd, a, v, 1, 1e6, out.top);
         else if (a == "--threads" && local_plan) ok = value(v) && parse_count(cmd, a, v, 0, 4096, out.threads);
+        else if (a == "--cone-edges" && local_plan) ok = value(v) && parse_count(cmd, a, v, 3, 64, out.cone_edges);
+        else if (a == "--center-of-mass") ok = (out.has_com = value(v)) && parse_point(cmd, a, v, out.com);
         else if (a == "--max-face-sets") ok = value(v) && parse_count(cmd, a, v, 0, 1e18, out.max_sets);
         else if (a == "--types") ok = value(v) && parse_types(cmd, v, out.types);
         else if (!a.empty() && a[0] == '-') {

@@ -1,0 +1,154 @@
+"""fcg-tool's pass-through of the library's options: --center-of-mass and
+--cone-edges (grasp, check), the load options (grasp, faces, check), and
+check taking them from the document grasp --json wrote. Epsilon is
+recomputed here from the contacts with numpy and scipy."""
+import json
+import math
+
+import numpy as np
+from scipy.spatial import ConvexHull
+
+from conftest import run
+
+# A 2 x 1 x 1 box from (1, -2, 3), triangles wound outward.
+BOX = [(1, -2, 3), (3, -2, 3), (3, -1, 3), (1, -1, 3), (1, -2, 4), (3, -2, 4), (3, -1, 4), (1, -1, 4)]
+BOX_TRIS = [(1, 3, 2), (1, 4, 3), (5, 6, 7), (5, 7, 8), (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 4, 8),
+            (3, 8, 7), (4, 1, 5), (4, 5, 8)]
+
+
+def box_obj(path, top_rise=0.0):
+    """The box; with top_rise its top is a shallow four-sided pyramid whose
+    apex is top_rise above the top's centre (four triangles tilted by
+    atan(top_rise / 0.5) and atan(top_rise / 1))."""
+    lines = [f"v {x} {y} {z}" for x, y, z in BOX]
+    tris = [t for t in BOX_TRIS if t not in ((5, 6, 7), (5, 7, 8))]
+    lines.append(f"v 2 -1.5 {4 + top_rise!r}")  # vertex 9
+    tris += [(5, 6, 9), (6, 7, 9), (7, 8, 9), (8, 5, 9)]
+    lines += [f"f {a} {b} {c}" for a, b, c in tris]
+    path.write_text("\n".join(lines) + "\n")
+    return str(path)
+
+
+def epsilon_by_the_documented_rule(contacts, mu, com, scale, edges):
+    """Ferrari-Canny epsilon with score.h's cone rule: edge k is
+    n + mu (cos(2 pi k/m) u + sin(2 pi k/m) n x u), u the unit part of
+    (com - p) orthogonal to n; torques about com divided by scale."""
+    w = []
+    for c in contacts:
+        p, n = np.array(c["point"]), np.array(c["normal"])
+        u = (com - p) - n * n.dot(com - p)
+        if np.linalg.norm(u) < 1e-6 * scale:
+            a = np.eye(3)[np.argmin(np.abs(n))]
+            u = np.cross(n, a)
+        u /= np.linalg.norm(u)
+        for k in range(edges):
+            t = 2 * math.pi * k / edges
+            e = n + mu * (math.cos(t) * u + math.sin(t) * np.cross(n, u))
+            e /= np.linalg.norm(e)
+            w.append(np.concatenate([e, np.cross(p - com, e) / scale]))
+    hull = ConvexHull(np.array(w))
+    return float(np.min(-hull.equations[:, -1]))
+
+
+def grasp_json(tool, *args):
+    r = run(tool, "grasp", "--json", *args)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def test_center_of_mass_and_cone_edges_reach_the_plan_and_check(tool, tmp_path):
+    mesh = box_obj(tmp_path / "box.obj")
+    com = np.array([2.5, -1.25, 3.75])  # off the centroid (2, -1.5, 3.5)
+    doc = grasp_json(tool, mesh, "--mu", "0.5", "--center-of-mass", "2.5,-1.25,3.75", "--cone-edges", "12")
+    assert doc["center_of_mass"] == com.tolist() and doc["cone_edges"] == 12
+    farthest = max(np.linalg.norm(np.array(v) - com) for v in BOX)
+    assert abs(doc["torque_scale"] - farthest) < 1e-12
+    assert doc["grasps"]
+    for g in doc["grasps"]:
+        eps = epsilon_by_the_documented_rule(g["contacts"], 0.5, com, farthest, 12)
+        assert abs(g["epsilon"] - eps) < 1e-6, (g["type"], g["epsilon"], eps)
+    # check takes the centre and the edges from the document...
+    path = tmp_path / "g.json"
+    path.write_text(json.dumps(doc))
+    r = run(tool, "check", mesh, str(path), "--json")
+    assert r.returncode == 0, r.stderr
+    checked = json.loads(r.stdout)
+    assert checked["cone_edges"] == 12
+    for g, s in zip(doc["grasps"], checked["results"], strict=True):
+        assert s["faces"] == sorted(g["faces"]) or s["faces"] == g["faces"]
+        assert s["center_of_mass"] == com.tolist() and abs(s["torque_scale"] - farthest) < 1e-12
+        assert abs(s["epsilon"] - g["epsilon"]) < 1e-9
+    # ... unless told otherwise: the centroid and 8 edges give another epsilon, recomputed here.
+    r = run(tool, "check", mesh, str(path), "--json", "--center-of-mass", "2,-1.5,3.5", "--cone-edges", "8")
+    assert r.returncode in (0, 3), r.stderr
+    centroid = np.array([2.0, -1.5, 3.5])
+    scale = max(np.linalg.norm(np.array(v) - centroid) for v in BOX)
+    for g, s in zip(doc["grasps"], json.loads(r.stdout)["results"], strict=True):
+        assert s["center_of_mass"] == centroid.tolist()
+        eps = epsilon_by_the_documented_rule(g["contacts"], 0.5, centroid, scale, 8)
+        assert abs(s["epsilon"] - eps) < 1e-6 and abs(s["epsilon"] - g["epsilon"]) > 1e-6
+
+
+def test_coplanar_angle_merges_a_bent_side_and_check_loads_it_the_same_way(tool, tmp_path):
+    # The top's triangles tilt by 0.11 and 0.23 degrees (opposite ones
+    # differ by 0.46), their corners up to ~0.004 off each other's planes
+    # (1.6e-3 of the diagonal): four faces by default (1e-3 rad = 0.057
+    # degrees, 1e-6), and with either allowance alone; one with both.
+    mesh = box_obj(tmp_path / "bent.obj", top_rise=0.002)
+
+    def face_count(*options):
+        r = run(tool, "faces", "--json", mesh, *options)
+        assert r.returncode == 0, r.stderr
+        return len(json.loads(r.stdout)["face_table"])
+
+    assert face_count() == 9
+    assert face_count("--coplanar-distance", "3e-3") == 9
+    assert face_count("--coplanar-angle", "0.5") == 9
+    assert face_count("--coplanar-angle", "0.2", "--coplanar-distance", "3e-3") == 9
+    assert face_count("--coplanar-angle", "0.5", "--coplanar-distance", "3e-3") == 6
+    doc = grasp_json(tool, mesh, "--coplanar-angle", "0.5", "--coplanar-distance", "3e-3")
+    assert doc["faces"] == 6
+    assert abs(doc["load"]["coplanar_angle_rad"] - math.radians(0.5)) < 1e-15
+    assert doc["load"]["coplanar_distance"] == 3e-3
+    path = tmp_path / "g.json"
+    path.write_text(json.dumps(doc))
+    r = run(tool, "check", mesh, str(path), "--json")
+    assert r.returncode == 0, r.stderr
+    for g, s in zip(doc["grasps"], json.loads(r.stdout)["results"], strict=True):
+        assert sorted(s["faces"]) == sorted(g["faces"]) and abs(s["epsilon"] - g["epsilon"]) < 1e-9
+
+
+def test_one_body_refuses_two_bodies(tool, tmp_path):
+    lines = [f"v {x} {y} {z}" for x, y, z in BOX] + [f"v {x + 10} {y} {z}" for x, y, z in BOX]
+    lines += [f"f {a} {b} {c}" for a, b, c in BOX_TRIS] + [f"f {a + 8} {b + 8} {c + 8}" for a, b, c in BOX_TRIS]
+    (tmp_path / "two.obj").write_text("\n".join(lines) + "\n")
+    mesh = str(tmp_path / "two.obj")
+    kept = run(tool, "faces", mesh)
+    assert kept.returncode == 0 and "warning:" in kept.stdout
+    refused = run(tool, "grasp", mesh, "--one-body")
+    assert refused.returncode == 2 and "bod" in refused.stderr, refused.stderr
+
+
+def test_bad_option_values_name_the_option(tool, tmp_path):
+    mesh = box_obj(tmp_path / "box.obj")
+    cases = [
+        (["grasp", mesh, "--center-of-mass", "1,2"], "--center-of-mass needs three numbers X,Y,Z"),
+        (["grasp", mesh, "--center-of-mass", "1,2,x"], "--center-of-mass needs a number"),
+        (["grasp", mesh, "--center-of-mass", "1,2,3,4"], "--center-of-mass needs three numbers"),
+        (["grasp", mesh, "--center-of-mass", "1e300,0,0"], "times its size"),
+        (["grasp", mesh, "--cone-edges", "2"], "--cone-edges must be a whole number from 3 to 64"),
+        (["grasp", mesh, "--coplanar-angle", "6"], "--coplanar-angle must be a number of degrees from 0 to"),
+        (["faces", mesh, "--coplanar-distance", "-1"], "--coplanar-distance must be"),
+        (["check", mesh, "x.json", "--weld-tolerance", "0.5"], "--weld-tolerance must be"),
+        (["faces", mesh, "--coplanar-angle"], "--coplanar-angle needs a value"),
+    ]
+    for args, message in cases:
+        r = run(tool, *args)
+        assert r.returncode == 2 and message in r.stderr, (args, r.stderr)
+    # A document whose recorded options are malformed is refused, not half-read.
+    doc = grasp_json(tool, mesh)
+    for key, bad in (("load", {"coplanar_angle_rad": 1}), ("cone_edges", 2.5), ("center_of_mass", [1, 2])):
+        path = tmp_path / "bad.json"
+        path.write_text(json.dumps({**doc, key: bad}))
+        r = run(tool, "check", mesh, str(path))
+        assert r.returncode == 2 and key in r.stderr, (key, r.stderr)

@@ -1,0 +1,125 @@
+#include "load_args.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "json_reader.h"
+#include "json_writer.h"
+#include "number_text.h"
+#include "plan_args.h"
+
+namespace fcg::tool {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// The library's ranges (fcg_load_options), checked here so that the
+// message names the option the user typed.
+constexpr double kMaxCoplanarAngleRad = 0.1, kMaxRelative = 1e-2;
+
+bool in_range(const char *cmd, const std::string &flag, const std::string &text, double lo, double hi,
+              const char *what, double &out) {
+    if (!parse_number(cmd, flag, text, out)) return false;
+    if (out >= lo && out <= hi) return true;
+    std::fprintf(stderr, "fcg-tool %s: %s must be %s from %g to %g, got '%s'\n", cmd, flag.c_str(), what, lo, hi,
+                 text.c_str());
+    return false;
+}
+
+}  // namespace
+
+LoadArgs::LoadArgs() { fcg_load_options_init(&options, sizeof options); }
+
+const char *const kLoadOptionsHelp =
+    "  Loading the mesh (fcg_load_options; grasp --json records them under \"load\", and check\n"
+    "  loads the mesh the same way unless told otherwise):\n"
+    "  --coplanar-angle DEG      triangles whose normals differ by less than DEG degrees may\n"
+    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.73 = 0.1 rad):\n"
+    "                            raise it, and --coplanar-distance, for a scanned or tessellated\n"
+    "                            part whose flat sides come out as many faces (fcg-tool faces)\n"
+    "  --coplanar-distance REL   largest distance of a face's corner from its plane, relative to\n"
+    "                            the bounding-box diagonal (default 1e-6, at most 1e-2)\n"
+    "  --weld-tolerance REL      corners closer than REL of the diagonal are one (default 1e-9,\n"
+    "                            at most 1e-2; 0: exact duplicates only)\n"
+    "  --one-body                refuse a mesh of several bodies (default: keep the largest, warn)\n"
+    "  --allow-risky-formats     also read formats whose assimp importers are unsafe on\n"
+    "                            malformed files (LWO, MD2/3/5, Blender, ...): trusted files only\n";
+
+int parse_load_option(const char *cmd, const std::string &flag, const std::function<bool(std::string &)> &value,
+                      LoadArgs &out) {
+    std::string v;
+    fcg_load_options &o = out.options;
+    bool ok;
+    if (flag == "--coplanar-angle") {
+        double deg = 0;
+        ok = value(v) && in_range(cmd, flag, v, 0, kMaxCoplanarAngleRad * 180 / kPi, "a number of degrees", deg);
+        o.coplanar_angle_rad = std::min(deg * kPi / 180, kMaxCoplanarAngleRad);
+    } else if (flag == "--coplanar-distance") {
+        ok = value(v) && in_range(cmd, flag, v, 0, kMaxRelative, "a fraction of the diagonal", o.coplanar_distance);
+    } else if (flag == "--weld-tolerance") {
+        ok = value(v) && in_range(cmd, flag, v, 0, kMaxRelative, "a fraction of the diagonal", o.weld_tolerance);
+    } else if (flag == "--one-body") {
+        o.bodies = FCG_BODIES_REJECT;
+        ok = true;
+    } else if (flag == "--allow-risky-formats") {
+        o.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
+        ok = true;
+    } else {
+        return 0;
+    }
+    out.given = true;
+    return ok ? 1 : -1;
+}
+
+bool read_load_object(const JsonValue &load, fcg_load_options &out, std::string &error) {
+    if (load.kind != JsonValue::Kind::kObject) {
+        error = "\"load\" must be an object";
+        return false;
+    }
+    struct Number {
+        const char *key;
+        double *field;
+        double max;
+    };
+    for (const Number &n : {Number{"coplanar_angle_rad", &out.coplanar_angle_rad, kMaxCoplanarAngleRad},
+                            Number{"coplanar_distance", &out.coplanar_distance, kMaxRelative},
+                            Number{"weld_tolerance", &out.weld_tolerance, kMaxRelative}}) {
+        const JsonValue *v = load.find(n.key);
+        if (!v) continue;
+        if (v->kind != JsonValue::Kind::kNumber || !(v->number >= 0 && v->number <= n.max)) {
+            error = std::string("\"load\": \"") + n.key + "\" must be a number from 0 to " + shortest_text(n.max);
+            return false;
+        }
+        *n.field = v->number;
+    }
+    if (const JsonValue *b = load.find("bodies")) {
+        if (b->kind == JsonValue::Kind::kString && b->string == "largest") out.bodies = FCG_BODIES_LARGEST;
+        else if (b->kind == JsonValue::Kind::kString && b->string == "one") out.bodies = FCG_BODIES_REJECT;
+        else {
+            error = "\"load\": \"bodies\" must be \"largest\" or \"one\"";
+            return false;
+        }
+    }
+    if (const JsonValue *r = load.find("allow_risky_formats")) {
+        if (r->kind != JsonValue::Kind::kBool) {
+            error = "\"load\": \"allow_risky_formats\" must be true or false";
+            return false;
+        }
+        if (r->boolean) out.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
+        else out.flags &= ~FCG_LOAD_ALLOW_RISKY_FORMATS;
+    }
+    return true;
+}
+
+void write_load_object(JsonWriter &j, const fcg_load_options &o) {
+    j.begin_object();
+    j.key("coplanar_angle_rad").value(o.coplanar_angle_rad);
+    j.key("coplanar_distance").value(o.coplanar_distance);
+    j.key("weld_tolerance").value(o.weld_tolerance);
+    j.key("bodies").value(o.bodies == FCG_BODIES_REJECT ? "one" : "largest");
+    j.key("allow_risky_formats").value((o.flags & FCG_LOAD_ALLOW_RISKY_FORMATS) != 0);
+    j.end_object();
+}
+
+}  // namespace fcg::tool
