@@ -28,11 +28,12 @@ def run(*args, timeout=120):
 
 
 def without_times(doc):
-    """The document without its times, and without the load warnings that
-    only a mesh loaded in the tool's own process has (fcgd's answer has no
-    such field): grasp prints them, request cannot."""
+    """The document without its times, and without what only a plan made in
+    the tool's own process knows (fcgd's answer has no such fields): the
+    load warnings, the load options and the cone edge count."""
     doc["search"].pop("time_s")
-    doc.pop("warnings", None)
+    for key in ("warnings", "load", "cone_edges"):
+        doc.pop(key, None)
     return doc
 
 
@@ -48,6 +49,13 @@ def test_request_prints_what_grasp_prints(daemon, tmp_path):
         remote = request(daemon, cube, "--mu", "0.4", "--json", *extra)
         assert remote.returncode == 0, remote.stderr
         assert without_times(json.loads(remote.stdout)) == without_times(json.loads(local.stdout)), extra
+    # A centre of mass of the request's own reaches fcgd's plan.
+    com = ["--center-of-mass", "0.6,0.45,0.5"]
+    local_com = run("grasp", cube, "--mu", "0.4", "--json", *com)
+    remote_com = request(daemon, cube, "--mu", "0.4", "--json", *com)
+    assert remote_com.returncode == 0, remote_com.stderr
+    assert json.loads(remote_com.stdout)["center_of_mass"] == [0.6, 0.45, 0.5]
+    assert without_times(json.loads(remote_com.stdout)) == without_times(json.loads(local_com.stdout))
     human_local = run("grasp", cube, "--mu", "0.4")
     human_remote = request(daemon, cube, "--mu", "0.4")
     assert human_remote.returncode == 0, human_remote.stderr

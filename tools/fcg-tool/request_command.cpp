@@ -192,12 +192,14 @@ bool check_suffix(const std::string &suffix) {
 
 void request_usage() {
     std::puts("usage: fcg-tool request [MESH] [--mu 0.25] [--types ...] [--max-grasps N] [--edge-margin L]\n"
-              "                        [--time-budget S] [--max-face-sets N] [--inline] [--json]\n"
+              "                        [--time-budget S] [--max-face-sets N] [--center-of-mass X,Y,Z]\n"
+              "                        [--inline] [--json]\n"
               "                        [--lcm-url URL] [--channel-suffix S] [--timeout S] [--retry S] [--svg FILE]\n"
               "  Ask fcgd for grasps on MESH and print its answer like `fcg-tool grasp`. MESH is sent\n"
               "  as a path fcgd reads (made absolute), or with --inline as vertex and triangle arrays\n"
               "  (the built-in example always goes inline).\n"
-              "  --mu, --types, --edge-margin, --time-budget, --max-face-sets: as in fcg-tool grasp --help\n"
+              "  --mu, --types, --edge-margin, --time-budget, --max-face-sets, --center-of-mass: as in\n"
+              "  fcg-tool grasp --help\n"
               "  --max-grasps N   at most N grasps (default 0: those of the best face set)\n"
               "  --lcm-url URL    LCM provider (default: LCM's own)\n"
               "  --channel-suffix S  the daemon's channel suffix (at most 45 characters, as fcgd)\n"
@@ -274,6 +276,8 @@ int request_command(const std::vector<std::string> &args) {
     q.edge_margin = p.margin;
     q.time_budget_s = p.budget;
     q.max_face_sets = static_cast<int64_t>(p.max_sets);
+    q.has_center_of_mass = p.has_com ? 1 : 0;
+    for (int k = 0; k < 3; ++k) q.center_of_mass[k] = p.com[k];
     const std::string request_channel = "FCG_GRASP_REQUEST" + suffix;
 
     const auto start = Clock::now();
