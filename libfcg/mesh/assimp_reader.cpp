@@ -21,6 +21,7 @@
 #include "common/text.h"
 #include "mesh/import_guard.h"
 #include "mesh/large_stack.h"
+#include "mesh/ply_check.h"
 #include "mesh/reader_message.h"
 
 namespace fcg::mesh {
@@ -180,6 +181,14 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
             std::fclose(f);
         }
         check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
+        if (looks_like_ply(head, n))
+            if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
+                struct Closer {
+                    std::FILE *f;
+                    ~Closer() { std::fclose(f); }
+                } closer{f};
+                check_ply_file(f, what);
+            }
     }
     TriangleMesh mesh;
     run_with_large_stack([&] {
@@ -199,6 +208,7 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
     const std::string ext = file_extension("x." + format_hint);
     refuse_risky(ext, what, options.allow_risky_formats);
     check_header_counts(ext, static_cast<const char *>(data), std::min<std::size_t>(size, 4096), size, what);
+    if (looks_like_ply(static_cast<const char *>(data), size)) check_ply_data(static_cast<const char *>(data), size, what);
     TriangleMesh mesh;
     run_with_large_stack([&] {
         Assimp::Importer importer;

@@ -91,32 +91,6 @@ void check_header_counts(const std::string &extension, const char *head, std::si
             too_many(nv, 6, "vertices");  // "0 0 0\n"
             too_many(nf, 4, "faces");     // "3 0 1 2" shares no bytes with vertices
         }
-        return;
-    }
-    if (extension == "ply") {
-        std::istringstream in(text);
-        std::string line;
-        unsigned long long claimed = 0;
-        std::string kind;
-        std::size_t props = 0;
-        auto close = [&] {
-            if (!kind.empty()) too_many(claimed, std::max<std::size_t>(props, 1), kind.c_str());
-        };
-        while (std::getline(in, line)) {
-            std::istringstream l(line);
-            std::string w;
-            l >> w;
-            if (w == "element") {
-                close();
-                l >> kind >> claimed;
-                props = 0;
-            } else if (w == "property") {
-                ++props;
-            } else if (w == "end_header") {
-                break;
-            }
-        }
-        close();
     }
 }
 

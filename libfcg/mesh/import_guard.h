@@ -3,8 +3,8 @@
 // known memory-safety bugs on malformed files (stack overflows on
 // self-referencing LWS, heap overflows in MD5/MDL/HMP/ASE, out-of-bounds reads
 // in CSM, a quadratic SMD animation list); those importers are removed from
-// the Importer unless the caller opts in. Header counts of OFF and PLY files
-// are checked against the file size before assimp allocates for them.
+// the Importer unless the caller opts in. Header counts of OFF files are
+// checked against the file size before assimp allocates for them.
 #pragma once
 
 #include <cstddef>
@@ -26,8 +26,9 @@ bool is_risky_extension(const std::string &extension);
 // allow_risky) the risky importers unregistered. Returns the number removed.
 std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky);
 
-// Throws FCG_E_FORMAT when an OFF or PLY header (in `head`, the first bytes
-// of the data) claims more elements than `total_size` bytes can hold.
+// Throws FCG_E_FORMAT when an OFF header (in `head`, the first bytes of the
+// data) claims more elements than `total_size` bytes can hold. (PLY data is
+// walked whole: ply_check.h.)
 void check_header_counts(const std::string &extension, const char *head, std::size_t head_size,
                          std::size_t total_size, const std::string &what);
 

@@ -1,0 +1,249 @@
+#include "mesh/ply_check.h"
+
+#include <sys/stat.h>
+
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+#include "common/error.h"
+
+namespace fcg::mesh {
+
+namespace {
+
+// A header longer than this is not a PLY header (real ones are a few
+// hundred bytes; comments may add some).
+constexpr std::size_t kMaxHeaderBytes = 1 << 20;
+
+// Bytes one after the other, from a buffer or a file.
+class Bytes {
+public:
+    Bytes(const char *data, std::size_t size) : mem_(data), size_(size) {}
+    explicit Bytes(std::FILE *f) : file_(f), buf_(1 << 16) {
+        struct stat st {};
+        size_ = fstat(fileno(f), &st) == 0 ? static_cast<std::size_t>(st.st_size) : 0;
+    }
+    // The next byte, or -1 at the end.
+    int get() {
+        if (pos_ >= size_) return -1;
+        if (!file_) return static_cast<unsigned char>(mem_[pos_++]);
+        if (at_ == got_ && !fill()) return -1;
+        ++pos_;
+        return static_cast<unsigned char>(buf_[at_++]);
+    }
+    // Skip n bytes; false when fewer are left.
+    bool skip(uint64_t n) {
+        if (n > size_ - pos_) {
+            pos_ = size_;
+            return false;
+        }
+        pos_ += n;
+        if (file_) {
+            if (n <= got_ - at_) {
+                at_ += n;
+            } else {
+                at_ = got_ = 0;
+                if (std::fseek(file_, static_cast<long>(pos_), SEEK_SET) != 0) pos_ = size_;
+            }
+        }
+        return pos_ <= size_;
+    }
+
+private:
+    bool fill() {
+        got_ = std::fread(buf_.data(), 1, buf_.size(), file_);
+        at_ = 0;
+        if (got_ == 0) pos_ = size_;  // shorter than fstat said: the end
+        return got_ > 0;
+    }
+    const char *mem_ = nullptr;
+    std::FILE *file_ = nullptr;
+    std::size_t size_ = 0, pos_ = 0;
+    std::vector<char> buf_;
+    std::size_t at_ = 0, got_ = 0;
+};
+
+struct Property {
+    bool list = false;
+    int size = 0;        // a scalar's bytes, or a list item's
+    int count_size = 0;  // a list's length's bytes
+    bool count_signed = false;
+};
+
+struct Element {
+    std::string name;
+    uint64_t count = 0;
+    std::vector<Property> properties;
+};
+
+enum class Format { kAscii, kLittle, kBig };
+
+// Bytes of a PLY scalar type; 0 for one PLY does not define.
+int type_size(const std::string &t) {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 0;
+}
+
+bool is_integer_type(const std::string &t) { return t != "float" && t != "float32" && t != "double" && t != "float64"; }
+
+struct Header {
+    Format format = Format::kAscii;
+    std::vector<Element> elements;
+};
+
+Header read_header(Bytes &in, const std::string &what) {
+    auto bad = [&](const std::string &why) { fail(FCG_E_FORMAT, "cannot read " + what + ": " + why); };
+    Header h;
+    bool have_format = false;
+    std::size_t read = 0;
+    for (bool first = true;; first = false) {
+        std::string line;
+        int c;
+        while ((c = in.get()) >= 0 && c != '\n') {
+            if (++read > kMaxHeaderBytes)
+                bad("its PLY header does not end (no end_header line in its first " +
+                    std::to_string(kMaxHeaderBytes) + " bytes)");
+            line.push_back(static_cast<char>(c));
+        }
+        ++read;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (c < 0 && line.empty()) bad("its PLY header does not end (the file ends before an end_header line)");
+        std::istringstream l(line);
+        std::string w;
+        l >> w;
+        if (first) continue;  // "ply", checked by looks_like_ply
+        if (w == "end_header") break;
+        if (c < 0) bad("its PLY header does not end (the file ends before an end_header line)");
+        if (w == "format") {
+            std::string f;
+            l >> f;
+            if (f == "ascii") h.format = Format::kAscii;
+            else if (f == "binary_little_endian") h.format = Format::kLittle;
+            else if (f == "binary_big_endian") h.format = Format::kBig;
+            else bad("its PLY format '" + f + "' is none of ascii, binary_little_endian, binary_big_endian");
+            have_format = true;
+        } else if (w == "element") {
+            Element e;
+            std::string count;
+            l >> e.name >> count;
+            const auto r = std::from_chars(count.data(), count.data() + count.size(), e.count);
+            if (count.empty() || r.ec != std::errc() || r.ptr != count.data() + count.size())
+                bad("its PLY header's element '" + e.name + "' has no count (got '" + count + "')");
+            h.elements.push_back(std::move(e));
+        } else if (w == "property") {
+            if (h.elements.empty()) bad("its PLY header has a property before any element");
+            Property p;
+            std::string t;
+            l >> t;
+            if (t == "list") {
+                std::string count_type, item_type;
+                l >> count_type >> item_type;
+                p.list = true;
+                p.count_size = is_integer_type(count_type) ? type_size(count_type) : 0;
+                p.count_signed = count_type[0] != 'u';
+                p.size = type_size(item_type);
+                if (p.count_size == 0 || p.size == 0)
+                    bad("its PLY header has a list property of types '" + count_type + "' and '" + item_type +
+                        "' (a list's length must be an integer type)");
+            } else {
+                p.size = type_size(t);
+                if (p.size == 0) bad("its PLY header has a property of unknown type '" + t + "'");
+            }
+            h.elements.back().properties.push_back(p);
+        }
+        // comment, obj_info and blank lines: nothing to check
+    }
+    if (!have_format) bad("its PLY header has no format line");
+    return h;
+}
+
+// The next whitespace-separated token of ASCII data ("" at the end).
+std::string token(Bytes &in) {
+    int c;
+    while ((c = in.get()) == ' ' || c == '\t' || c == '\r' || c == '\n') {}
+    std::string t;
+    while (c >= 0 && c != ' ' && c != '\t' && c != '\r' && c != '\n') {
+        if (t.size() < 64) t.push_back(static_cast<char>(c));
+        c = in.get();
+    }
+    return t;
+}
+
+// A list's length in binary data, as its count type and byte order say.
+bool binary_count(Bytes &in, const Property &p, bool big, uint64_t &n) {
+    unsigned char b[8];
+    for (int k = 0; k < p.count_size; ++k) {
+        const int c = in.get();
+        if (c < 0) return false;
+        b[big ? k : p.count_size - 1 - k] = static_cast<unsigned char>(c);  // b[0] most significant
+    }
+    uint64_t v = 0;
+    for (int k = 0; k < p.count_size; ++k) v = (v << 8) | b[k];
+    if (p.count_signed && (b[0] & 0x80)) return false;  // a negative length
+    n = v;
+    return true;
+}
+
+void walk(Bytes &in, const std::string &what) {
+    const Header h = read_header(in, what);
+    std::string declared;
+    for (const Element &e : h.elements)
+        declared += (declared.empty() ? "" : ", ") + std::to_string(e.count) + " " + e.name;
+    for (const Element &e : h.elements) {
+        if (e.properties.empty()) continue;  // takes no bytes, however many
+        for (uint64_t i = 0; i < e.count; ++i) {
+            bool ok = true;
+            for (const Property &p : e.properties) {
+                if (h.format == Format::kAscii) {
+                    const std::string t = token(in);
+                    ok = !t.empty();
+                    if (ok && p.list) {
+                        uint64_t n = 0;
+                        const auto r = std::from_chars(t.data(), t.data() + t.size(), n);
+                        if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+                            fail(FCG_E_FORMAT, "cannot read " + what + ": " + e.name + " " + std::to_string(i) +
+                                                   " of its PLY data has a list length '" + t +
+                                                   "' that is not a count");
+                        for (uint64_t k = 0; k < n && ok; ++k) ok = !token(in).empty();
+                    }
+                } else if (p.list) {
+                    uint64_t n = 0;
+                    ok = binary_count(in, p, h.format == Format::kBig, n) &&
+                         (n <= UINT64_MAX / static_cast<uint64_t>(p.size)) && in.skip(n * p.size);
+                } else {
+                    ok = in.skip(static_cast<uint64_t>(p.size));
+                }
+                if (!ok) break;
+            }
+            if (!ok)
+                fail(FCG_E_FORMAT, "cannot read " + what + ": its PLY data ends after " + std::to_string(i) +
+                                       " of the " + std::to_string(e.count) + " " + e.name +
+                                       " elements its header declares (" + declared +
+                                       "): the file is truncated or corrupt");
+        }
+    }
+}
+
+}  // namespace
+
+bool looks_like_ply(const char *head, std::size_t n) {
+    return n >= 4 && std::memcmp(head, "ply", 3) == 0 && (head[3] == '\n' || (head[3] == '\r' && n >= 5 && head[4] == '\n'));
+}
+
+void check_ply_data(const char *data, std::size_t size, const std::string &what) {
+    Bytes in(data, size);
+    walk(in, what);
+}
+
+void check_ply_file(std::FILE *file, const std::string &what) {
+    Bytes in(file);
+    walk(in, what);
+}
+
+}  // namespace fcg::mesh
