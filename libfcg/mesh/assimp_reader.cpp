@@ -20,6 +20,7 @@
 #include "common/error.h"
 #include "common/text.h"
 #include "mesh/import_guard.h"
+#include "mesh/importer_frames.h"
 #include "mesh/large_stack.h"
 #include "mesh/ply_check.h"
 #include "mesh/reader_message.h"
@@ -98,29 +99,28 @@ void append_node(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &pa
         append_node(scene, *node.mChildren[c], transform, out, counts, depth + 1);
 }
 
-bool is_collada(const aiScene &scene) {
-    aiString format;
-    return scene.mMetaData && scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
-           std::string(format.C_Str()).find("Collada") != std::string::npos;
-}
-
-TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
+TriangleMesh scene_to_mesh(const aiScene &scene, const FrameFix &fix, const std::string &what) {
     TriangleMesh out;
     Counts counts;
-    aiMatrix4x4 root_parent;
-    if (scene.mRootNode && is_collada(scene) && !scene.mRootNode->mTransformation.IsIdentity()) {
-        // assimp's COLLADA importer puts the file's <unit meter="..."> scale
-        // (and nothing else, with the up axis ignored) into the root node;
-        // undo it so coordinates stay in the file's own units.
-        const aiMatrix4x4 &r = scene.mRootNode->mTransformation;
-        const double unit = std::cbrt(std::abs(static_cast<double>(r.Determinant())));
-        root_parent = r;
-        root_parent.Inverse();
-        out.warnings.push_back("the COLLADA file declares a unit of " + fcg::number_text(unit, 6) +
-                               " m; coordinates are kept in the file's units (multiply by " +
-                               fcg::number_text(unit, 6) + " for metres)");
+    out.warnings = fix.warnings;
+    if (const aiNode *root = scene.mRootNode) {
+        if (fix.drop_root_transform) {
+            // The root as if its transform were the identity: its meshes as
+            // they are, its children under their own transforms.
+            aiNode bare;
+            bare.mNumMeshes = root->mNumMeshes;
+            bare.mMeshes = root->mMeshes;
+            bare.mNumChildren = root->mNumChildren;
+            bare.mChildren = root->mChildren;
+            struct Unborrow {  // aiNode's destructor would free what it borrowed
+                aiNode &n;
+                ~Unborrow() { n.mMeshes = nullptr, n.mNumMeshes = 0, n.mChildren = nullptr, n.mNumChildren = 0; }
+            } unborrow{bare};
+            append_node(scene, bare, aiMatrix4x4(), out, counts, 0);
+        } else {
+            append_node(scene, *root, fix.above_root, out, counts, 0);
+        }
     }
-    if (scene.mRootNode) append_node(scene, *scene.mRootNode, root_parent, out, counts, 0);
     if (out.triangles.empty()) {
         std::string msg = what + " holds no triangles";
         if (counts.points || counts.lines)
@@ -152,6 +152,17 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const std::string &what) {
     if (why.find("No suitable reader") != std::string::npos)
         fail(FCG_E_FORMAT, "the format of " + what + " is not recognised (no mesh reader accepts it)");
     fail(FCG_E_FORMAT, "cannot read " + what + ": " + (why.empty() ? "the file does not parse" : why));
+}
+
+// The scene assimp read, in the file's own coordinates (importer_frames.h).
+TriangleMesh imported_mesh(Assimp::Importer &importer, const aiScene *scene, const std::string &what) {
+    if (!scene) import_failed(importer, what);
+    const FrameFix fix = frame_fix(*scene);
+    if (fix.undo_left_handed) {
+        scene = importer.ApplyPostProcessing(aiProcess_MakeLeftHanded | aiProcess_FlipWindingOrder);
+        if (!scene) import_failed(importer, what);
+    }
+    return scene_to_mesh(*scene, fix, what);
 }
 
 }  // namespace
@@ -194,9 +205,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
     run_with_large_stack([&] {
         Assimp::Importer importer;
         harden_importer(importer, options.allow_risky_formats);
-        const aiScene *scene = importer.ReadFile(path, kImportFlags);
-        if (!scene) import_failed(importer, what);
-        mesh = scene_to_mesh(*scene, what);
+        mesh = imported_mesh(importer, importer.ReadFile(path, kImportFlags), what);
     });
     return mesh;
 }
@@ -214,9 +223,8 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
         Assimp::Importer importer;
         harden_importer(importer, options.allow_risky_formats);
         importer.SetIOHandler(new NoFilesIOSystem);  // the Importer owns it
-        const aiScene *scene = importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str());
-        if (!scene) import_failed(importer, what);
-        mesh = scene_to_mesh(*scene, what);
+        mesh = imported_mesh(importer, importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str()),
+                             what);
     });
     return mesh;
 }

@@ -2,7 +2,7 @@ add_library(fcg_test_support STATIC test_support.cpp)
 target_link_libraries(fcg_test_support PUBLIC fcg fcg_shapes Eigen3::Eigen GTest::gtest)
 
 add_executable(c_api_tests known_shapes_test.cpp validation_test.cpp api_contract_test.cpp score_test.cpp plan_test.cpp mesh_export_test.cpp
-                           progress_test.cpp locale_test.cpp ply_data_test.cpp)
+                           progress_test.cpp locale_test.cpp ply_data_test.cpp file_frames_test.cpp)
 target_link_libraries(c_api_tests PRIVATE fcg_test_support GTest::gtest_main)
 gtest_discover_tests(c_api_tests TEST_PREFIX "c_api." DISCOVERY_TIMEOUT 60)
 

@@ -231,7 +231,7 @@ def test_header_count_bombs_are_refused_before_allocating(tool, tmp_path):
     (tmp_path / "bomb.ply").write_text("ply\nformat ascii 1.0\nelement vertex 200000000\nproperty float x\n"
                                        "property float y\nproperty float z\nend_header\n0 0 0\n")
     r = run(tool, "faces", str(tmp_path / "bomb.ply"))
-    assert r.returncode == 2 and "header claims 200000000 vertex" in r.stderr
+    assert r.returncode == 2 and "ends after 1 of the 200000000 vertex elements its header declares" in r.stderr
 
 
 def test_risky_formats_are_refused_by_default(tool, tmp_path):
