@@ -184,6 +184,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
 
     const std::string ext = file_extension(path);
     refuse_risky(ext, what, options.allow_risky_formats);
+    std::string note;  // a warning about what assimp was told not to do
     {
         char head[4096];
         std::size_t n = 0;
@@ -192,13 +193,15 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
             std::fclose(f);
         }
         check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
-        if (looks_like_ply(head, n))
+        const bool ply = looks_like_ply(head, n), ac3d = n >= 4 && std::memcmp(head, "AC3D", 4) == 0;
+        if (ply || ac3d)
             if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
                 struct Closer {
                     std::FILE *f;
                     ~Closer() { std::fclose(f); }
                 } closer{f};
-                check_ply_file(f, what);
+                if (ply) check_ply_file(f, what);
+                else note = ac3d_subdivision_warning([f] { return std::fgetc(f); });
             }
     }
     TriangleMesh mesh;
@@ -207,6 +210,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
         harden_importer(importer, options.allow_risky_formats);
         mesh = imported_mesh(importer, importer.ReadFile(path, kImportFlags), what);
     });
+    if (!note.empty()) mesh.warnings.push_back(note);
     return mesh;
 }
 
@@ -217,7 +221,13 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
     const std::string ext = file_extension("x." + format_hint);
     refuse_risky(ext, what, options.allow_risky_formats);
     check_header_counts(ext, static_cast<const char *>(data), std::min<std::size_t>(size, 4096), size, what);
-    if (looks_like_ply(static_cast<const char *>(data), size)) check_ply_data(static_cast<const char *>(data), size, what);
+    const char *bytes = static_cast<const char *>(data);
+    if (looks_like_ply(bytes, size)) check_ply_data(bytes, size, what);
+    std::string note;
+    if (size >= 4 && std::memcmp(bytes, "AC3D", 4) == 0) {
+        std::size_t at = 0;
+        note = ac3d_subdivision_warning([&] { return at < size ? static_cast<unsigned char>(bytes[at++]) : -1; });
+    }
     TriangleMesh mesh;
     run_with_large_stack([&] {
         Assimp::Importer importer;
@@ -226,6 +236,7 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
         mesh = imported_mesh(importer, importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str()),
                              what);
     });
+    if (!note.empty()) mesh.warnings.push_back(note);
     return mesh;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 #include <vector>
 
@@ -47,6 +48,10 @@ std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky) {
     importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
     // From memory, SMD's animation list re-reads the buffer once per line.
     importer.SetPropertyBool(AI_CONFIG_IMPORT_SMD_LOAD_ANIMATION_LIST, false);
+    // AC3D's "subdiv N" asks for N Catmull-Clark steps, each 4x the faces
+    // (a 2.7 KB file with subdiv 9 took over 5 GB); the control polygons are
+    // the polyhedron (ac3d_subdivision_warning says so).
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_AC_EVAL_SUBDIVISION, false);
     if (allow_risky) return 0;
     std::vector<Assimp::BaseImporter *> remove;
     for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
@@ -65,6 +70,27 @@ std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky) {
             ++removed;
         }
     return removed;
+}
+
+std::string ac3d_subdivision_warning(const std::function<int()> &next_byte) {
+    unsigned long long objects = 0, deepest = 0;
+    std::string line;
+    for (int c = next_byte();; c = next_byte()) {
+        if (c >= 0 && c != '\n') {
+            if (line.size() < 64) line.push_back(static_cast<char>(c));
+            continue;
+        }
+        std::istringstream l(line);
+        std::string w;
+        unsigned long long n = 0;
+        if (l >> w && w == "subdiv" && l >> n && n > 0) ++objects, deepest = std::max(deepest, n);
+        line.clear();
+        if (c < 0) break;
+    }
+    if (objects == 0) return "";
+    return "the AC3D file asks for Catmull-Clark subdivision (subdiv " + std::to_string(deepest) + " at most, in " +
+           std::to_string(objects) + (objects == 1 ? " object" : " objects") +
+           "); its control polygons are taken as the polyhedron, not subdivided";
 }
 
 void check_header_counts(const std::string &extension, const char *head, std::size_t head_size,

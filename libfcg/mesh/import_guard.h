@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 
 namespace Assimp {
@@ -25,6 +26,10 @@ bool is_risky_extension(const std::string &extension);
 // Configure an importer: properties that avoid known traps, and (unless
 // allow_risky) the risky importers unregistered. Returns the number removed.
 std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky);
+
+// The warning for an AC3D file (its bytes one by one, -1 at the end) whose
+// objects ask for subdivision, which harden_importer turns off; "" if none.
+std::string ac3d_subdivision_warning(const std::function<int()> &next_byte);
 
 // Throws FCG_E_FORMAT when an OFF header (in `head`, the first bytes of the
 // data) claims more elements than `total_size` bytes can hold. (PLY data is

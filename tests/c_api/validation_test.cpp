@@ -353,3 +353,24 @@ TEST(Validation, UnparsableNumberGivesAShortMessage) {
     EXPECT_CONTAINS(r.message, "as a real number");
     EXPECT_LT(r.message.size(), 600u) << r.message;
 }
+
+// AC3D's subdivision is not evaluated (each level is 4x the faces: this
+// file's nine levels took assimp over 5 GB); the control polygons are the
+// polyhedron, and a warning says so.
+TEST(Validation, Ac3dSubdivisionIsNotEvaluated) {
+    std::FILE *f = std::fopen("/usr/share/assimp/models/AC/sample_subdiv.ac", "rb");
+    ASSERT_NE(f, nullptr) << "assimp-testmodels installed? (tools/setup.sh installs it)";
+    std::string text;
+    for (int c; (c = std::fgetc(f)) != EOF;) text.push_back(static_cast<char>(c));
+    std::fclose(f);
+    const std::size_t at = text.find("subdiv 6");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 8, "subdiv 9");
+    fcg_object *obj = nullptr;
+    ASSERT_EQ(fcg_object_load_memory(&obj, text.data(), text.size(), "ac", nullptr), FCG_OK) << fcg_last_error();
+    size_t faces = 0;
+    fcg_object_face_count(&faces, obj);
+    EXPECT_EQ(faces, 14u);  // the control mesh: a 12-sided prism
+    EXPECT_CONTAINS(first_warning(obj), "Catmull-Clark subdivision (subdiv 9 at most, in 1 object)");
+    fcg_object_destroy(obj);
+}
