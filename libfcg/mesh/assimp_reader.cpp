@@ -149,6 +149,11 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const FrameFix &fix, const std:
     // A point cloud fails assimp's validation ("Mesh contains no faces").
     if (why.find("contains no faces") != std::string::npos)
         fail(FCG_E_NO_TRIANGLES, what + " holds no triangles (its meshes have no faces: a point cloud is not a solid)");
+    // An STL of no facets; an OFF of vertices and no faces.
+    if (why.find("contains no vertices") != std::string::npos)
+        fail(FCG_E_NO_TRIANGLES, what + " holds no triangles (its meshes have no vertices)");
+    if (why.find("OFF: There are no valid faces") != std::string::npos)
+        fail(FCG_E_NO_TRIANGLES, what + " holds no triangles (its OFF data has no valid faces)");
     if (why.find("No suitable reader") != std::string::npos)
         fail(FCG_E_FORMAT, "the format of " + what + " is not recognised (no mesh reader accepts it)");
     fail(FCG_E_FORMAT, "cannot read " + what + ": " + (why.empty() ? "the file does not parse" : why));

@@ -11,6 +11,7 @@
 #include "mesh/weld.h"
 #include "polyhedron/face_boundary.h"
 #include "polyhedron/face_merge.h"
+#include "polyhedron/surface_hint.h"
 #include "polyhedron/polygon2d.h"
 
 namespace fcg::polyhedron {
@@ -47,7 +48,8 @@ constexpr double kSmallestSize = 1e-60;
 struct CoordinateSummary {
     double diagonal = 0;
     double largest = 0;
-    bool floats = false;
+    bool floats = false;        // floats, and some use all 24 bits: the rounding is a float's
+    bool float_exact = false;   // every coordinate is a float (as every file's, through assimp)
 };
 CoordinateSummary summarize_coordinates(const mesh::TriangleMesh &m) {
     CoordinateSummary c;
@@ -75,6 +77,7 @@ CoordinateSummary summarize_coordinates(const mesh::TriangleMesh &m) {
         }
     c.diagonal = lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
     c.floats = all_float && full_bits;
+    c.float_exact = all_float;
     return c;
 }
 
@@ -115,7 +118,22 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     P.coordinate_rounding = coords.floats ? kFloatRounding : kDoubleRounding;
 
     const mesh::WeldResult welded = mesh::weld_vertices(input, options.weld_tolerance * diag);
-    mesh::Surface surface = mesh::repair_surface(welded.mesh, diag, options.bodies, P.report.repair);
+    mesh::Surface surface;
+    try {
+        surface = mesh::repair_surface(welded.mesh, diag, options.bodies, P.report.repair);
+    } catch (const Error &e) {
+        if (e.code() != FCG_E_NON_MANIFOLD && e.code() != FCG_E_OPEN_MESH) throw;
+        SurfaceSteps steps;
+        steps.input = &input;
+        steps.welded_vertices = welded.mesh.vertices.size();
+        steps.weld_distance = options.weld_tolerance * diag;
+        steps.weld_tolerance = options.weld_tolerance;
+        steps.diagonal = diag;
+        steps.largest_coordinate = coords.largest;
+        steps.floats = coords.float_exact;
+        steps.degenerate_triangles = P.report.repair.degenerate_triangles;
+        fail(e.code(), e.what() + surface_hint(steps));
+    }
     P.warnings = input.warnings;
     P.warnings.insert(P.warnings.end(), P.report.repair.warnings.begin(), P.report.repair.warnings.end());
     P.volume = surface.volume;

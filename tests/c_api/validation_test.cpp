@@ -104,6 +104,20 @@ TEST(Validation, LinesOnlyObjHasNoTriangles) {
     EXPECT_CONTAINS(r.message, "no triangles");
 }
 
+// Files that parse but hold nothing to grasp: an STL of no facets, an OFF
+// of vertices only (assimp calls these a validation failure or "no valid
+// faces"; status.h's FCG_E_NO_TRIANGLES is what they are).
+TEST(Validation, FilesOfNoFacetsHaveNoTriangles) {
+    TempDir dir;
+    for (const auto &[name, text] : {std::pair<std::string, std::string>{"empty.stl", "solid x\nendsolid x\n"},
+                                     {"vertices.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"}}) {
+        const auto r = load_file(dir.write(name, text));
+        EXPECT_EQ(r.status, FCG_E_NO_TRIANGLES) << name << ": " << r.message;
+        EXPECT_CONTAINS(r.message, "holds no triangles");
+        EXPECT_CONTAINS(r.message, name);
+    }
+}
+
 TEST(Validation, NoTrianglesFromArrays) {
     const auto r = create(Mesh{});
     EXPECT_EQ(r.status, FCG_E_NO_TRIANGLES);
@@ -373,4 +387,35 @@ TEST(Validation, Ac3dSubdivisionIsNotEvaluated) {
     EXPECT_EQ(faces, 14u);  // the control mesh: a 12-sided prism
     EXPECT_CONTAINS(first_warning(obj), "Catmull-Clark subdivision (subdiv 9 at most, in 1 object)");
     fcg_object_destroy(obj);
+}
+
+// A closed mesh that libfcg's own steps break says which step: welding (a
+// plate thinner than the weld distance), the degenerate-triangle floor, or
+// float coordinates far from the origin whose spacing merged corners.
+TEST(Validation, ABrokenSurfaceSaysWhichStepBrokeIt) {
+    Mesh plate = fcg::shapes::box({1, 1, 1e-9}, {0, 0, 0});
+    auto r = create(plate);
+    EXPECT_EQ(r.status, FCG_E_NON_MANIFOLD);
+    EXPECT_CONTAINS(r.message, "welding joined corners closer than");
+    EXPECT_CONTAINS(r.message, "needs a smaller weld_tolerance");
+    fcg_load_options o;
+    fcg_load_options_init(&o, sizeof o);
+    o.weld_tolerance = 0;
+    r = create(fcg::shapes::box({1, 1, 1e-12}, {0, 0, 0}), &o);
+    EXPECT_EQ(r.status, FCG_E_OPEN_MESH);
+    EXPECT_CONTAINS(r.message, "were dropped as degenerate first");
+    // Half-unit cube corners 3e7 from the origin: floats there are 2 apart.
+    std::string obj;
+    for (int k = 0; k < 8; ++k)
+        obj += "v " + std::to_string(30000000 + 0.5 * (k & 1)) + " " + std::to_string(0.5 * ((k >> 1) & 1)) + " " +
+               std::to_string(0.5 * ((k >> 2) & 1)) + "\n";
+    obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+    fcg_object *far = nullptr;
+    const fcg_status st = fcg_object_load_memory(&far, obj.data(), obj.size(), "obj", nullptr);
+    EXPECT_TRUE(st == FCG_E_NON_MANIFOLD || st == FCG_E_OPEN_MESH) << st << " " << fcg_last_error();
+    EXPECT_CONTAINS(std::string(fcg_last_error()), "move the part nearer its file's origin");
+    // A sound mesh gets no such words.
+    r = create(fcg::shapes::box({1, 1, 1}, {0, 0, 0}));
+    EXPECT_EQ(r.status, FCG_OK);
+    fcg_object_destroy(r.obj);
 }

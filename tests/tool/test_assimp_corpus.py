@@ -36,7 +36,8 @@ def outcome(tool, path):
         # Our message is one line naming the file and what is wrong with it.
         # (assimp's bundled OpenDDL parser prints lines of its own to stderr
         # for some OpenGEX files; those come before ours and are tolerated.)
-        if not lines or not lines[-1].startswith("fcg-tool: " + path + ": "):
+        # The path before the message, or in it (most name the file).
+        if not lines or not lines[-1].startswith("fcg-tool: ") or path not in lines[-1]:
             return path, "unclear-error", r.stderr[:300]
         return path, "rejected", lines[-1]
     if r.returncode < 0:
