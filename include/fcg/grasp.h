@@ -47,8 +47,8 @@ typedef struct fcg_plan_options {
                                   (a box's diagonal; does not change with the pose) */
     uint32_t has_center_of_mass; /* 1: use center_of_mass below instead of the volume
                                     centroid; 0 (default): do not. Other values are refused */
-    uint32_t threads;          /* worker threads; 0: all cores. Results do not depend on
-                                  it (a time budget aside) */
+    uint32_t threads;          /* worker threads, at most 4096; 0: all cores. Results do
+                                  not depend on it (a time budget aside) */
     double center_of_mass[3];  /* in the mesh's coordinates; finite and at most 1e6 times
                                   the object's size from its volume centroid */
     double time_budget_s;      /* stop the search after this long; 0: no limit */

@@ -54,7 +54,12 @@ typedef struct fcg_contact_score {
 } fcg_contact_score;
 
 /* Score four contacts given as points (4 x 3 doubles) and inward normals
- * (4 x 3 doubles; normalised by the library, zero normals are refused).
+ * (4 x 3 doubles, any finite non-zero length; normalised by the library,
+ * zero normals are refused). They must point into the object: four outward
+ * normals (what most mesh tools give) mirror the wrench hull through the
+ * origin and get the same verdict and epsilon, as fingers that pull; this
+ * function cannot tell. fcg_score_contacts_on_object takes the object's
+ * inward normals itself.
  * A planned grasp's fcg_grasp.points and .normals (double[4][3]) have this
  * layout: pass them as (const double *)g.points; &g.points[0][0] names one
  * row of 3, and gcc warns (-Wstringop-overread) about reading 12 from it. */
@@ -67,7 +72,8 @@ FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double point
  * Torques are about obj's volume centroid (or, with opts->has_center_of_mass,
  * opts->center_of_mass) and divided by the largest distance from that point
  * to a vertex; opts->torque_scale is not used.
- * out_faces (may be NULL) receives the face id of each point. */
+ * out_faces (may be NULL) receives the face id of each point (on success
+ * only: on failure it is left as it was, as *out is). */
 FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t out_faces[4],
                                                 const fcg_object *obj, const double points[12],
                                                 const fcg_score_options *opts);

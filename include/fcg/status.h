@@ -21,7 +21,7 @@ typedef enum fcg_status {
     FCG_E_IO = 10,                /* file missing, unreadable, or a directory */
     FCG_E_FORMAT = 11,            /* format not recognised, or the file does not parse */
     FCG_E_NO_TRIANGLES = 12,      /* no surface: empty, point cloud, lines only */
-    FCG_E_NON_FINITE = 13,        /* NaN or infinite coordinate */
+    FCG_E_NON_FINITE = 13,        /* NaN or infinite coordinate of a vertex a triangle uses */
     FCG_E_OPEN_MESH = 14,         /* boundary edges: the surface does not enclose a volume */
     FCG_E_NON_MANIFOLD = 15,      /* an edge shared by more than two triangles */
     FCG_E_NON_ORIENTABLE = 16,    /* winding cannot be made consistent */

@@ -30,7 +30,8 @@ LoadSettings read_options(const fcg_load_options *in) {
         FCG_COPY_FIELD(o, in, flags);
     }
     if (o.flags & ~FCG_LOAD_ALLOW_RISKY_FORMATS)
-        fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_load_options.flags has unknown bits set");
+        fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_load_options.flags has unknown bits set (got " +
+                                              std::to_string(o.flags) + "; known: FCG_LOAD_ALLOW_RISKY_FORMATS = 1)");
     fcg::polyhedron::BuildOptions b;
     if (o.bodies == FCG_BODIES_LARGEST) b.bodies = fcg::mesh::BodiesPolicy::kKeepLargest;
     else if (o.bodies == FCG_BODIES_REJECT) b.bodies = fcg::mesh::BodiesPolicy::kReject;

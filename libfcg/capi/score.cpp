@@ -82,8 +82,9 @@ FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double point
         for (int i = 0; i < 4; ++i) {
             contacts[i].point = Eigen::Vector3d(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
             const Eigen::Vector3d n(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
-            // Normalised here; a zero or non-finite normal is refused by the check.
-            contacts[i].normal = n.allFinite() && n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : n;
+            // Normalised here (scaled first: squares of 1e-160 or 1e160 under-
+            // or overflow); a zero or non-finite normal is refused by the check.
+            contacts[i].normal = n.allFinite() && n.stableNorm() > 0 ? Eigen::Vector3d(n.stableNormalized()) : n;
         }
         return score(out, contacts, w);
     });
@@ -108,6 +109,7 @@ FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t
         w.torque_scale = fcg::polyhedron::largest_vertex_distance(poly, w.center);
         const double max_snap = 1e-3 * poly.length_scale;
         std::vector<fcg::verify::Contact> contacts(4);
+        uint32_t faces[4];  // written out only once all four are on the object
         for (int i = 0; i < 4; ++i) {
             const Eigen::Vector3d p(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
             if (!p.allFinite()) fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is not finite");
@@ -119,9 +121,11 @@ FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t
                                                       fcg::number_text(max_snap));
             contacts[i].point = fp.point;
             contacts[i].normal = poly.faces[fp.face].normal;
-            if (out_faces) out_faces[i] = fp.face;
+            faces[i] = fp.face;
         }
-        return score(out, contacts, w);
+        const fcg_status st = score(out, contacts, w);
+        if (out_faces) std::memcpy(out_faces, faces, sizeof faces);
+        return st;
     });
 }
 

@@ -19,6 +19,8 @@ namespace fcg::pipeline {
 
 enum class GraspType : unsigned { kConcurrent = 1, kFlatPencil = 2, kRegulus = 4 };
 constexpr unsigned kAllGraspTypes = 7;
+// More worker threads than this are refused (each is a real thread).
+constexpr unsigned kMaxThreads = 4096;
 
 // What a running search has done so far (PlanOptions::progress).
 struct SearchProgress {
@@ -35,7 +37,7 @@ struct PlanOptions {
     int cone_edges = 8;                   // verification cone edges, 3..64
     double edge_margin = -1;              // absolute; < 0: 2% of the object's diameter about its centroid
     std::optional<Eigen::Vector3d> center_of_mass;  // default: the volume centroid
-    unsigned threads = 0;                 // 0: all cores; results identical for any count
+    unsigned threads = 0;                 // 0: all cores; at most kMaxThreads; results identical for any count
     double time_budget_s = 0;             // 0: none
     uint64_t max_face_sets = 0;           // 0: no cap
     // Called about every progress_interval_s (wall clock, > 0 when set) while face

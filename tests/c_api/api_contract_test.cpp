@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <functional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -454,6 +456,38 @@ TEST(ApiContract, FlagAndCountFieldsAreCheckedWithTheCallersValue) {
     EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT);
     EXPECT_CONTAINS(fcg_last_error(), "fcg_plan_options.use_symmetry is 2: it must be 0 or 1");
     po.use_symmetry = 1;
+    // Every refused number is named in the message (ABI.md).
+    struct Bad {
+        std::function<void(fcg_plan_options &)> set;
+        std::string says;
+    };
+    const Bad bad[] = {
+        {[](fcg_plan_options &o) { o.max_face_sets_returned = 0; }, "max_face_sets_returned must be >= 1 (got 0)"},
+        {[](fcg_plan_options &o) { o.threads = 4097; }, "threads must be at most 4096 (0: all cores; got 4097)"},
+        {[](fcg_plan_options &o) { o.threads = 0xFFFFFFFFu; }, "got 4294967295)"},
+        {[](fcg_plan_options &o) { o.edge_margin = NAN; }, "edge_margin must be finite (< 0 selects the default; got nan)"},
+        {[](fcg_plan_options &o) { o.time_budget_s = -1; }, "time_budget_s must be finite and >= 0 (0: no budget; got -1)"},
+        {[](fcg_plan_options &o) { o.time_budget_s = INFINITY; }, "(0: no budget; got inf)"},
+        {[](fcg_plan_options &o) { o.has_center_of_mass = 1, o.center_of_mass[2] = NAN; },
+         "center_of_mass must be finite (got (0, 0, nan))"},
+    };
+    for (const Bad &b : bad) {
+        fcg_plan_options o = plan_options(0.5);
+        b.set(o);
+        EXPECT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_E_INVALID_ARGUMENT) << b.says;
+        EXPECT_CONTAINS(fcg_last_error(), b.says);
+    }
+    po.threads = 4096;  // the most, accepted
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_OK) << fcg_last_error();
+    fcg_plan_result_destroy(r);
+    po.threads = 0;
+    fcg_load_options lo;
+    fcg_load_options_init(&lo, sizeof lo);
+    lo.flags = 6;
+    fcg_status refused = FCG_OK;
+    EXPECT_EQ(fcg::test::from_mesh(fcg::shapes::cube(1), &refused, &lo), nullptr);
+    EXPECT_EQ(refused, FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "fcg_load_options.flags has unknown bits set (got 6;");
     for (uint32_t edges : {2u, 65u, 70000u, 0xFFFFFFFFu}) {
         po.cone_edges = edges;
         EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT) << edges;

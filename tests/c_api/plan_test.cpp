@@ -109,7 +109,7 @@ TEST(Plan, ThreadsThatCannotStartLeaveTheResultUnchanged) {
 
     fcg::test::ThreadCap cap;
     const std::string report = fcg::test::in_child_with_few_threads(4, cap, [&] {
-        const PlanOutcome got = plan(obj, 100000);
+        const PlanOutcome got = plan(obj, 4096);  // the most fcg_plan_options.threads takes
         std::string r = std::to_string(got.status) + " " + fcg_last_error() + "\n";
         r.append(reinterpret_cast<const char *>(got.counts), sizeof got.counts);
         r.append(reinterpret_cast<const char *>(got.grasps.data()), got.grasps.size() * sizeof(fcg_grasp));

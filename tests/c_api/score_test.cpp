@@ -62,6 +62,25 @@ TEST(Score, NormalsAreNormalised) {
     EXPECT_NEAR(a.epsilon, b.epsilon, 1e-12);
 }
 
+// Any finite non-zero length will do: 1e-200 and 1e200 times the normals
+// score as the unit ones (their squares under- and overflow).
+TEST(Score, NormalsOfAnyFiniteLengthAreNormalised) {
+    double p[12], n[12], scaled[12];
+    tetra_contacts(p, n);
+    fcg_contact_score unit{};
+    unit.struct_size = sizeof unit;
+    const auto o = options(0.25);
+    ASSERT_EQ(fcg_score_contacts(&unit, p, n, &o), FCG_OK);
+    for (double f : {1e-300, 1e-200, 1e-160, 1e-3, 1e3, 1e155, 1e200, 1e300}) {
+        for (int k = 0; k < 12; ++k) scaled[k] = n[k] * f;
+        fcg_contact_score s{};
+        s.struct_size = sizeof s;
+        ASSERT_EQ(fcg_score_contacts(&s, p, scaled, &o), FCG_OK) << f << ": " << fcg_last_error();
+        EXPECT_EQ(s.force_closure, unit.force_closure) << f;
+        EXPECT_NEAR(s.epsilon, unit.epsilon, 1e-12) << f;
+    }
+}
+
 TEST(Score, OnObjectSnapsPointsToFaces) {
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::tetrahedron(2 * std::sqrt(2.0)));
     ASSERT_NE(obj, nullptr);
