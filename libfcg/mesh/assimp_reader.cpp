@@ -143,7 +143,12 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const FrameFix &fix, const std:
     return out;
 }
 
-[[noreturn]] void import_failed(const Assimp::Importer &importer, const std::string &what) {
+// What the data showed before assimp read it, for messages.
+struct DataFacts {
+    std::string stl_size;  // binary_stl_size_note
+};
+
+[[noreturn]] void import_failed(const Assimp::Importer &importer, const std::string &what, const DataFacts &facts) {
     std::string why = shortened_reader_message(importer.GetErrorString());
     while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
     // A point cloud fails assimp's validation ("Mesh contains no faces").
@@ -156,16 +161,21 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const FrameFix &fix, const std:
         fail(FCG_E_NO_TRIANGLES, what + " holds no triangles (its OFF data has no valid faces)");
     if (why.find("No suitable reader") != std::string::npos)
         fail(FCG_E_FORMAT, "the format of " + what + " is not recognised (no mesh reader accepts it)");
+    if (why.find("STL storage representation") != std::string::npos && !facts.stl_size.empty()) {
+        if (why.back() == '.') why.pop_back();
+        why += facts.stl_size;
+    }
     fail(FCG_E_FORMAT, "cannot read " + what + ": " + (why.empty() ? "the file does not parse" : why));
 }
 
 // The scene assimp read, in the file's own coordinates (importer_frames.h).
-TriangleMesh imported_mesh(Assimp::Importer &importer, const aiScene *scene, const std::string &what) {
-    if (!scene) import_failed(importer, what);
+TriangleMesh imported_mesh(Assimp::Importer &importer, const aiScene *scene, const std::string &what,
+                           const DataFacts &facts) {
+    if (!scene) import_failed(importer, what, facts);
     const FrameFix fix = frame_fix(*scene);
     if (fix.undo_left_handed) {
         scene = importer.ApplyPostProcessing(aiProcess_MakeLeftHanded | aiProcess_FlipWindingOrder);
-        if (!scene) import_failed(importer, what);
+        if (!scene) import_failed(importer, what, facts);
     }
     return scene_to_mesh(*scene, fix, what);
 }
@@ -190,6 +200,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
     const std::string ext = file_extension(path);
     refuse_risky(ext, what, options.allow_risky_formats);
     std::string note;  // a warning about what assimp was told not to do
+    DataFacts facts;
     {
         char head[4096];
         std::size_t n = 0;
@@ -198,6 +209,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
             std::fclose(f);
         }
         check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
+        facts.stl_size = binary_stl_size_note(head, n, static_cast<std::size_t>(st.st_size));
         const bool ply = looks_like_ply(head, n), ac3d = n >= 4 && std::memcmp(head, "AC3D", 4) == 0;
         if (ply || ac3d)
             if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
@@ -213,7 +225,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
     run_with_large_stack([&] {
         Assimp::Importer importer;
         harden_importer(importer, options.allow_risky_formats);
-        mesh = imported_mesh(importer, importer.ReadFile(path, kImportFlags), what);
+        mesh = imported_mesh(importer, importer.ReadFile(path, kImportFlags), what, facts);
     });
     if (!note.empty()) mesh.warnings.push_back(note);
     return mesh;
@@ -228,6 +240,8 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
     check_header_counts(ext, static_cast<const char *>(data), std::min<std::size_t>(size, 4096), size, what);
     const char *bytes = static_cast<const char *>(data);
     if (looks_like_ply(bytes, size)) check_ply_data(bytes, size, what);
+    DataFacts facts;
+    facts.stl_size = binary_stl_size_note(bytes, size, size);
     std::string note;
     if (size >= 4 && std::memcmp(bytes, "AC3D", 4) == 0) {
         std::size_t at = 0;
@@ -239,7 +253,7 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
         harden_importer(importer, options.allow_risky_formats);
         importer.SetIOHandler(new NoFilesIOSystem);  // the Importer owns it
         mesh = imported_mesh(importer, importer.ReadFileFromMemory(data, size, kImportFlags, format_hint.c_str()),
-                             what);
+                             what, facts);
     });
     if (!note.empty()) mesh.warnings.push_back(note);
     return mesh;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdlib>
 #include <functional>
 #include <sstream>
@@ -91,6 +92,17 @@ std::string ac3d_subdivision_warning(const std::function<int()> &next_byte) {
     return "the AC3D file asks for Catmull-Clark subdivision (subdiv " + std::to_string(deepest) + " at most, in " +
            std::to_string(objects) + (objects == 1 ? " object" : " objects") +
            "); its control polygons are taken as the polyhedron, not subdivided";
+}
+
+std::string binary_stl_size_note(const char *head, std::size_t head_size, std::size_t total_size) {
+    if (head_size < 84) return "";
+    uint32_t count = 0;  // little-endian, after the 80-byte header
+    for (int k = 3; k >= 0; --k) count = (count << 8) | static_cast<unsigned char>(head[80 + k]);
+    const unsigned long long expected = 84ull + 50ull * count;
+    if (expected == total_size) return "";
+    return "; read as a binary STL, its header claims " + std::to_string(count) + " triangles (84 + 50 x " +
+           std::to_string(count) + " = " + std::to_string(expected) + " bytes) but it holds " +
+           std::to_string(total_size) + " bytes: a truncated or corrupt file (an ASCII STL starts with \"solid\")";
 }
 
 void check_header_counts(const std::string &extension, const char *head, std::size_t head_size,

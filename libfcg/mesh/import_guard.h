@@ -31,6 +31,10 @@ std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky);
 // objects ask for subdivision, which harden_importer turns off; "" if none.
 std::string ac3d_subdivision_warning(const std::function<int()> &next_byte);
 
+// Why data that is no ASCII STL is no binary STL either ("; ..."): its
+// triangle count against its size. "" when they agree or it is too short.
+std::string binary_stl_size_note(const char *head, std::size_t head_size, std::size_t total_size);
+
 // Throws FCG_E_FORMAT when an OFF header (in `head`, the first bytes of the
 // data) claims more elements than `total_size` bytes can hold. (PLY data is
 // walked whole: ply_check.h.)

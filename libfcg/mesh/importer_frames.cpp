@@ -62,6 +62,16 @@ FrameFix frame_fix(const aiScene &scene) {
     } else if (named(format, {"Direct3D XFile Importer", "BlitzBasic 3D Importer", "LightWave/Modo Object Importer",
                               "LightWave Scene Importer", "Unreal Mesh Importer"})) {
         fix.undo_left_handed = true;
+    } else if (format == "Autodesk FBX Importer") {
+        // Vertices stay in the file's units (aiProcess_GlobalScale is not
+        // asked for); its unit is named as COLLADA's is. UnitScaleFactor is
+        // centimetres per unit.
+        float cm = 1;
+        if (scene.mMetaData && scene.mMetaData->Get("UnitScaleFactor", cm) && std::isfinite(cm) && cm > 0 &&
+            std::abs(cm - 1) > 1e-6)
+            fix.warnings.push_back("the FBX file declares a unit of " + fcg::number_text(cm, 6) +
+                                   " cm; coordinates are kept in the file's units (multiply by " +
+                                   fcg::number_text(cm / 100.0, 6) + " for metres)");
     } else if (format == "Industry Foundation Classes (IFC) Importer") {
         fix.warnings.push_back("assimp's IFC importer turns the model (z up to y up), scales it to metres and "
                                "places it by the file's world coordinate system: coordinates are as it gives them, "

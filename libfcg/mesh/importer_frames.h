@@ -13,7 +13,8 @@
 //     undoes it;
 //   - IFC turns, scales and places the model: said in a warning, not undone.
 // FBX keeps the file's numbers as long as aiProcess_GlobalScale is not
-// asked for (it is not); AMF, 3MF and OpenGEX ignore their unit attributes.
+// asked for (it is not); its UnitScaleFactor is named in a warning. AMF, 3MF
+// and OpenGEX ignore their unit attributes (and so does libfcg).
 #pragma once
 
 #include <string>

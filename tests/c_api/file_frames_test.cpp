@@ -116,3 +116,28 @@ TEST(FileFrames, ThreeDsMatchesItsXglExport) {
 }
 
 }  // namespace
+
+namespace {
+
+// FBX keeps the file's numbers; the unit it declares (UnitScaleFactor, in
+// centimetres) is named, as COLLADA's <unit> is.
+TEST(FileFrames, FbxUnitIsNamed) {
+    fcg_object *obj = nullptr;
+    ASSERT_EQ(fcg_object_load_file(&obj, "/usr/share/assimp/models/FBX/box.fbx", nullptr), FCG_OK)
+        << fcg_last_error() << " (assimp-testmodels installed? tools/setup.sh installs it)";
+    size_t n = 0;
+    fcg_object_warning_count(&n, obj);
+    std::string all;
+    for (size_t i = 0; i < n; ++i) {
+        const char *w = "";
+        fcg_object_warning(&w, obj, i);
+        all += std::string(w) + "\n";
+    }
+    EXPECT_NE(all.find("the FBX file declares a unit of 100 cm; coordinates are kept in the file's units "
+                       "(multiply by 1 for metres)"),
+              std::string::npos)
+        << all;
+    fcg_object_destroy(obj);
+}
+
+}  // namespace

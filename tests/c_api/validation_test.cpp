@@ -419,3 +419,25 @@ TEST(Validation, ABrokenSurfaceSaysWhichStepBrokeIt) {
     EXPECT_EQ(r.status, FCG_OK);
     fcg_object_destroy(r.obj);
 }
+
+// A binary STL whose triangle count disagrees with its size: assimp says
+// only that it cannot tell the storage; the message adds the arithmetic.
+TEST(Validation, BinaryStlOfTheWrongSizeSaysByHowMuch) {
+    TempDir dir;
+    std::string tri(50, '\0');
+    for (const auto &[count, trailing] : {std::pair<uint32_t, size_t>{100, 0}, {12, 1000}, {0, 50}}) {
+        std::string stl(80, 'x');
+        for (int k = 0; k < 4; ++k) stl.push_back(static_cast<char>((count >> (8 * k)) & 0xFF));
+        for (int t = 0; t < 12; ++t) stl += tri;
+        stl += std::string(trailing, '\0');
+        const auto r = load_file(dir.write("bad.stl", stl));
+        EXPECT_EQ(r.status, FCG_E_FORMAT);
+        const std::string says = "its header claims " + std::to_string(count) + " triangles (84 + 50 x " +
+                                 std::to_string(count) + " = " + std::to_string(84 + 50 * count) +
+                                 " bytes) but it holds " + std::to_string(stl.size()) + " bytes";
+        EXPECT_CONTAINS(r.message, says);
+        fcg_object *obj = nullptr;
+        EXPECT_EQ(fcg_object_load_memory(&obj, stl.data(), stl.size(), "stl", nullptr), FCG_E_FORMAT);
+        EXPECT_CONTAINS(std::string(fcg_last_error()), says);
+    }
+}
