@@ -13,6 +13,8 @@ namespace {
     fail(FCG_E_INVALID_ARGUMENT, "wrench-space test: " + message);
 }
 
+constexpr double kMaxLeverArm = 1e8;
+
 std::string contact_name(std::size_t i) { return "contact " + std::to_string(i); }
 
 }  // namespace
@@ -37,6 +39,14 @@ void validate(const std::vector<Contact> &contacts, const WrenchOptions &options
         const double len = c.normal.norm();
         if (std::abs(len - 1.0) > kNormalUnitSlack)
             bad(contact_name(i) + ": normal must be unit length (got length " + number_text(len) + ")");
+        // Torques of such arms swamp the forces past what a hull in
+        // doubles resolves (epsilon came out 0 instead of an error).
+        const double arm = ((c.point - options.center) / options.torque_scale).norm();
+        if (!(arm <= kMaxLeverArm))
+            bad(contact_name(i) + ": its distance from the centre of mass is " + number_text(arm) +
+                " torque_scales (at most " + number_text(kMaxLeverArm) +
+                "): give a torque_scale near the object's size, e.g. the largest distance from the centre to a "
+                "vertex");
     }
 }
 

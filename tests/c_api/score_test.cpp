@@ -230,6 +230,17 @@ TEST(Score, BadInput) {
     EXPECT_EQ(fcg_score_contacts(&s, p, n, &o), FCG_E_INVALID_ARGUMENT);
     EXPECT_EQ(fcg_score_contacts(&s, nullptr, n, &o), FCG_E_INVALID_ARGUMENT);
     EXPECT_EQ(fcg_score_contacts(&s, p, n, nullptr), FCG_E_INVALID_ARGUMENT);
+    // Lever arms of more than 1e8 torque scales (or none finite) are refused, not scored 0.
+    tetra_contacts(p, n);
+    for (const auto &[scale, centre] : {std::pair<double, double>{1e-300, 0}, {1e-9, 0}, {1, 1e300}, {1, 1e9}}) {
+        o.torque_scale = scale;
+        o.center_of_mass[0] = centre;
+        EXPECT_EQ(fcg_score_contacts(&s, p, n, &o), FCG_E_INVALID_ARGUMENT) << scale << " " << centre;
+        EXPECT_CONTAINS(fcg_last_error(), "torque_scales (at most 100000000)");
+    }
+    o.torque_scale = 1e-3;  // arms of ~600: fine
+    o.center_of_mass[0] = 0;
+    EXPECT_EQ(fcg_score_contacts(&s, p, n, &o), FCG_OK) << fcg_last_error();
 }
 
 }  // namespace
