@@ -106,6 +106,9 @@ def test_coplanar_angle_merges_a_bent_side_and_check_loads_it_the_same_way(tool,
     assert face_count("--coplanar-angle", "0.5") == 9
     assert face_count("--coplanar-angle", "0.2", "--coplanar-distance", "3e-3") == 9
     assert face_count("--coplanar-angle", "0.5", "--coplanar-distance", "3e-3") == 6
+    load = json.loads(run(tool, "faces", "--json", mesh, "--weld-tolerance", "0", "--one-body").stdout)["load"]
+    assert load == {"coplanar_angle_rad": 1e-3, "coplanar_distance": 1e-6, "weld_tolerance": 0, "bodies": "one",
+                    "allow_risky_formats": False}
     doc = grasp_json(tool, mesh, "--coplanar-angle", "0.5", "--coplanar-distance", "3e-3")
     assert doc["faces"] == 6
     assert abs(doc["load"]["coplanar_angle_rad"] - math.radians(0.5)) < 1e-15

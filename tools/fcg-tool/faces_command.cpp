@@ -41,7 +41,7 @@ Summary summary(const fcg_object *obj) {
     return m;
 }
 
-void print_json(const ObjectSource &src) {
+void print_json(const ObjectSource &src, const fcg_load_options &load) {
     const fcg_object *obj = src.object;
     const Summary m = summary(obj);
     const auto &rep = m.rep;
@@ -52,6 +52,8 @@ void print_json(const ObjectSource &src) {
     j.begin_object();
     j.key("fcg_version").value(fcg_version_string());
     j.key("mesh").value(src.name);
+    j.key("load");
+    write_load_object(j, load);
     j.key("triangles").value(static_cast<uint64_t>(rep.input_triangles));
     j.key("faces").value(static_cast<uint64_t>(nf));
     j.key("volume").value(volume);
@@ -177,7 +179,7 @@ int faces_command(const std::vector<std::string> &args) {
         fcg_object_destroy(src.object);
         return kExitBadInput;
     }
-    if (json) print_json(src);
+    if (json) print_json(src, load.options);
     else print_human(src);
     fcg_object_destroy(src.object);
     return kExitOk;
