@@ -26,7 +26,10 @@ typedef struct fcg_score_options {
     double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
     double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0)
                                    (fcg_score_contacts_on_object: see has_center_of_mass) */
-    double torque_scale;        /* > 0: torques are divided by it (a length); default 1 */
+    double torque_scale;        /* > 0: torques are divided by it (a length); default 1.
+                                   A contact farther than 1e8 torque scales from the
+                                   centre is refused: give a length near the object's
+                                   size (e.g. in nm or um units, not 1) */
     uint32_t has_center_of_mass; /* fcg_score_contacts_on_object only: 1: torques about
                                     center_of_mass (finite, at most 1e6 times the object's
                                     size from its volume centroid), divided by the largest

@@ -103,6 +103,7 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const FrameFix &fix, const std:
     TriangleMesh out;
     Counts counts;
     out.warnings = fix.warnings;
+    out.read_as_floats = true;
     if (const aiNode *root = scene.mRootNode) {
         if (fix.drop_root_transform) {
             // The root as if its transform were the identity: its meshes as
@@ -211,15 +212,16 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
         check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
         facts.stl_size = binary_stl_size_note(head, n, static_cast<std::size_t>(st.st_size));
         const bool ply = looks_like_ply(head, n), ac3d = n >= 4 && std::memcmp(head, "AC3D", 4) == 0;
-        if (ply || ac3d)
-            if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
-                struct Closer {
-                    std::FILE *f;
-                    ~Closer() { std::fclose(f); }
-                } closer{f};
-                if (ply) check_ply_file(f, what);
-                else note = ac3d_subdivision_warning([f] { return std::fgetc(f); });
-            }
+        if (ply || ac3d) {
+            std::FILE *f = std::fopen(path.c_str(), "rb");
+            if (!f) fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
+            struct Closer {
+                std::FILE *f;
+                ~Closer() { std::fclose(f); }
+            } closer{f};
+            if (ply) check_ply_file(f, what);
+            else note = ac3d_subdivision_warning([f] { return std::fgetc(f); });
+        }
     }
     TriangleMesh mesh;
     run_with_large_stack([&] {

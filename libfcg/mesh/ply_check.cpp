@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -28,11 +29,16 @@ public:
     }
     // The next byte, or -1 at the end.
     int get() {
+        const int c = peek();
+        if (c >= 0) ++pos_, ++at_;
+        return c;
+    }
+    // The next byte, left to read (-1 at the end).
+    int peek() {
         if (pos_ >= size_) return -1;
-        if (!file_) return static_cast<unsigned char>(mem_[pos_++]);
+        if (!file_) return static_cast<unsigned char>(mem_[pos_]);
         if (at_ == got_ && !fill()) return -1;
-        ++pos_;
-        return static_cast<unsigned char>(buf_[at_++]);
+        return static_cast<unsigned char>(buf_[at_]);
     }
     // Skip n bytes; false when fewer are left.
     bool skip(uint64_t n) {
@@ -48,8 +54,25 @@ public:
                 at_ = got_ = 0;
                 if (std::fseek(file_, static_cast<long>(pos_), SEEK_SET) != 0) pos_ = size_;
             }
+        } else {
+            at_ += n;
         }
-        return pos_ <= size_;
+        return true;
+    }
+    // One line (ended by \n, \r\n or a lone \r, as assimp's reader takes
+    // them), at most `limit` bytes kept; false at the end with nothing read.
+    bool line(std::string &out, std::size_t limit, std::size_t *bytes = nullptr) {
+        out.clear();
+        std::size_t n = 0;
+        int c = get();
+        if (c < 0) return false;
+        for (; c >= 0 && c != '\n' && c != '\r'; c = get()) {
+            if (out.size() < limit) out.push_back(static_cast<char>(c));
+            ++n;
+        }
+        if (c == '\r' && peek() == '\n') get();
+        if (bytes) *bytes = n + 1;
+        return true;
     }
 
 private:
@@ -68,7 +91,7 @@ private:
 
 struct Property {
     bool list = false;
-    int size = 0;        // a scalar's bytes, or a list item's
+    int size = 0;        // a scalar's bytes, or a list item's (0: a type PLY does not define)
     int count_size = 0;  // a list's length's bytes
     bool count_signed = false;
 };
@@ -86,7 +109,7 @@ int type_size(const std::string &t) {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
-    if (t == "double" || t == "float64") return 8;
+    if (t == "double" || t == "float64" || t == "int64" || t == "uint64") return 8;
     return 0;
 }
 
@@ -104,22 +127,18 @@ Header read_header(Bytes &in, const std::string &what) {
     std::size_t read = 0;
     for (bool first = true;; first = false) {
         std::string line;
-        int c;
-        while ((c = in.get()) >= 0 && c != '\n') {
-            if (++read > kMaxHeaderBytes)
-                bad("its PLY header does not end (no end_header line in its first " +
-                    std::to_string(kMaxHeaderBytes) + " bytes)");
-            line.push_back(static_cast<char>(c));
-        }
-        ++read;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (c < 0 && line.empty()) bad("its PLY header does not end (the file ends before an end_header line)");
+        std::size_t bytes = 0;
+        if (!in.line(line, kMaxHeaderBytes, &bytes))
+            bad("its PLY header does not end (the file ends before an end_header line)");
+        read += bytes;
+        if (read > kMaxHeaderBytes)
+            bad("its PLY header does not end (no end_header line in its first " + std::to_string(kMaxHeaderBytes) +
+                " bytes)");
         std::istringstream l(line);
         std::string w;
         l >> w;
         if (first) continue;  // "ply", checked by looks_like_ply
         if (w == "end_header") break;
-        if (c < 0) bad("its PLY header does not end (the file ends before an end_header line)");
         if (w == "format") {
             std::string f;
             l >> f;
@@ -146,33 +165,39 @@ Header read_header(Bytes &in, const std::string &what) {
                 l >> count_type >> item_type;
                 p.list = true;
                 p.count_size = is_integer_type(count_type) ? type_size(count_type) : 0;
-                p.count_signed = count_type[0] != 'u';
+                p.count_signed = !count_type.empty() && count_type[0] != 'u';
                 p.size = type_size(item_type);
-                if (p.count_size == 0 || p.size == 0)
-                    bad("its PLY header has a list property of types '" + count_type + "' and '" + item_type +
+                if (p.count_size == 0)
+                    bad("its PLY header has a list property whose length type is '" + count_type +
                         "' (a list's length must be an integer type)");
             } else {
                 p.size = type_size(t);
-                if (p.size == 0) bad("its PLY header has a property of unknown type '" + t + "'");
             }
             h.elements.back().properties.push_back(p);
         }
         // comment, obj_info and blank lines: nothing to check
     }
     if (!have_format) bad("its PLY header has no format line");
+    if (h.format != Format::kAscii)
+        for (const Element &e : h.elements)
+            for (const Property &p : e.properties)
+                if (p.size == 0)
+                    bad("its binary PLY header has a property of a type PLY does not define in element '" + e.name +
+                        "' (its size is unknown)");
     return h;
 }
 
-// The next whitespace-separated token of ASCII data ("" at the end).
-std::string token(Bytes &in) {
-    int c;
-    while ((c = in.get()) == ' ' || c == '\t' || c == '\r' || c == '\n') {}
-    std::string t;
-    while (c >= 0 && c != ' ' && c != '\t' && c != '\r' && c != '\n') {
-        if (t.size() < 64) t.push_back(static_cast<char>(c));
-        c = in.get();
+// Whitespace-separated words of an ASCII data line.
+std::vector<std::string> words(const std::string &line) {
+    std::vector<std::string> w;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        if (i > start) w.push_back(line.substr(start, i - start));
     }
-    return t;
+    return w;
 }
 
 // A list's length in binary data, as its count type and byte order say.
@@ -190,6 +215,35 @@ bool binary_count(Bytes &in, const Property &p, bool big, uint64_t &n) {
     return true;
 }
 
+// One element instance of ASCII data, as assimp reads it: one line (blank
+// and comment lines are skipped) holding at least the values the properties
+// ask for; more are ignored.
+bool ascii_instance(Bytes &in, const Element &e, uint64_t i, const std::string &what) {
+    std::string line;
+    std::vector<std::string> w;
+    do {
+        if (!in.line(line, 1 << 20)) return false;
+        w = words(line);
+    } while (w.empty() || w[0] == "comment");
+    std::size_t at = 0;
+    for (const Property &p : e.properties) {
+        if (at >= w.size()) return false;
+        if (!p.list) {
+            ++at;
+            continue;
+        }
+        uint64_t n = 0;
+        const std::string &t = w[at++];
+        const auto r = std::from_chars(t.data(), t.data() + t.size(), n);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+            fail(FCG_E_FORMAT, "cannot read " + what + ": " + e.name + " " + std::to_string(i) +
+                                   " of its PLY data has a list length '" + t.substr(0, 32) + "' that is not a count");
+        if (n > w.size() - at) return false;
+        at += static_cast<std::size_t>(n);
+    }
+    return true;
+}
+
 void walk(Bytes &in, const std::string &what) {
     const Header h = read_header(in, what);
     std::string declared;
@@ -199,27 +253,19 @@ void walk(Bytes &in, const std::string &what) {
         if (e.properties.empty()) continue;  // takes no bytes, however many
         for (uint64_t i = 0; i < e.count; ++i) {
             bool ok = true;
-            for (const Property &p : e.properties) {
-                if (h.format == Format::kAscii) {
-                    const std::string t = token(in);
-                    ok = !t.empty();
-                    if (ok && p.list) {
+            if (h.format == Format::kAscii) {
+                ok = ascii_instance(in, e, i, what);
+            } else {
+                for (const Property &p : e.properties) {
+                    if (p.list) {
                         uint64_t n = 0;
-                        const auto r = std::from_chars(t.data(), t.data() + t.size(), n);
-                        if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-                            fail(FCG_E_FORMAT, "cannot read " + what + ": " + e.name + " " + std::to_string(i) +
-                                                   " of its PLY data has a list length '" + t +
-                                                   "' that is not a count");
-                        for (uint64_t k = 0; k < n && ok; ++k) ok = !token(in).empty();
+                        ok = binary_count(in, p, h.format == Format::kBig, n) &&
+                             (n <= UINT64_MAX / static_cast<uint64_t>(p.size)) && in.skip(n * p.size);
+                    } else {
+                        ok = in.skip(static_cast<uint64_t>(p.size));
                     }
-                } else if (p.list) {
-                    uint64_t n = 0;
-                    ok = binary_count(in, p, h.format == Format::kBig, n) &&
-                         (n <= UINT64_MAX / static_cast<uint64_t>(p.size)) && in.skip(n * p.size);
-                } else {
-                    ok = in.skip(static_cast<uint64_t>(p.size));
+                    if (!ok) break;
                 }
-                if (!ok) break;
             }
             if (!ok)
                 fail(FCG_E_FORMAT, "cannot read " + what + ": its PLY data ends after " + std::to_string(i) +
@@ -233,7 +279,10 @@ void walk(Bytes &in, const std::string &what) {
 }  // namespace
 
 bool looks_like_ply(const char *head, std::size_t n) {
-    return n >= 4 && std::memcmp(head, "ply", 3) == 0 && (head[3] == '\n' || (head[3] == '\r' && n >= 5 && head[4] == '\n'));
+    // As assimp's PLY reader takes it: "ply" in any case, whatever follows.
+    return n >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
+           std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
+           std::tolower(static_cast<unsigned char>(head[2])) == 'y';
 }
 
 void check_ply_data(const char *data, std::size_t size, const std::string &what) {

@@ -5,6 +5,9 @@
 // list "not manifold". Here every element the header declares is walked,
 // property by property (lists by their counts), so such a file is refused
 // with what is missing, and assimp only sees PLY data that is complete.
+// ASCII data is taken as assimp's reader takes it: one line per element
+// (\n, \r\n or a lone \r), blank and comment lines skipped, values beyond
+// those declared ignored, types PLY does not define counted as one value.
 #pragma once
 
 #include <cstddef>
@@ -13,8 +16,8 @@
 
 namespace fcg::mesh {
 
-// True when `head` (the first bytes of some data) starts like a PLY file
-// ("ply" and a line end), whatever the file's name says.
+// True when `head` (the first bytes of some data) starts as assimp takes a
+// PLY file to ("ply" in any case), whatever the file's name says.
 bool looks_like_ply(const char *head, std::size_t head_size);
 
 // Throw FCG_E_FORMAT, naming `what`, unless the PLY data holds every

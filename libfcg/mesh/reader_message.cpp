@@ -4,10 +4,23 @@ namespace fcg::mesh {
 
 namespace {
 
+// The first n bytes of s, fewer if that would split a UTF-8 character.
+std::string head(const std::string &s, std::size_t n) {
+    if (n >= s.size()) return s;
+    while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+    return s.substr(0, n);
+}
+
+// The bytes of s from about `from` on, starting at a character.
+std::string tail(const std::string &s, std::size_t from) {
+    while (from < s.size() && (static_cast<unsigned char>(s[from]) & 0xC0) == 0x80) ++from;
+    return s.substr(from);
+}
+
 // Cut one quoted run: keep its first characters and say how long it was.
 std::string cut_quote(const std::string &quoted) {
     if (quoted.size() <= kMaxQuoted) return quoted;
-    return quoted.substr(0, kMaxQuoted / 2) + "... (" + std::to_string(quoted.size()) + " characters)";
+    return head(quoted, kMaxQuoted / 2) + "... (" + std::to_string(quoted.size()) + " characters)";
 }
 
 }  // namespace
@@ -23,8 +36,8 @@ std::string shortened_reader_message(const std::string &why) {
     if (open != std::string::npos && close > open + 1)
         out = why.substr(0, open + 1) + cut_quote(why.substr(open + 1, close - open - 1)) + why.substr(close);
     if (out.size() <= kMaxMessage) return out;
-    const std::size_t tail = kMaxMessage / 4;
-    return out.substr(0, kMaxMessage - tail - 5) + " ... " + out.substr(out.size() - tail);
+    const std::size_t end = kMaxMessage / 4;
+    return head(out, kMaxMessage - end - 5) + " ... " + tail(out, out.size() - end);
 }
 
 }  // namespace fcg::mesh

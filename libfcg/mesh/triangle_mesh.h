@@ -19,6 +19,7 @@ struct TriangleMesh {
     std::vector<Eigen::Vector3d> vertices;
     std::vector<Triangle> triangles;
     std::vector<std::string> warnings;  // what the reader noticed (units, ...)
+    bool read_as_floats = false;        // came through assimp, which stores 32-bit floats
 };
 
 }  // namespace fcg::mesh

@@ -124,13 +124,20 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     } catch (const Error &e) {
         if (e.code() != FCG_E_NON_MANIFOLD && e.code() != FCG_E_OPEN_MESH) throw;
         SurfaceSteps steps;
-        steps.input = &input;
-        steps.welded_vertices = welded.mesh.vertices.size();
+        if (options.weld_tolerance > 0) {
+            // Did welding do it? The same check on the mesh unwelded.
+            try {
+                mesh::RepairReport scratch;
+                mesh::repair_surface(mesh::weld_vertices(input, 0).mesh, diag, options.bodies, scratch);
+                steps.weld_broke_it = true;
+            } catch (const Error &) {
+            }
+        }
         steps.weld_distance = options.weld_tolerance * diag;
         steps.weld_tolerance = options.weld_tolerance;
         steps.diagonal = diag;
         steps.largest_coordinate = coords.largest;
-        steps.floats = coords.float_exact;
+        steps.floats = input.read_as_floats && coords.float_exact;
         steps.degenerate_triangles = P.report.repair.degenerate_triangles;
         fail(e.code(), e.what() + surface_hint(steps));
     }

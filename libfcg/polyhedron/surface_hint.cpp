@@ -1,28 +1,10 @@
 #include "polyhedron/surface_hint.h"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <vector>
 
 #include "common/text.h"
 
 namespace fcg::polyhedron {
-
-namespace {
-
-// Corners the triangles use, told apart by their exact coordinates.
-std::size_t distinct_used_vertices(const mesh::TriangleMesh &m) {
-    std::vector<std::array<double, 3>> used;
-    used.reserve(m.triangles.size() * 3);
-    for (const auto &t : m.triangles)
-        for (uint32_t v : t)
-            if (v < m.vertices.size()) used.push_back({m.vertices[v].x(), m.vertices[v].y(), m.vertices[v].z()});
-    std::sort(used.begin(), used.end());
-    return static_cast<std::size_t>(std::unique(used.begin(), used.end()) - used.begin());
-}
-
-}  // namespace
 
 std::string surface_hint(const SurfaceSteps &s) {
     std::string hint;
@@ -36,7 +18,7 @@ std::string surface_hint(const SurfaceSteps &s) {
                 number_text(spacing / s.diagonal, 3) +
                 " of the part's size), so nearby corners may have become one: move the part nearer its file's "
                 "origin";
-    if (s.input && s.welded_vertices < distinct_used_vertices(*s.input))
+    if (s.weld_broke_it)
         hint += "; welding joined corners closer than " + number_text(s.weld_distance, 3) + " (weld_tolerance " +
                 number_text(s.weld_tolerance, 3) +
                 " of the diagonal): a part that thin in places needs a smaller weld_tolerance";

@@ -4,21 +4,18 @@
 // than blame the file.
 #pragma once
 
+#include <cstddef>
 #include <string>
-
-#include "mesh/surface_repair.h"
-#include "mesh/triangle_mesh.h"
 
 namespace fcg::polyhedron {
 
 struct SurfaceSteps {
-    const mesh::TriangleMesh *input = nullptr;   // as read
-    std::size_t welded_vertices = 0;             // distinct corners after welding
+    bool weld_broke_it = false;                  // the same mesh unwelded passes the check
     double weld_distance = 0;                    // absolute
     double weld_tolerance = 0;                   // relative, as the caller gave it
     double diagonal = 0;
     double largest_coordinate = 0;
-    bool floats = false;                         // every coordinate a float
+    bool floats = false;                         // read through assimp's 32-bit floats
     std::size_t degenerate_triangles = 0;        // dropped before the check
 };
 

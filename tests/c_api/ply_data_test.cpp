@@ -117,6 +117,67 @@ TEST(PlyData, AHeaderWithoutEndIsRefusedNotWaitedOn) {
         << fcg_last_error();
 }
 
+// What assimp's reader takes as PLY is walked too: "PLY" in capitals or
+// "ply" with more on its line, cut in the vertices, is refused (assimp
+// aborted on these), and a lone \r ends lines as \n does.
+TEST(PlyData, EveryFirstLineAssimpTakesIsWalked) {
+    const std::string ascii = ascii_cube();
+    const std::string body = ascii.substr(3);  // after "ply"
+    for (const std::string &magic : {std::string("PLY"), std::string("ply "), std::string("Ply\t")}) {
+        const std::string cut = (magic + body).substr(0, ascii.find("end_header") + 40);
+        fcg_object *obj = nullptr;
+        EXPECT_EQ(fcg_object_load_memory(&obj, cut.data(), cut.size(), "ply", nullptr), FCG_E_FORMAT) << magic;
+        EXPECT_NE(std::string(fcg_last_error()).find("elements its header declares"), std::string::npos)
+            << fcg_last_error();
+        const std::string open = magic + "\nformat ascii 1.0\nelement vertex 8\n";
+        EXPECT_EQ(fcg_object_load_memory(&obj, open.data(), open.size(), "ply", nullptr), FCG_E_FORMAT) << magic;
+    }
+    std::string cr;
+    for (char c : ascii) cr += c == '\n' ? '\r' : c;
+    fcg_object *obj = nullptr;
+    ASSERT_EQ(fcg_object_load_memory(&obj, cr.data(), cr.size(), "ply", nullptr), FCG_OK) << fcg_last_error();
+    EXPECT_EQ(faces_of(obj), 6u);
+    fcg_object_destroy(obj);
+    const std::string cr_cut = cr.substr(0, cr.size() - 20);
+    EXPECT_EQ(fcg_object_load_memory(&obj, cr_cut.data(), cr_cut.size(), "ply", nullptr), FCG_E_FORMAT);
+}
+
+// Files assimp reads that a strict walker would refuse: an int64 property,
+// values beyond those declared. (A comment line among the data passes the
+// walk; assimp 5.2.5 then refuses it as a number it cannot parse.)
+TEST(PlyData, WhatAssimpReadsIsNotRefused) {
+    std::string int64 = ascii_cube();
+    int64.replace(int64.find("property float z\n"), 17, "property float z\nproperty int64 id\n");
+    std::string extra = ascii_cube();
+    for (std::size_t at = extra.find("end_header\n") + 11; (at = extra.find('\n', at)) != std::string::npos; at += 3)
+        extra.insert(at, " 7");
+    std::string comment = ascii_cube();
+    comment.insert(comment.find("end_header\n") + 11, "comment written by hand\n");
+    // int64: one more value on each vertex line.
+    for (std::size_t at = int64.find("end_header\n") + 11, v = 0; v < 8; ++v) {
+        at = int64.find('\n', at);
+        int64.insert(at, " 5");
+        at += 3;
+    }
+    fcg_object *commented = nullptr;
+    EXPECT_EQ(fcg_object_load_memory(&commented, comment.data(), comment.size(), "ply", nullptr), FCG_E_FORMAT);
+    EXPECT_NE(std::string(fcg_last_error()).find("as a real number"), std::string::npos) << fcg_last_error();
+    for (const auto &[name, ply] : {std::pair<const char *, std::string>{"int64", int64}, {"extra", extra}}) {
+        fcg_object *obj = nullptr;
+        ASSERT_EQ(fcg_object_load_memory(&obj, ply.data(), ply.size(), "ply", nullptr), FCG_OK)
+            << name << ": " << fcg_last_error();
+        EXPECT_GE(faces_of(obj), 4u) << name;
+        fcg_object_destroy(obj);
+    }
+    // A binary file of such a type has no size to walk by: refused, saying why.
+    std::string binary = binary_cube(false);
+    binary.replace(binary.find("property float z"), 16, "property quad  z");
+    fcg_object *obj = nullptr;
+    EXPECT_EQ(fcg_object_load_memory(&obj, binary.data(), binary.size(), "ply", nullptr), FCG_E_FORMAT);
+    EXPECT_NE(std::string(fcg_last_error()).find("a type PLY does not define in element 'vertex'"), std::string::npos)
+        << fcg_last_error();
+}
+
 TEST(PlyData, LineEndsAndEmptyElementsAreFine) {
     std::string crlf;
     for (char c : ascii_cube()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
@@ -146,8 +207,7 @@ TEST(PlyData, BadHeadersAndListsSayWhat) {
         {"ply\nend_header\n", "no format line"},
         {"ply\nformat ascii 1.0\nproperty float x\nend_header\n", "property before any element"},
         {"ply\nformat ascii 1.0\nelement vertex many\nend_header\n", "element 'vertex' has no count"},
-        {"ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n", "unknown type 'quad'"},
-        {"ply\nformat ascii 1.0\nelement f 1\nproperty list float int v\nend_header\n", "list property of types"},
+        {"ply\nformat ascii 1.0\nelement f 1\nproperty list float int v\nend_header\n", "whose length type is 'float'"},
         {negative, "ends after 0 of the 6 face elements"},
         {not_a_count, "face 5 of its PLY data has a list length 'x'"},
     };

@@ -393,11 +393,33 @@ TEST(Validation, Ac3dSubdivisionIsNotEvaluated) {
 // plate thinner than the weld distance), the degenerate-triangle floor, or
 // float coordinates far from the origin whose spacing merged corners.
 TEST(Validation, ABrokenSurfaceSaysWhichStepBrokeIt) {
-    Mesh plate = fcg::shapes::box({1, 1, 1e-9}, {0, 0, 0});
+    // A 1 x 1 x 1e-9 plate of eight corners: welded (1e-9 of the
+    // diagonal) its top meets its bottom; unwelded it loads.
+    Mesh plate;
+    for (int k = 0; k < 8; ++k)
+        plate.vertices.push_back({(k & 1) ? 0.5 : -0.5, (k & 2) ? 0.5 : -0.5, (k & 4) ? 5e-10 : -5e-10});
+    plate.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                       {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
     auto r = create(plate);
     EXPECT_EQ(r.status, FCG_E_NON_MANIFOLD);
     EXPECT_CONTAINS(r.message, "welding joined corners closer than");
     EXPECT_CONTAINS(r.message, "needs a smaller weld_tolerance");
+    fcg_load_options unwelded;
+    fcg_load_options_init(&unwelded, sizeof unwelded);
+    unwelded.weld_tolerance = 0;
+    r = create(plate, &unwelded);
+    EXPECT_EQ(r.status, FCG_OK) << r.message;
+    fcg_object_destroy(r.obj);
+    // An open mesh with near-duplicate corners is not told to weld less:
+    // unwelded it is just as open.
+    Mesh open = plate;
+    for (auto &v : open.vertices) v[2] = v[2] > 0 ? 0.5 : -0.5;  // a unit cube
+    open.triangles.pop_back();
+    open.vertices.push_back({0.5, 0.5, 0.5 + 1e-12});  // corner 7 again, welded into it
+    open.triangles.back() = {1, 3, 8};
+    r = create(open);
+    EXPECT_TRUE(r.status == FCG_E_OPEN_MESH || r.status == FCG_E_NON_MANIFOLD) << r.status;
+    EXPECT_EQ(r.message.find("weld_tolerance"), std::string::npos) << r.message;
     fcg_load_options o;
     fcg_load_options_init(&o, sizeof o);
     o.weld_tolerance = 0;

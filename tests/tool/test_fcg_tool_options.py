@@ -92,8 +92,9 @@ def test_center_of_mass_and_cone_edges_reach_the_plan_and_check(tool, tmp_path):
 def test_coplanar_angle_merges_a_bent_side_and_check_loads_it_the_same_way(tool, tmp_path):
     # The top's triangles tilt by 0.11 and 0.23 degrees (opposite ones
     # differ by 0.46), their corners up to ~0.004 off each other's planes
-    # (1.6e-3 of the diagonal): four faces by default (1e-3 rad = 0.057
-    # degrees, 1e-6), and with either allowance alone; one with both.
+    # (1.6e-3 of the diagonal): the top is four faces by default (1e-3 rad = 0.057
+    # degrees, 1e-6), so the box has 9 faces, as with either allowance
+    # alone; with both the top is one face and the box 6.
     mesh = box_obj(tmp_path / "bent.obj", top_rise=0.002)
 
     def face_count(*options):
@@ -115,10 +116,15 @@ def test_coplanar_angle_merges_a_bent_side_and_check_loads_it_the_same_way(tool,
     assert doc["load"]["coplanar_distance"] == 3e-3
     path = tmp_path / "g.json"
     path.write_text(json.dumps(doc))
-    r = run(tool, "check", mesh, str(path), "--json")
-    assert r.returncode == 0, r.stderr
-    for g, s in zip(doc["grasps"], json.loads(r.stdout)["results"], strict=True):
-        assert sorted(s["faces"]) == sorted(g["faces"]) and abs(s["epsilon"] - g["epsilon"]) < 1e-9
+    # Each load option given to check overrides only itself: the document's
+    # coplanar settings still hold beside --allow-risky-formats.
+    for extra in ([], ["--allow-risky-formats"]):
+        r = run(tool, "check", mesh, str(path), "--json", *extra)
+        assert r.returncode == 0, r.stderr
+        checked = json.loads(r.stdout)
+        assert checked["load"]["coplanar_distance"] == 3e-3
+        for g, s in zip(doc["grasps"], checked["results"], strict=True):
+            assert sorted(s["faces"]) == sorted(g["faces"]) and abs(s["epsilon"] - g["epsilon"]) < 1e-9
 
 
 def test_one_body_refuses_two_bodies(tool, tmp_path):

@@ -199,9 +199,15 @@ int check_command(const std::vector<std::string> &args) {
             return kExitBadInput;
         }
     // What the document says of how it was planned, where the command line is silent.
-    if (const JsonValue *l = doc.find("load"); l && !load.given && !read_load_object(*l, load.options, error)) {
-        std::fprintf(stderr, "fcg-tool check: %s: %s\n", contacts_path.c_str(), error.c_str());
-        return kExitBadInput;
+    if (const JsonValue *l = doc.find("load")) {
+        fcg_load_options recorded;
+        fcg_load_options_init(&recorded, sizeof recorded);
+        if (!read_load_object(*l, recorded, error)) {
+            std::fprintf(stderr, "fcg-tool check: %s: %s\n", contacts_path.c_str(), error.c_str());
+            return kExitBadInput;
+        }
+        apply_given(load, recorded);
+        load.options = recorded;
     }
     if (const JsonValue *c = doc.find("center_of_mass"); c && !com_given) {
         if (!read_point(*c, com)) {

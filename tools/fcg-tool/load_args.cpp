@@ -17,6 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 // The library's ranges (fcg_load_options), checked here so that the
 // message names the option the user typed.
 constexpr double kMaxCoplanarAngleRad = 0.1, kMaxRelative = 1e-2;
+enum : unsigned { kGivenAngle = 1, kGivenDistance = 2, kGivenWeld = 4, kGivenBodies = 8, kGivenRisky = 16 };
 
 bool in_range(const char *cmd, const std::string &flag, const std::string &text, double lo, double hi,
               const char *what, double &out) {
@@ -33,9 +34,9 @@ LoadArgs::LoadArgs() { fcg_load_options_init(&options, sizeof options); }
 
 const char *const kLoadOptionsHelp =
     "  Loading the mesh (fcg_load_options; grasp --json records them under \"load\", and check\n"
-    "  loads the mesh the same way unless told otherwise):\n"
+    "  loads the mesh the same way, each option given on its command line aside):\n"
     "  --coplanar-angle DEG      triangles whose normals differ by less than DEG degrees may\n"
-    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.73 = 0.1 rad):\n"
+    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.7295 = 0.1 rad):\n"
     "                            raise it, and --coplanar-distance, for a scanned or tessellated\n"
     "                            part whose flat sides come out as many faces (fcg-tool faces)\n"
     "  --coplanar-distance REL   largest distance of a face's corner from its plane, relative to\n"
@@ -51,25 +52,40 @@ int parse_load_option(const char *cmd, const std::string &flag, const std::funct
     std::string v;
     fcg_load_options &o = out.options;
     bool ok;
+    unsigned field = 0;
     if (flag == "--coplanar-angle") {
+        field = kGivenAngle;
         double deg = 0;
         ok = value(v) && in_range(cmd, flag, v, 0, kMaxCoplanarAngleRad * 180 / kPi, "a number of degrees", deg);
         o.coplanar_angle_rad = std::min(deg * kPi / 180, kMaxCoplanarAngleRad);
     } else if (flag == "--coplanar-distance") {
+        field = kGivenDistance;
         ok = value(v) && in_range(cmd, flag, v, 0, kMaxRelative, "a fraction of the diagonal", o.coplanar_distance);
     } else if (flag == "--weld-tolerance") {
+        field = kGivenWeld;
         ok = value(v) && in_range(cmd, flag, v, 0, kMaxRelative, "a fraction of the diagonal", o.weld_tolerance);
     } else if (flag == "--one-body") {
+        field = kGivenBodies;
         o.bodies = FCG_BODIES_REJECT;
         ok = true;
     } else if (flag == "--allow-risky-formats") {
+        field = kGivenRisky;
         o.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
         ok = true;
     } else {
         return 0;
     }
-    out.given = true;
+    out.given_fields |= field;
     return ok ? 1 : -1;
+}
+
+void apply_given(const LoadArgs &cli, fcg_load_options &into) {
+    const fcg_load_options &o = cli.options;
+    if (cli.given_fields & kGivenAngle) into.coplanar_angle_rad = o.coplanar_angle_rad;
+    if (cli.given_fields & kGivenDistance) into.coplanar_distance = o.coplanar_distance;
+    if (cli.given_fields & kGivenWeld) into.weld_tolerance = o.weld_tolerance;
+    if (cli.given_fields & kGivenBodies) into.bodies = o.bodies;
+    if (cli.given_fields & kGivenRisky) into.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
 }
 
 bool read_load_object(const JsonValue &load, fcg_load_options &out, std::string &error) {

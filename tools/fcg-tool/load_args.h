@@ -13,9 +13,13 @@ namespace fcg::tool {
 
 struct LoadArgs {
     fcg_load_options options;
-    bool given = false;  // some load option was on the command line
+    unsigned given_fields = 0;  // which fields the command line gave
     LoadArgs();
 };
+
+// `into` with the fields the command line gave taken from `cli`: a
+// document's recorded options, overridden one by one.
+void apply_given(const LoadArgs &cli, fcg_load_options &into);
 
 // Takes one load option (`flag`, its argument fetched with value()).
 // Returns 1 when it took it, 0 when `flag` is not a load option, -1 on an

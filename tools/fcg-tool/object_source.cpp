@@ -24,7 +24,7 @@ bool load_object(const std::string &path, ObjectSource &out, const fcg_load_opti
     if (st != FCG_OK) {
         // The library's message names the file already (most do): once is enough.
         const std::string message = fcg_last_error();
-        if (message.find(out.name) != std::string::npos)
+        if (message.find("'" + out.name + "'") != std::string::npos)
             std::fprintf(stderr, "fcg-tool: %s (%s)\n", message.c_str(), fcg_status_string(st));
         else
             std::fprintf(stderr, "fcg-tool: %s: %s (%s)\n", out.name.c_str(), message.c_str(), fcg_status_string(st));
