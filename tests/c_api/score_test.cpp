@@ -106,10 +106,15 @@ TEST(Score, OnObjectSnapsPointsToFaces) {
     tetra_contacts(p, n);
     ASSERT_EQ(fcg_score_contacts(&direct, p, n, &o), FCG_OK);
     EXPECT_NEAR(direct.epsilon, s.epsilon, 1e-9);
-    // A point in mid-air is refused, with the distance named.
-    p[0] = 5;
-    EXPECT_EQ(fcg_score_contacts_on_object(&s, faces, obj, p, &o), FCG_E_INVALID_ARGUMENT);
-    EXPECT_CONTAINS(fcg_object_last_error(obj), "point 0 is");
+    // A point in mid-air is refused, with the distance named, and neither
+    // out nor out_faces is touched (point 3 fails after 0..2 were snapped).
+    p[9] = 5;
+    uint32_t kept[4] = {7, 7, 7, 7};
+    const fcg_contact_score before = s;
+    EXPECT_EQ(fcg_score_contacts_on_object(&s, kept, obj, p, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "point 3 is");
+    for (uint32_t f : kept) EXPECT_EQ(f, 7u);
+    EXPECT_EQ(std::memcmp(&s, &before, sizeof s), 0);
     fcg_object_destroy(obj);
 }
 
