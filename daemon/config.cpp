@@ -59,6 +59,7 @@ void print_usage() {
         "  --queue N                  requests waiting for a worker before answering BUSY, 0..100000 (default 64)\n"
         "  --cache N                  meshes by path kept loaded, 0..10000 (default 16)\n"
         "  --reply-cache N            answers kept for retries, 0..1000000 (default 4096)\n"
+        "  --reply-cache-mb N         ... in at most N MiB; a larger answer is not kept, 0..1048576 (default 64)\n"
         "  --max-request-triangles N  larger meshes are answered TOO_LARGE, 4..100000000 (default 100000)\n"
         "  --max-time-budget S        every search stops after S seconds, 0.001..86400 (default 60)\n"
         "  --shutdown-grace S         after SIGTERM running requests get S seconds, 0..3600 (default 2)\n"
@@ -92,7 +93,7 @@ ParseResult parse_args(int argc, const char *const *argv, Config *out, std::stri
         // even when it comes last.
         static const char *const kOptions[] = {
             "--lcm-url",   "--channel-suffix",        "--daemon-id",       "--workers",        "--queue",
-            "--cache",     "--reply-cache",           "--max-request-triangles", "--max-time-budget",
+            "--cache",     "--reply-cache",           "--reply-cache-mb",  "--max-request-triangles", "--max-time-budget",
             "--shutdown-grace", "--heartbeat",        "--loader",          "--load-timeout",   "--load-memory-mb",
             "--load-cpu-s", "--log-level"};
         if (std::find(std::begin(kOptions), std::end(kOptions), a) == std::end(kOptions)) {
@@ -118,6 +119,7 @@ ParseResult parse_args(int argc, const char *const *argv, Config *out, std::stri
         else if (a == "--queue") ok = parse_int(a, v, 0, 100000, &c.queue, error);
         else if (a == "--cache") ok = parse_int(a, v, 0, 10000, &c.cache, error);
         else if (a == "--reply-cache") ok = parse_int(a, v, 0, 1000000, &c.reply_cache, error);
+        else if (a == "--reply-cache-mb") ok = parse_int(a, v, 0, 1048576, &c.reply_cache_mb, error);
         else if (a == "--max-request-triangles") ok = parse_int(a, v, 4, 1e8, &c.max_request_triangles, error);
         else if (a == "--max-time-budget") ok = parse_double(a, v, 0.001, 86400, &c.max_time_budget_s, error);
         else if (a == "--shutdown-grace") ok = parse_double(a, v, 0, 3600, &c.shutdown_grace_s, error);

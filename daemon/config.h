@@ -16,6 +16,7 @@ struct Config {
     int queue = 64;                  // requests waiting for a worker before "busy"
     int cache = 16;                  // meshes by path kept loaded (LRU)
     int reply_cache = 4096;          // answers kept for retries (LRU)
+    int reply_cache_mb = 64;         // ... and at most this many MiB of them
     int64_t max_request_triangles = 100000;
     double max_time_budget_s = 60;   // every search stops after this long
     double shutdown_grace_s = 2;     // running requests get this long after SIGTERM

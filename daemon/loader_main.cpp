@@ -29,9 +29,14 @@ bool write_all(const void *p, size_t n) {
     return true;
 }
 
-void limit(int resource, rlim_t value) {
+// soft_margin: the hard limit that much above the soft one. For the CPU
+// limit the kernel sends SIGXCPU at the soft limit, which fcgd reports as
+// "exceeded its CPU limit"; with the two equal it sent SIGKILL, reported as
+// a bare "killed by signal 9".
+void limit(int resource, rlim_t value, rlim_t soft_margin = 0) {
     struct rlimit r;
-    r.rlim_cur = r.rlim_max = value;
+    r.rlim_cur = value;
+    r.rlim_max = value + soft_margin;
     setrlimit(resource, &r);
 }
 
@@ -58,7 +63,7 @@ int main(int argc, char **argv) {
 #else
     (void)memory_mb;
 #endif
-    if (cpu_s > 0) limit(RLIMIT_CPU, static_cast<rlim_t>(cpu_s));
+    if (cpu_s > 0) limit(RLIMIT_CPU, static_cast<rlim_t>(cpu_s), 1);
     limit(RLIMIT_FSIZE, 0);  // reads only
     limit(RLIMIT_CORE, 0);
     limit(RLIMIT_NOFILE, 64);

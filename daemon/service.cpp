@@ -56,7 +56,7 @@ Service::Service(const Config &config, lcm_t *lcm, std::string loader_program)
       meshes_(static_cast<std::size_t>(config.cache),
               LoaderLimits{std::move(loader_program), config.load_timeout_s, config.load_memory_mb, config.load_cpu_s,
                            config.max_request_triangles}),
-      replies_(static_cast<std::size_t>(config.reply_cache)) {
+      replies_(static_cast<std::size_t>(config.reply_cache), static_cast<std::size_t>(config.reply_cache_mb) << 20) {
     g_level = config.log_level;
     stop_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
     PlanContext ctx{&config_, &meshes_, daemon_id_, &cut_searches_};
@@ -111,7 +111,10 @@ void Service::publish_answer(Answer a, bool cache) {
     // Busy and shutting-down answers ask for a retry: they are not kept.
     if (cache && a.status != FCGMSG_GRASP_RESPONSE_T_BUSY && a.status != FCGMSG_GRASP_RESPONSE_T_SHUTTING_DOWN) {
         ReplyKey key{a.client_id, a.request_id};
-        replies_.put(key, std::move(a));
+        // What the entry holds: the encoded answer, the client id twice (key
+        // and answer), the channel, and the map's own nodes.
+        const std::size_t bytes = a.bytes.size() + 2 * a.client_id.size() + a.channel.size() + 256;
+        replies_.put(key, std::move(a), bytes);
     }
 }
 

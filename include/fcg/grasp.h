@@ -51,7 +51,9 @@ typedef struct fcg_plan_options {
                                   not depend on it (a time budget aside) */
     double center_of_mass[3];  /* in the mesh's coordinates; finite and at most 1e6 times
                                   the object's size from its volume centroid */
-    double time_budget_s;      /* stop the search after this long; 0: no limit */
+    double time_budget_s;      /* stop the search after this long; 0: no limit. The
+                                  contacts and verification of the best sets' grasps
+                                  come after it (about a millisecond a grasp) */
     uint64_t max_face_sets;    /* stop after examining this many face sets; 0: no limit */
     fcg_progress_cb progress;  /* NULL (default): no progress reports */
     void *progress_payload;    /* passed to progress as is */

@@ -13,6 +13,7 @@
 
 #include <fcg/fcg.h>
 
+#include "lru.h"
 #include "memq_harness.h"
 #include "test_support.h"
 
@@ -340,6 +341,60 @@ TEST(FcgdMemq, ARetryGetsTheSameAnswerWithoutASecondComputation) {
     const auto s = d.wait_status([](const fcgmsg_daemon_status_t &s) { return s.answered_ok == 3; });
     EXPECT_EQ(s.answered_from_cache, 1);
     EXPECT_EQ(s.requests_received, 3);
+}
+
+// The reply cache is bounded in bytes as well as in answers: with 1 MiB,
+// answers carrying a 200 kB client id (echoed, and kept twice) push the
+// first out, and its retry is computed again; with the default 64 MiB it
+// is answered from the cache. (4096 such answers took 2.4 GB before.)
+TEST(FcgdMemq, TheReplyCacheIsBoundedInBytes) {
+    for (const int mb : {1, 64}) {
+        auto config = MemqDaemon::default_config();
+        config.reply_cache_mb = mb;
+        MemqDaemon d(config);
+        const std::string big(200000, 'c');
+        RequestBuilder first(1, "first" + big);
+        first.mesh(shapes::tetrahedron(1.0));
+        first.msg.mu = -1;  // refused at once: BAD_REQUEST, kept like any answer
+        ASSERT_EQ(d.request(first).status, FCGMSG_GRASP_RESPONSE_T_BAD_REQUEST);
+        for (int i = 0; i < 6; ++i) {
+            RequestBuilder other(10 + i, "other" + std::to_string(i) + big);
+            other.mesh(shapes::tetrahedron(1.0));
+            other.msg.mu = -1;
+            ASSERT_EQ(d.request(other).status, FCGMSG_GRASP_RESPONSE_T_BAD_REQUEST);
+        }
+        ASSERT_EQ(d.request(first).status, FCGMSG_GRASP_RESPONSE_T_BAD_REQUEST);
+        const auto s = d.wait_status([](const fcgmsg_daemon_status_t &s) { return s.requests_received == 8; });
+        EXPECT_EQ(s.requests_received, 8);
+        EXPECT_EQ(s.answered_from_cache, mb == 1 ? 0 : 1) << mb << " MiB";
+    }
+}
+
+TEST(FcgdLru, CountAndCostBoundsBothHold) {
+    fcgd::Lru<int, int> lru(3, 10);
+    lru.put(1, 1, 4);
+    lru.put(2, 2, 4);
+    EXPECT_EQ(lru.size(), 2u);
+    lru.put(3, 3, 4);  // 12 > 10: the least recently used (1) goes
+    EXPECT_EQ(lru.find(1), nullptr);
+    ASSERT_NE(lru.find(2), nullptr);  // 2 is now the most recent
+    lru.put(4, 4, 4);                 // 3 goes, not 2
+    EXPECT_EQ(lru.find(3), nullptr);
+    EXPECT_NE(lru.find(2), nullptr);
+    EXPECT_EQ(lru.cost(), 8u);
+    lru.put(2, 20, 1);  // replaced: its cost with it
+    EXPECT_EQ(*lru.find(2), 20);
+    EXPECT_EQ(lru.cost(), 5u);
+    lru.put(5, 5, 11);  // more than the whole budget: not kept, nothing else dropped
+    EXPECT_EQ(lru.find(5), nullptr);
+    EXPECT_EQ(lru.size(), 2u);
+    lru.put(6, 6, 1);
+    lru.put(7, 7, 1);  // count bound: 4 > 3, the oldest (4) goes
+    EXPECT_EQ(lru.size(), 3u);
+    EXPECT_EQ(lru.find(4), nullptr);
+    fcgd::Lru<int, int> none(0);
+    none.put(1, 1);
+    EXPECT_EQ(none.size(), 0u);
 }
 
 // A request kept busy for a while: the full search of a hull of 40 random
