@@ -59,7 +59,7 @@ void print_usage() {
         "  --queue N                  requests waiting for a worker before answering BUSY, 0..100000 (default 64)\n"
         "  --cache N                  meshes by path kept loaded, 0..10000 (default 16)\n"
         "  --reply-cache N            answers kept for retries, 0..1000000 (default 4096)\n"
-        "  --reply-cache-mb N         ... in at most N MiB; a larger answer is not kept, 0..1048576 (default 64)\n"
+        "  --reply-cache-mb N         ... in at most N MiB, 0 (none)..1048576 (default 64); a larger answer is not kept\n"
         "  --max-request-triangles N  larger meshes are answered TOO_LARGE, 4..100000000 (default 100000)\n"
         "  --max-time-budget S        every search stops after S seconds, 0.001..86400 (default 60)\n"
         "  --shutdown-grace S         after SIGTERM running requests get S seconds, 0..3600 (default 2)\n"

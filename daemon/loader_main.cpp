@@ -37,7 +37,14 @@ void limit(int resource, rlim_t value, rlim_t soft_margin = 0) {
     struct rlimit r;
     r.rlim_cur = value;
     r.rlim_max = value + soft_margin;
-    setrlimit(resource, &r);
+    // Under a lower inherited hard limit (systemd's LimitCPU=, ulimit -H)
+    // raising it fails and would leave no limit at all: keep within it.
+    struct rlimit old;
+    if (getrlimit(resource, &old) == 0 && old.rlim_max != RLIM_INFINITY && old.rlim_max < r.rlim_max) {
+        r.rlim_max = old.rlim_max;
+        if (r.rlim_cur > r.rlim_max) r.rlim_cur = r.rlim_max;
+    }
+    if (setrlimit(resource, &r) != 0) std::perror("fcgd-load: setrlimit");
 }
 
 int fail(fcg_status st, const std::string &message) {

@@ -111,9 +111,9 @@ void Service::publish_answer(Answer a, bool cache) {
     // Busy and shutting-down answers ask for a retry: they are not kept.
     if (cache && a.status != FCGMSG_GRASP_RESPONSE_T_BUSY && a.status != FCGMSG_GRASP_RESPONSE_T_SHUTTING_DOWN) {
         ReplyKey key{a.client_id, a.request_id};
-        // What the entry holds: the encoded answer, the client id twice (key
-        // and answer), the channel, and the map's own nodes.
-        const std::size_t bytes = a.bytes.size() + 2 * a.client_id.size() + a.channel.size() + 256;
+        // What the entry holds: the encoded answer, the client id three times
+        // (the map's key, the list's key, the answer), the channel, the nodes.
+        const std::size_t bytes = a.bytes.size() + 3 * a.client_id.size() + a.channel.size() + 256;
         replies_.put(key, std::move(a), bytes);
     }
 }

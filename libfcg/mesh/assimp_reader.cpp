@@ -144,6 +144,15 @@ TriangleMesh scene_to_mesh(const aiScene &scene, const FrameFix &fix, const std:
     return out;
 }
 
+// Whether assimp will read this data with its PLY reader: by the extension
+// (or hint) first, by the content when no reader claims the extension (a
+// binary STL whose free-text header starts "PLY..." stays an STL).
+bool read_as_ply(const std::string &ext, const char *head, std::size_t n) {
+    if (ext == "ply") return true;
+    if (!ext.empty() && Assimp::Importer().IsExtensionSupported("." + ext)) return false;
+    return looks_like_ply(head, n);
+}
+
 // What the data showed before assimp read it, for messages.
 struct DataFacts {
     std::string stl_size;  // binary_stl_size_note
@@ -211,7 +220,7 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
         }
         check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
         facts.stl_size = binary_stl_size_note(head, n, static_cast<std::size_t>(st.st_size));
-        const bool ply = looks_like_ply(head, n), ac3d = n >= 4 && std::memcmp(head, "AC3D", 4) == 0;
+        const bool ply = read_as_ply(ext, head, n), ac3d = n >= 4 && std::memcmp(head, "AC3D", 4) == 0;
         if (ply || ac3d) {
             std::FILE *f = std::fopen(path.c_str(), "rb");
             if (!f) fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
@@ -241,7 +250,7 @@ TriangleMesh read_mesh_memory(const void *data, std::size_t size, const std::str
     refuse_risky(ext, what, options.allow_risky_formats);
     check_header_counts(ext, static_cast<const char *>(data), std::min<std::size_t>(size, 4096), size, what);
     const char *bytes = static_cast<const char *>(data);
-    if (looks_like_ply(bytes, size)) check_ply_data(bytes, size, what);
+    if (read_as_ply(ext, bytes, size)) check_ply_data(bytes, size, what);
     DataFacts facts;
     facts.stl_size = binary_stl_size_note(bytes, size, size);
     std::string note;

@@ -130,7 +130,7 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
                 mesh::RepairReport scratch;
                 mesh::repair_surface(mesh::weld_vertices(input, 0).mesh, diag, options.bodies, scratch);
                 steps.weld_broke_it = true;
-            } catch (const Error &) {
+            } catch (...) {  // only a diagnosis: whatever stops it, the first error stands
             }
         }
         steps.weld_distance = options.weld_tolerance * diag;

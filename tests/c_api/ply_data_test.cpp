@@ -178,6 +178,31 @@ TEST(PlyData, WhatAssimpReadsIsNotRefused) {
         << fcg_last_error();
 }
 
+// A binary STL's 80-byte header is free text: one that starts "PLY" is
+// still an STL to assimp (its extension decides) and is not walked as PLY.
+TEST(PlyData, AnStlWhoseHeaderSaysPlyStaysAnStl) {
+    const fcg::shapes::Mesh cube = fcg::shapes::cube(1);
+    std::string stl = "PLY2STL converter";
+    stl.resize(80, ' ');
+    const uint32_t n = static_cast<uint32_t>(cube.triangles.size());
+    put(stl, n, false);
+    for (const auto &t : cube.triangles) {
+        for (int k = 0; k < 3; ++k) put(stl, 0.0f, false);
+        for (uint32_t v : t)
+            for (double x : cube.vertices[v]) put(stl, static_cast<float>(x), false);
+        put<uint16_t>(stl, 0, false);
+    }
+    TempDir dir;
+    fcg_object *obj = nullptr;
+    const std::string path = dir.write("converted.stl", stl);
+    ASSERT_EQ(fcg_object_load_file(&obj, path.c_str(), nullptr), FCG_OK) << fcg_last_error();
+    EXPECT_EQ(faces_of(obj), 6u);
+    fcg_object_destroy(obj);
+    ASSERT_EQ(fcg_object_load_memory(&obj, stl.data(), stl.size(), "stl", nullptr), FCG_OK) << fcg_last_error();
+    EXPECT_EQ(faces_of(obj), 6u);
+    fcg_object_destroy(obj);
+}
+
 TEST(PlyData, LineEndsAndEmptyElementsAreFine) {
     std::string crlf;
     for (char c : ascii_cube()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
