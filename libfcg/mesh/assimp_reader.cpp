@@ -200,11 +200,13 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
         fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
     if (S_ISDIR(st.st_mode)) fail(FCG_E_IO, "cannot read " + what + ": it is a directory");
     if (!S_ISREG(st.st_mode)) fail(FCG_E_IO, "cannot read " + what + ": not a regular file");
-    if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
-        std::fclose(f);
-    } else {
-        fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
-    }
+    // Opened once for the checks below (assimp opens it again itself).
+    std::FILE *f = std::fopen(path.c_str(), "rb");
+    if (!f) fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
+    struct Closer {
+        std::FILE *f;
+        ~Closer() { std::fclose(f); }
+    } closer{f};
     if (st.st_size == 0) fail(FCG_E_FORMAT, "cannot read " + what + ": the file is empty (0 bytes)");
 
     const std::string ext = file_extension(path);
@@ -213,21 +215,12 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
     DataFacts facts;
     {
         char head[4096];
-        std::size_t n = 0;
-        if (std::FILE *f = std::fopen(path.c_str(), "rb")) {
-            n = std::fread(head, 1, sizeof head, f);
-            std::fclose(f);
-        }
+        const std::size_t n = std::fread(head, 1, sizeof head, f);
         check_header_counts(ext, head, n, static_cast<std::size_t>(st.st_size), what);
         facts.stl_size = binary_stl_size_note(head, n, static_cast<std::size_t>(st.st_size));
         const bool ply = read_as_ply(ext, head, n), ac3d = n >= 4 && std::memcmp(head, "AC3D", 4) == 0;
         if (ply || ac3d) {
-            std::FILE *f = std::fopen(path.c_str(), "rb");
-            if (!f) fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
-            struct Closer {
-                std::FILE *f;
-                ~Closer() { std::fclose(f); }
-            } closer{f};
+            std::rewind(f);
             if (ply) check_ply_file(f, what);
             else note = ac3d_subdivision_warning([f] { return std::fgetc(f); });
         }
