@@ -84,9 +84,13 @@ ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vec
 
 Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
     const double eps = tol.eps();
-    for (size_t i = 0; i < poly.points.size(); ++i) requireFinite(poly.points[i], "polygon point " + std::to_string(i));
+    // (The message is built only for a point that fails: the search
+    // validates thousands of polygons a second.)
+    for (size_t i = 0; i < poly.points.size(); ++i)
+        if (!poly.points[i].allFinite()) requireFinite(poly.points[i], "polygon point " + std::to_string(i));
     Polygon3 r;
     r.normal = unitDirection(poly.normal, "polygon normal");
+    r.points.reserve(poly.points.size());
     for (const Vector3d &p : poly.points)
         if (r.points.empty() || (p - r.points.back()).norm() > eps) r.points.push_back(p);
     while (r.points.size() > 1 && (r.points.back() - r.points.front()).norm() <= eps) r.points.pop_back();
@@ -122,21 +126,20 @@ Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
     // a clockwise loop adds up to minus one turn), and no turn goes right by
     // more than eps.
     double turning = 0.0;
-    std::vector<double> left(n);  // how far the next point lies left of the current edge
+    size_t right_turn = n;  // the first point where the next one lies more than eps right of the edge
     for (size_t i = 0; i < n; ++i) {
         const Vector3d &a = r.points[(i + n - 1) % n], &b = r.points[i], &c = r.points[(i + 1) % n];
         const Vector3d e1 = b - a, e2 = c - b;
         const double z = r.normal.dot(e1.cross(e2));
-        left[i] = z / e1.norm();
+        if (right_turn == n && z / e1.norm() < -eps) right_turn = i;
         turning += std::atan2(z, e1.dot(e2));
     }
     if (std::abs(turning + 2.0 * kPi) < 1e-6)
         fail(FCG_E_INVALID_ARGUMENT,
              "geometry: polygon is clockwise about its normal (reverse the loop or the normal)");
-    for (size_t i = 0; i < n; ++i)
-        if (left[i] < -eps)
-            fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is not convex (right turn at point " + std::to_string(i) +
-                                             ")");
+    if (right_turn < n)
+        fail(FCG_E_INVALID_ARGUMENT,
+             "geometry: polygon is not convex (right turn at point " + std::to_string(right_turn) + ")");
     if (std::abs(turning - 2.0 * kPi) > 1e-6)
         fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is degenerate or winds more than once (total turning " +
                                          number_text(turning) + " rad, expected 2 pi)");

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -25,6 +26,7 @@
 #include "geometry/types.h"
 #include "orientation/orientation.h"
 #include "pipeline/planner.h"
+#include "pipeline/spread_order.h"
 #include "polyhedron/polyhedron.h"
 
 namespace fcg::pipeline::detail {
@@ -64,8 +66,9 @@ struct ShrunkFace {
 };
 // Pieces that vanish are dropped; faces left without a piece are not returned
 // (excluded counts them).
+// On up to `threads` threads; the same list for any count.
 std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
-                                     const geometry::Tolerance &tol, uint64_t &excluded);
+                                     const geometry::Tolerance &tol, uint64_t &excluded, unsigned threads = 1);
 // The largest edge margin (to 1e-5 relative, rounded down to 6 digits) at
 // which four faces still keep room for a finger, checked at that value;
 // nullopt when no margin is found to leave four: what the planner suggests
@@ -163,10 +166,11 @@ void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max
 
 // ---- spread_order.cpp
 // The search order of the faces (indices into `shrunk`): farthest-point
-// order of their normals from the largest shrunk face.
-std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk);
-// Farthest-point order of unit vectors from `first` by 1 - cos, ties to the
-// lower index.
+// order of their normals from the largest shrunk face, computed as far as
+// it is read (spread_order.h).
+std::unique_ptr<SpreadOrder> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk);
+// The whole farthest-point order of unit vectors from `first` by 1 - cos,
+// ties to the lower index.
 std::vector<uint32_t> farthest_point_order(const std::vector<Eigen::Vector3d> &normals, size_t first);
 
 // ---- candidate_bound.cpp

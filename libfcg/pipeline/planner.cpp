@@ -339,9 +339,13 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // vertex (the object's circumradius about it, which does not turn with the pose).
     const detail::Geometry g{3.0 * opt.torque_scale, tol, opt.com};
 
-    const std::vector<detail::ShrunkFace> shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded);
+    const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+    const std::vector<detail::ShrunkFace> shrunk =
+        detail::shrink_faces(object, opt.margin, tol, st.faces_excluded, threads);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
-    const std::vector<uint32_t> search_order = detail::spread_order(object, shrunk);
+    // Computed as far as the search reads it (a capped search reads a few faces).
+    const std::unique_ptr<detail::SpreadOrder> order_of = detail::spread_order(object, shrunk);
+    const detail::SpreadOrder &search_order = *order_of;
     // Per face, for the order of each set's faces: shrunk area, plane offset
     // from c_m, and where the face lies (its centroid from c_m, over the
     // object's size), which also turns the frame of a set whose normals lie
@@ -369,7 +373,6 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // merged back in that order, so the result does not depend on the count
     // (only a time budget, by its nature, can make it differ).
     const uint64_t limit = opt.max_face_sets ? std::min(opt.max_face_sets, st.face_sets_total) : st.face_sets_total;
-    const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
     const unsigned workers = static_cast<unsigned>(std::min<uint64_t>(threads, std::max<uint64_t>(limit / 64, 1)));
     struct Local {
         std::vector<detail::Candidate> candidates;
@@ -442,7 +445,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         options.use_symmetry ? search_rotations(object, shrunk, opt, limit, polyhedron::largest_coordinate(original))
                              : std::vector<detail::Rotation>{};
     std::optional<detail::SetOrbits> orbits;
-    if (rotations.size() > 1) orbits.emplace(rotations, search_order);
+    if (rotations.size() > 1) orbits.emplace(rotations, search_order.all());
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
     auto work = [&](unsigned w) {
         Local &L = locals[w];

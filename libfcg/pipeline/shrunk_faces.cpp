@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <exception>
+#include <iterator>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -16,10 +18,10 @@ namespace fcg::pipeline::detail {
 
 namespace {
 
-// Keep {x : a . x >= b} of a convex loop (Sutherland-Hodgman).
-std::vector<Eigen::Vector3d> clip(const std::vector<Eigen::Vector3d> &poly, const Eigen::Vector3d &a,
-                                  double b) {
-    std::vector<Eigen::Vector3d> out;
+// Keep {x : a . x >= b} of a convex loop (Sutherland-Hodgman), into `out`.
+void clip(const std::vector<Eigen::Vector3d> &poly, const Eigen::Vector3d &a, double b,
+          std::vector<Eigen::Vector3d> &out) {
+    out.clear();
     const size_t n = poly.size();
     for (size_t i = 0; i < n; ++i) {
         const Eigen::Vector3d &p = poly[i], &q = poly[(i + 1) % n];
@@ -30,7 +32,6 @@ std::vector<Eigen::Vector3d> clip(const std::vector<Eigen::Vector3d> &poly, cons
             out.push_back(p + t * (q - p));
         }
     }
-    return out;
 }
 
 double loop_area(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward) {
@@ -54,16 +55,21 @@ Eigen::Vector3d loop_moment(const std::vector<Eigen::Vector3d> &loop, const Eige
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
                                                            const Eigen::Vector3d &outward, double margin,
                                                            double eps) {
-    std::vector<Eigen::Vector3d> poly = loop;
+    // Working loops of this thread: a scan's 23,000 faces made 100,000
+    // small allocations here.
+    static thread_local std::vector<Eigen::Vector3d> poly, next;
+    poly.assign(loop.begin(), loop.end());
     const size_t n = loop.size();
     for (size_t i = 0; i < n && poly.size() >= 3; ++i) {
         const Eigen::Vector3d e = loop[(i + 1) % n] - loop[i];
         if (e.norm() <= eps) continue;
         const Eigen::Vector3d in = outward.cross(e).normalized();  // left of e, in the plane
-        poly = clip(poly, in, in.dot(loop[i]) + margin);
+        clip(poly, in, in.dot(loop[i]) + margin, next);
+        poly.swap(next);
     }
     // Merge near-duplicate consecutive points.
     std::vector<Eigen::Vector3d> out;
+    out.reserve(poly.size());
     for (const auto &p : poly)
         if (out.empty() || (p - out.back()).norm() > eps) out.push_back(p);
     while (out.size() > 1 && (out.front() - out.back()).norm() <= eps) out.pop_back();
@@ -156,7 +162,8 @@ Eigen::Vector3d principal_axis(const std::vector<geometry::Polygon3> &pieces, co
         Eigen::Vector3d a, b, d;
         double area;
     };
-    std::vector<Tri> tris;
+    static thread_local std::vector<Tri> tris;
+    tris.clear();
     Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
     double area = 0;
     for (const auto &piece : pieces)
@@ -169,7 +176,7 @@ Eigen::Vector3d principal_axis(const std::vector<geometry::Polygon3> &pieces, co
             tris.push_back({a, b, d, A});
         }
     if (!(area > 0)) return Eigen::Vector3d::Zero();
-    auto cubic = [&tris](const Eigen::Vector3d &w) {  // the integral of (w . x)^3
+    auto cubic = [](const Eigen::Vector3d &w) {  // the integral of (w . x)^3 (tris: this thread's, above)
         double sum = 0;
         for (const Tri &t : tris) {
             const double x = w.dot(t.a), y = w.dot(t.b), z = w.dot(t.d);
@@ -178,12 +185,6 @@ Eigen::Vector3d principal_axis(const std::vector<geometry::Polygon3> &pieces, co
         }
         return sum;
     };
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(second);
-    const Eigen::Vector3d lambda = eig.eigenvalues();  // ascending: ~0 along the normal
-    // Moments below 1e-4 of their scale are taken as zero: a float mesh's
-    // rounding (~1e-7 of its coordinates, which may be far larger than the
-    // face) must not make them.
-    const double scale = area * std::pow(lambda[2] / area, 1.5);
     // First choice, a direction with a sign of its own (a trapezoid's
     // towards its wider side): the integral of |x|^2 x.
     Eigen::Vector3d v;
@@ -193,9 +194,22 @@ Eigen::Vector3d principal_axis(const std::vector<geometry::Polygon3> &pieces, co
         for (int e = 0; e < 3; ++e)
             v[k] += (cubic(I.col(e) + I.col(k)) - cubic(I.col(e) - I.col(k)) - 2 * cubic(I.col(k))) / 6;
     }
+    // Moments below 1e-4 of their scale are taken as zero: a float mesh's
+    // rounding (~1e-7 of its coordinates, which may be far larger than the
+    // face) must not make them. The scale needs the largest eigenvalue,
+    // which is at most the trace (the matrix is positive semidefinite): a v
+    // above the trace's scale (with 1% to spare for rounding) passes without
+    // it, as it does for most faces of a scan.
+    if (v.norm() > 1.01e-4 * area * std::pow(second.trace() / area, 1.5)) return v.normalized();
+    // Eigenvalues only, then: the QR steps give them bit for bit as when
+    // the eigenvectors are accumulated too, and few faces need those.
+    const Eigen::Vector3d lambda =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(second, Eigen::EigenvaluesOnly).eigenvalues();  // ascending: ~0 along the normal
+    const double scale = area * std::pow(lambda[2] / area, 1.5);
     if (v.norm() > 1e-4 * scale) return v.normalized();
     // Then the major axis, signed by the third moment along it.
     if (!(lambda[2] - lambda[1] > 1e-4 * lambda[2])) return Eigen::Vector3d::Zero();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(second);
     Eigen::Vector3d w = eig.eigenvectors().col(2).normalized();
     if (cubic(w) < -1e-4 * scale) w = -w;
     return w;
@@ -215,37 +229,72 @@ bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vecto
     return true;
 }
 
-std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
-                                     const geometry::Tolerance &tol, uint64_t &excluded) {
-    std::vector<ShrunkFace> result;
-    excluded = 0;
-    for (uint32_t f = 0; f < object.faces.size(); ++f) {
-        const auto &face = object.faces[f];
-        const Eigen::Vector3d outward = -face.normal;
-        ShrunkFace sf;
-        sf.face = f;
-        std::vector<std::pair<double, geometry::Polygon3>> kept;
-        for (const auto &piece : face.pieces)
-            if (auto poly = shrunk_piece(piece, outward, margin, tol))
-                kept.emplace_back(loop_area(poly->points, outward), std::move(*poly));
-        std::stable_sort(kept.begin(), kept.end(),
-                         [](const auto &a, const auto &b) { return a.first > b.first; });
-        double area = 0;
-        Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-        for (auto &k : kept) {
-            area += k.first;
-            moment += loop_moment(k.second.points, outward);
-            sf.areas.push_back(k.first);
-            sf.pieces.push_back(std::move(k.second));
-        }
-        if (sf.pieces.empty()) {
-            ++excluded;
-            continue;
-        }
-        sf.centroid = area > 0 ? Eigen::Vector3d(moment / area) : sf.pieces.front().points.front();
-        sf.axis = principal_axis(sf.pieces, sf.centroid);
-        result.push_back(std::move(sf));
+namespace {
+
+// One face shrunk by the margin, or nothing when no piece keeps room.
+std::optional<ShrunkFace> shrink_face(const polyhedron::Polyhedron &object, uint32_t f, double margin,
+                                      const geometry::Tolerance &tol) {
+    const auto &face = object.faces[f];
+    const Eigen::Vector3d outward = -face.normal;
+    ShrunkFace sf;
+    sf.face = f;
+    std::vector<std::pair<double, geometry::Polygon3>> kept;
+    for (const auto &piece : face.pieces)
+        if (auto poly = shrunk_piece(piece, outward, margin, tol))
+            kept.emplace_back(loop_area(poly->points, outward), std::move(*poly));
+    if (kept.empty()) return std::nullopt;
+    std::stable_sort(kept.begin(), kept.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    double area = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    sf.areas.reserve(kept.size());
+    sf.pieces.reserve(kept.size());
+    for (auto &k : kept) {
+        area += k.first;
+        moment += loop_moment(k.second.points, outward);
+        sf.areas.push_back(k.first);
+        sf.pieces.push_back(std::move(k.second));
     }
+    sf.centroid = area > 0 ? Eigen::Vector3d(moment / area) : sf.pieces.front().points.front();
+    sf.axis = principal_axis(sf.pieces, sf.centroid);
+    return sf;
+}
+
+// Faces per worker below which more threads do not pay.
+constexpr size_t kFacesPerWorker = 2048;
+
+}  // namespace
+
+std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
+                                     const geometry::Tolerance &tol, uint64_t &excluded, unsigned threads) {
+    const size_t n = object.faces.size();
+    const unsigned workers =
+        static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
+    // Worker w shrinks the faces [n w / workers, n (w + 1) / workers): the
+    // parts joined in order are the list one thread makes.
+    std::vector<std::vector<ShrunkFace>> parts(workers);
+    std::vector<uint64_t> dropped(workers, 0);
+    std::vector<std::exception_ptr> errors(workers);
+    run_workers(workers, [&](unsigned w) {
+        try {
+            for (size_t f = n * w / workers; f < n * (w + 1) / workers; ++f) {
+                if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol))
+                    parts[w].push_back(std::move(*sf));
+                else
+                    ++dropped[w];
+            }
+        } catch (...) {
+            errors[w] = std::current_exception();
+        }
+    });
+    for (const std::exception_ptr &e : errors)
+        if (e) std::rethrow_exception(e);
+    excluded = 0;
+    size_t total = 0;
+    for (unsigned w = 0; w < workers; ++w) excluded += dropped[w], total += parts[w].size();
+    if (workers == 1) return std::move(parts[0]);
+    std::vector<ShrunkFace> result;
+    result.reserve(total);
+    for (auto &part : parts) std::move(part.begin(), part.end(), std::back_inserter(result));
     return result;
 }
 

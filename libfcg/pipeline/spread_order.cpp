@@ -7,17 +7,20 @@
 // complete search examines the same sets whatever the order; the order only
 // breaks ties between equal Q.
 //
-// Taking a face can only lower the distances of faces nearer to it than the
-// current largest distance R, so past a few hundred faces only those are
-// updated: normals are bucketed in a grid, and a face's cells are visited
-// when they meet the box of half-width sqrt(2 R) (plus rounding) about the
-// normal taken; the farthest face comes from a max-heap of (distance, index)
-// with stale entries skipped. Same arithmetic, same ties, so the same order
-// as updating every face at every step, in about F log F instead of F^2
-// (23,700 faces of a scan: 0.9 s before the first face set).
+// It is computed as far as the search asks (SpreadOrder), since the first
+// grasp of a 23,000-face scan needs a handful of faces, and ordering all of
+// them took 40 ms. The first steps update every face (a scan): while the
+// largest distance R is large, each new normal lowers most distances. Once
+// R is small, taking a face can only lower the distances of faces nearer to
+// it than R, so only those are updated: normals are bucketed in a grid, a
+// face's cells are visited when they meet the box of half-width sqrt(2 R)
+// (plus rounding) about the normal taken, and the farthest face is the
+// winner of a tournament tree over (distance, -index). Same arithmetic, same
+// ties, so the same order as updating every face at every step.
+#include "pipeline/spread_order.h"
+
 #include <algorithm>
 #include <cmath>
-#include <queue>
 
 #include "pipeline/internal.h"
 
@@ -27,65 +30,105 @@ namespace {
 
 // Below this many faces every face is updated at every step.
 constexpr size_t kGridFrom = 512;
-// Normals whose squared length is off 1 by more than this keep the plain
-// loop: the box bound below assumes unit vectors.
+// Normals whose squared length is off 1 by more than this keep the scan:
+// the box bound below assumes unit vectors.
 constexpr double kUnitSlack = 1e-12;
+// The scan gives way to the grid once R is below this: the box then holds a
+// few percent of the sphere (measured on scans of 6,600 and 23,000 faces,
+// fastest between 0.02 and 0.2).
+constexpr double kGridBelow = 0.1;
 
-struct Normals {
-    std::vector<double> x, y, z;
-};
+}  // namespace
 
-// 1 - m . v as the order has always computed it: (mx x + my y) + mz z.
-inline double one_minus_cos(const Eigen::Vector3d &m, const Normals &v, size_t k) {
-    return 1.0 - (m.x() * v.x[k] + m.y() * v.y[k] + m.z() * v.z[k]);
-}
+struct SpreadOrder::State {
+    size_t n = 0, count = 0;
+    std::vector<double> x, y, z, closest;  // closest: smallest 1 - cos to a face taken so far
+    std::vector<char> taken;
+    std::vector<uint32_t> order;  // n entries, the first `count` computed
+    bool grid_allowed = false, grid = false;
+    double R = INFINITY;  // no face not taken is farther than this from every face taken
+    // Grid of normals: cell c holds members[start[c] .. start[c + 1]).
+    int G = 1;
+    std::vector<size_t> start;
+    std::vector<uint32_t> members;
+    // Tournament tree over the faces: node i holds the better of its two
+    // children, leaves at [leaves, leaves + n), padding leaves hold n.
+    std::vector<double> key;  // closest for faces not taken, -inf for those taken and for n
+    std::vector<uint32_t> tree;
+    size_t leaves = 1;
 
-// Every face not yet taken, updated at every step.
-void order_by_scan(const Normals &v, std::vector<double> &closest, std::vector<char> &taken,
-                   std::vector<uint32_t> &order) {
-    const size_t n = closest.size();
-    while (order.size() < n) {
-        const Eigen::Vector3d m(v.x[order.back()], v.y[order.back()], v.z[order.back()]);
+    // 1 - m . v as the order has always computed it: (mx x + my y) + mz z.
+    double one_minus_cos(const Eigen::Vector3d &m, size_t k) const {
+        return 1.0 - (m.x() * x[k] + m.y() * y[k] + m.z() * z[k]);
+    }
+    int cell(double c) const { return std::clamp(static_cast<int>(std::floor((c + 1.0) * (0.5 * G))), 0, G - 1); }
+    bool better(uint32_t a, uint32_t b) const { return key[a] > key[b] || (key[a] == key[b] && a < b); }
+    Eigen::Vector3d last() const {
+        const uint32_t k = order[count - 1];
+        return {x[k], y[k], z[k]};
+    }
+    void take(uint32_t k) {
+        taken[k] = 1;
+        order[count++] = k;
+    }
+    // Leaf k's key went down: only the nodes it won can change.
+    void lowered(uint32_t k) {
+        for (size_t i = (leaves + k) / 2; i >= 1 && tree[i] == k; i /= 2) {
+            const uint32_t a = tree[2 * i], b = tree[2 * i + 1];
+            tree[i] = better(b, a) ? b : a;
+        }
+    }
+
+    void scan_step() {
+        const Eigen::Vector3d m = last();
         size_t best = n;
         for (size_t k = 0; k < n; ++k) {
             if (taken[k]) continue;
-            closest[k] = std::min(closest[k], one_minus_cos(m, v, k));
+            closest[k] = std::min(closest[k], one_minus_cos(m, k));
             if (best == n || closest[k] > closest[best]) best = k;  // ties: the lower index
         }
-        taken[best] = 1;
-        order.push_back(static_cast<uint32_t>(best));
+        R = closest[best];
+        take(static_cast<uint32_t>(best));
+        if (grid_allowed && R < kGridBelow && count < n) start_grid();
     }
-}
 
-void order_by_grid(const Normals &v, std::vector<double> &closest, std::vector<char> &taken,
-                   std::vector<uint32_t> &order) {
-    const size_t n = closest.size();
-    // About four normals per occupied cell: the sphere meets ~3 G^2 cells.
-    const int G = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(n) / 12.0)), 1, 128);
-    // Monotone in x, so a point inside [lo, hi] is in a cell between theirs.
-    auto cell = [G](double x) { return std::clamp(static_cast<int>(std::floor((x + 1.0) * (0.5 * G))), 0, G - 1); };
-    std::vector<int> cell_of(n);
-    std::vector<size_t> start(static_cast<size_t>(G) * G * G + 1, 0);
-    for (size_t k = 0; k < n; ++k) {
-        cell_of[k] = (cell(v.x[k]) * G + cell(v.y[k])) * G + cell(v.z[k]);
-        ++start[cell_of[k] + 1];
+    // Allocates everything first: should that throw, the scan goes on.
+    void start_grid() {
+        const int g = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(n) / 12.0)), 1, 128);
+        G = g;  // about four normals per occupied cell: the sphere meets ~3 G^2 cells
+        std::vector<int> cell_of(n);
+        std::vector<size_t> st(static_cast<size_t>(G) * G * G + 1, 0);
+        for (size_t k = 0; k < n; ++k) {
+            cell_of[k] = (cell(x[k]) * G + cell(y[k])) * G + cell(z[k]);
+            ++st[cell_of[k] + 1];
+        }
+        for (size_t c = 1; c < st.size(); ++c) st[c] += st[c - 1];
+        std::vector<uint32_t> mem(n);
+        {
+            std::vector<size_t> fill(st.begin(), st.end() - 1);
+            for (size_t k = 0; k < n; ++k) mem[fill[cell_of[k]]++] = static_cast<uint32_t>(k);
+        }
+        std::vector<double> ky(n + 1, -INFINITY);
+        for (size_t k = 0; k < n; ++k)
+            if (!taken[k]) ky[k] = closest[k];
+        size_t lv = 1;
+        while (lv < n) lv *= 2;
+        std::vector<uint32_t> tr(2 * lv, static_cast<uint32_t>(n));
+        start.swap(st);
+        members.swap(mem);
+        key.swap(ky);
+        leaves = lv;
+        tree.swap(tr);
+        for (size_t k = 0; k < n; ++k) tree[leaves + k] = static_cast<uint32_t>(k);
+        for (size_t i = leaves - 1; i >= 1; --i) {
+            const uint32_t a = tree[2 * i], b = tree[2 * i + 1];
+            tree[i] = better(b, a) ? b : a;
+        }
+        grid = true;
     }
-    for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    std::vector<uint32_t> members(n);
-    {
-        std::vector<size_t> fill(start.begin(), start.end() - 1);
-        for (size_t k = 0; k < n; ++k) members[fill[cell_of[k]]++] = static_cast<uint32_t>(k);
-    }
-    // Largest distance first, then the lower index.
-    struct Entry {
-        double d;
-        uint32_t k;
-    };
-    auto below = [](const Entry &a, const Entry &b) { return a.d < b.d || (a.d == b.d && a.k > b.k); };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(below)> heap(below);
-    double R = INFINITY;  // no face is farther than this from every face taken
-    while (order.size() < n) {
-        const Eigen::Vector3d m(v.x[order.back()], v.y[order.back()], v.z[order.back()]);
+
+    void grid_step() {
+        const Eigen::Vector3d m = last();
         // A normal outside the box is more than r from m, so 1 - m . v
         // exceeds R by more than its rounding and cannot lower closest.
         int lo[3] = {0, 0, 0}, hi[3] = {G - 1, G - 1, G - 1};
@@ -100,51 +143,71 @@ void order_by_grid(const Normals &v, std::vector<double> &closest, std::vector<c
                     for (size_t p = start[c]; p < start[c + 1]; ++p) {
                         const uint32_t k = members[p];
                         if (taken[k]) continue;
-                        const double d = one_minus_cos(m, v, k);
+                        const double d = one_minus_cos(m, k);
                         if (d < closest[k]) {
                             closest[k] = d;
-                            heap.push({d, k});
-                        } else if (R == INFINITY) {
-                            heap.push({closest[k], k});  // first step: every face enters the heap
+                            key[k] = d;
+                            lowered(k);
                         }
                     }
                 }
-        while (taken[heap.top().k] || heap.top().d != closest[heap.top().k]) heap.pop();
-        const Entry best = heap.top();
-        heap.pop();
-        R = best.d;
-        taken[best.k] = 1;
-        order.push_back(best.k);
+        const uint32_t best = tree[1];
+        R = closest[best];
+        key[best] = -INFINITY;
+        lowered(best);
+        take(best);
     }
-}
 
-}  // namespace
+    void extend(size_t wanted) {
+        wanted = std::min(wanted, n);
+        while (count < wanted) grid ? grid_step() : scan_step();
+    }
+};
 
-std::vector<uint32_t> farthest_point_order(const std::vector<Eigen::Vector3d> &normals, size_t first) {
-    const size_t n = normals.size();
-    std::vector<uint32_t> order;
-    if (n == 0) return order;
-    order.reserve(n);
-    Normals v;
+SpreadOrder::SpreadOrder(const std::vector<Eigen::Vector3d> &normals, size_t first)
+    : n_(normals.size()), s_(std::make_unique<State>()) {
+    State &s = *s_;
+    s.n = n_;
+    s.order.assign(n_, 0);
+    data_ = s.order.data();
+    if (n_ == 0) return;
     bool unit = true;
+    s.x.reserve(n_);
+    s.y.reserve(n_);
+    s.z.reserve(n_);
     for (const Eigen::Vector3d &u : normals) {
-        v.x.push_back(u.x());
-        v.y.push_back(u.y());
-        v.z.push_back(u.z());
+        s.x.push_back(u.x());
+        s.y.push_back(u.y());
+        s.z.push_back(u.z());
         unit = unit && std::abs(u.squaredNorm() - 1.0) <= kUnitSlack;
     }
-    std::vector<double> closest(n, 3.0);  // smallest 1 - cos to a face taken so far
-    std::vector<char> taken(n, 0);
-    taken[first] = 1;
-    order.push_back(static_cast<uint32_t>(first));
-    if (n >= kGridFrom && unit) order_by_grid(v, closest, taken, order);
-    else order_by_scan(v, closest, taken, order);
-    return order;
+    s.grid_allowed = n_ >= kGridFrom && unit;
+    s.closest.assign(n_, 3.0);
+    s.taken.assign(n_, 0);
+    s.take(static_cast<uint32_t>(first));
+    ready_.store(s.count, std::memory_order_release);
 }
 
-std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk) {
+SpreadOrder::~SpreadOrder() = default;
+
+uint32_t SpreadOrder::extend_to(size_t p) const {
+    std::lock_guard<std::mutex> lock(m_);
+    State &s = *s_;
+    if (p >= s.count) {
+        // Doubling: a sweep over the positions takes the lock O(log n) times.
+        s.extend(std::max(p + 1, 2 * s.count));
+        ready_.store(s.count, std::memory_order_release);
+    }
+    return data_[p];
+}
+
+const std::vector<uint32_t> &SpreadOrder::all() const {
+    if (n_ > 0) (void)(*this)[n_ - 1];
+    return s_->order;
+}
+
+std::unique_ptr<SpreadOrder> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk) {
     const size_t n = shrunk.size();
-    if (n == 0) return {};
     size_t first = 0;
     double area = -1;
     for (size_t i = 0; i < n; ++i) {
@@ -155,7 +218,12 @@ std::vector<uint32_t> spread_order(const polyhedron::Polyhedron &object, const s
     std::vector<Eigen::Vector3d> normals;
     normals.reserve(n);
     for (const ShrunkFace &f : shrunk) normals.push_back(object.faces[f.face].normal);
-    return farthest_point_order(normals, first);
+    return std::make_unique<SpreadOrder>(normals, first);
+}
+
+std::vector<uint32_t> farthest_point_order(const std::vector<Eigen::Vector3d> &normals, size_t first) {
+    if (normals.empty()) return {};
+    return SpreadOrder(normals, first).all();
 }
 
 }  // namespace fcg::pipeline::detail

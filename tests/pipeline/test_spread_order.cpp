@@ -6,12 +6,14 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "pipeline/internal.h"
 #include "shapes.h"
 
 using fcg::pipeline::detail::farthest_point_order;
+using fcg::pipeline::detail::SpreadOrder;
 
 namespace {
 
@@ -93,6 +95,42 @@ TEST(SpreadOrder, SymmetricNormalsTieAsBefore) {
     for (size_t first : {size_t{0}, v.size() / 2, v.size() - 1}) {
         EXPECT_EQ(farthest_point_order(v, first), plain_order(v, first));
         EXPECT_EQ(farthest_point_order(rounded, first), plain_order(rounded, first));
+    }
+}
+
+TEST(SpreadOrder, ReadInAnyOrderFromThreadsIsTheWholeOrder) {
+    // The planner reads the order lazily from its workers: whatever is read
+    // first, by whichever thread, each position holds the face the whole
+    // order puts there (scan, grid and the switch between them included).
+    std::mt19937 rng(77);
+    for (size_t n : {50u, 700u, 6000u}) {
+        const auto v = random_normals(rng, n);
+        const size_t first = rng() % n;
+        const std::vector<uint32_t> whole = plain_order(v, first);
+        {
+            const SpreadOrder o(v, first);
+            EXPECT_EQ(o[3], whole[3]);  // a capped search's first set
+            EXPECT_EQ(o[0], whole[0]);
+            EXPECT_EQ(o.all(), whole);
+        }
+        const SpreadOrder o(v, first);
+        std::vector<std::vector<uint32_t>> seen(4, std::vector<uint32_t>(n));
+        std::vector<std::thread> pool;
+        for (unsigned t = 0; t < 4; ++t)
+            pool.emplace_back([&, t] {
+                std::mt19937 r(t);
+                for (size_t k = 0; k < n; ++k) {
+                    // ascending, descending, strided, random
+                    const size_t p = t == 0 ? k : t == 1 ? n - 1 - k : t == 2 ? (k * 7919) % n : r() % n;
+                    seen[t][p] = o[p] + 1;
+                }
+            });
+        for (auto &th : pool) th.join();
+        for (unsigned t = 0; t < 4; ++t)
+            for (size_t p = 0; p < n; ++p)
+                if (seen[t][p] != 0) {
+                    ASSERT_EQ(seen[t][p] - 1, whole[p]) << n << " normals, thread " << t << ", position " << p;
+                }
     }
 }
 
