@@ -53,8 +53,9 @@ void refuse_risky(const std::string &extension, const std::string &what, bool al
     if (!allow_risky && is_risky_extension(extension))
         fail(FCG_E_FORMAT, "cannot read " + what + ": the ." + extension +
                                " importer of assimp 5.2.5 has known memory-safety bugs on malformed files, so "
-                               "libfcg disables it; convert the mesh to STL, OBJ, PLY, OFF or glTF, or set "
-                               "FCG_LOAD_ALLOW_RISKY_FORMATS if you trust the file");
+                               "libfcg disables it; convert the mesh to STL, OBJ, PLY, OFF or glTF, or, if you trust the "
+                               "file, allow it (fcg-tool --allow-risky-formats; the C API's fcg_load_options.flags "
+                               "FCG_LOAD_ALLOW_RISKY_FORMATS; fcgd never reads them)");
 }
 
 struct Counts {

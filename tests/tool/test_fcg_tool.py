@@ -239,6 +239,9 @@ def test_risky_formats_are_refused_by_default(tool, tmp_path):
     (tmp_path / "self.lws").write_text("LWSC\n3\n\nLoadObjectLayer 1 self.lws\n")
     r = run(tool, "faces", str(tmp_path / "self.lws"))
     assert r.returncode == 2 and "known memory-safety bugs" in r.stderr
+    # It names the option that allows them here (an audit found it naming
+    # only the C flag, as if it were an environment variable).
+    assert "fcg-tool --allow-risky-formats" in r.stderr, r.stderr
 
 
 def test_request_bounds_timeout_and_retry(tool):
@@ -296,3 +299,25 @@ def test_failed_writes_to_stdout_are_exit_2(tool, tmp_path):
     r = subprocess.run([tool, "faces", str(tmp_path / "missing.stl")], stderr=subprocess.PIPE, text=True,
                        timeout=120, preexec_fn=lambda: os.close(1))
     assert r.returncode == 2 and "standard output" not in r.stderr, r.stderr
+
+
+def test_control_characters_in_names_do_not_reach_the_terminal(tool, tmp_path):
+    # An escape sequence or a newline in a file name would recolour the
+    # terminal or split the report's lines: human output shows them escaped.
+    name = tmp_path / "a\x1b[31mred\nx\x7f.obj"
+    name.write_text(CUBE_OBJ)
+    r = run(tool, "faces", str(name))
+    assert r.returncode == 0, r.stderr
+    (line,) = [l for l in r.stdout.splitlines() if l.startswith("mesh:")]
+    assert "a\\x1B[31mred\\x0Ax\\x7F.obj" in line, line
+    assert "\x1b" not in r.stdout and "\x7f" not in r.stdout
+    r = run(tool, "grasp", str(name), "--mu", "0")
+    assert r.returncode == 3 and "\x1b" not in r.stdout and "\\x1B[31m" in r.stdout, r.stdout
+    # JSON keeps the name exactly (escaped as JSON).
+    r = run(tool, "faces", str(name), "--json")
+    assert json.loads(r.stdout)["mesh"] == str(name)
+    # The load error names the file escaped too.
+    missing = tmp_path / "gone\x1b]0;title\x07.stl"
+    r = run(tool, "faces", str(missing))
+    assert r.returncode == 2 and "\x1b" not in r.stderr and "\x07" not in r.stderr, r.stderr
+    assert "gone\\x1B]0;title\\x07.stl" in r.stderr, r.stderr

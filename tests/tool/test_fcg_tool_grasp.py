@@ -121,7 +121,16 @@ def test_bad_grasp_arguments(tool, tmp_path):
                        (["--edge-margin", "-5"], "grasp: --edge-margin must be a length >= 0 (leave it out for the "
                                                  "default), got '-5'\n"),
                        (["--edge-margin", "-1e-300"], "--edge-margin must be a length >= 0"),
-                       (["--frob"], "unknown option")):
+                       (["--frob"], "unknown option"),
+                       # Plain decimal numbers only (strtod alone took these), and counts as digits.
+                       (["--mu", " 0.25"], "--mu needs a number, got ' 0.25'"),
+                       (["--mu", "0.25 "], "--mu needs a number, got '0.25 '"),
+                       (["--mu", "0x1p-3"], "--mu needs a number"), (["--mu", "inf"], "needs a number"),
+                       (["--mu", "1e999"], "--mu is out of range, got '1e999'"),
+                       (["--cone-edges", "1e1"], "--cone-edges must be a whole number from 3 to 64, got '1e1'"),
+                       (["--threads", "2.0"], "--threads must be a whole number"),
+                       (["--max-face-sets", "1e3"], "--max-face-sets must be a whole number"),
+                       (["--max-face-sets", "99999999999999999999999"], "--max-face-sets must be a whole number")):
         r = run(tool, "grasp", m, *args)
         assert r.returncode == 2, (args, r.returncode, r.stderr)
         assert text in r.stderr, (args, r.stderr)
@@ -129,6 +138,10 @@ def test_bad_grasp_arguments(tool, tmp_path):
         for field in ("max_face_sets_returned", "edge_margin", "time_budget_s", "plan_grasps"):
             assert field not in r.stderr, (args, r.stderr)
     assert run(tool, "grasp", str(tmp_path / "missing.stl")).returncode == 2
+    # An underflow is that tiny number as rounded (5e-324 was "needs a number"), a sign is allowed.
+    for mu in ("5e-324", "1e-400", "+0.25"):
+        r = run(tool, "grasp", m, "--mu", mu, "--json")
+        assert r.returncode in (0, 3) and json.loads(r.stdout)["mu"] == float(mu), (mu, r.stderr)
     # The ends of the ranges are taken: an edge margin of 0 is a length, not the default.
     r = run(tool, "grasp", m, "--edge-margin", "0", "--top", "1000000", "--json")
     assert r.returncode == 0 and json.loads(r.stdout)["edge_margin"] == 0, r.stderr
@@ -293,6 +306,9 @@ def test_check_reads_strict_json(tool, tmp_path):
     refused('{"mu": 01}', "invalid number (leading zero) at byte 7")
     refused('{"mu": -00.5}', "invalid number (leading zero) at byte 7")
     refused('{"mu": 1e400}', "number out of range at byte 7")
+    # An underflow is zero, as strtod has it (it was "out of range"): mu 0 here.
+    r = check('{"mu": 1e-400, "contacts": [[0.5, 0, 0.5], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}')
+    assert r.returncode == 3 and "out of range" not in r.stderr, (r.returncode, r.stderr)
     # ... and these are, with \u escapes decoded (a key "mu" spelled so).
     r = check('{"\\u006du": 25e-2, "contacts": [[5E-1, -0, 0.5e+0], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}')
     assert r.returncode == 0 and "force closure" in r.stdout, r.stderr

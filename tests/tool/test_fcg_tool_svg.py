@@ -258,6 +258,75 @@ def test_unwritable_svg_path(tool, tmp_path):
         assert r.returncode == 2 and "needs a value" in r.stderr
 
 
+def test_svg_target_that_is_no_file_is_refused_and_kept(tool, tmp_path):
+    # Renaming the picture over a FIFO or a socket (or, as root, over a
+    # device such as /dev/null) would remove it: refused before planning.
+    import socket
+    import stat
+    mesh = write_mesh(tmp_path, "cube.obj")
+    fifo = tmp_path / "fifo"
+    os.mkfifo(fifo)
+    sock_path = tmp_path / "sock"
+    sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    sock.bind(str(sock_path))
+    try:
+        for target, is_kind in ((fifo, stat.S_ISFIFO), (sock_path, stat.S_ISSOCK)):
+            for cmd in ("grasp", "faces"):
+                r = run(tool, cmd, mesh, "--svg", str(target))
+                assert r.returncode == 2 and r.stdout == "", (cmd, target, r.stderr)
+                assert str(target) in r.stderr and "not a regular file" in r.stderr, r.stderr
+                assert is_kind(os.lstat(target).st_mode), (cmd, target)
+    finally:
+        sock.close()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cube.obj", "fifo", "sock"]
+    # A link to nothing is refused too, and left as it was.
+    dangling = tmp_path / "dangling.svg"
+    os.symlink(tmp_path / "nowhere" / "x.svg", dangling)
+    r = run(tool, "grasp", mesh, "--svg", str(dangling))
+    assert r.returncode == 2 and "symbolic link to nothing" in r.stderr, r.stderr
+    assert os.path.islink(dangling)
+
+
+def test_svg_replaces_the_file_a_link_names_and_keeps_its_mode(tool, tmp_path):
+    mesh = write_mesh(tmp_path, "cube.obj")
+    private = tmp_path / "private.svg"
+    private.write_text("old")
+    os.chmod(private, 0o600)
+    link = tmp_path / "link.svg"
+    os.symlink(private, link)
+    r = run(tool, "grasp", mesh, "--svg", str(link))
+    assert r.returncode == 0, r.stderr
+    assert os.path.islink(link) and os.readlink(link) == str(private)
+    ET.parse(private)  # the picture, whole
+    assert os.stat(private).st_mode & 0o7777 == 0o600
+    shared = tmp_path / "shared.svg"
+    shared.write_text("old")
+    os.chmod(shared, 0o640)
+    r = run(tool, "faces", mesh, "--svg", str(shared))
+    assert r.returncode == 0 and os.stat(shared).st_mode & 0o7777 == 0o640
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cube.obj", "link.svg", "private.svg", "shared.svg"]
+
+
+def test_a_picture_that_cannot_be_written_keeps_the_report(tool, tmp_path):
+    # A full disk (here: a 4 KiB file size limit) after the search: the
+    # report is printed all the same, and the exit code says the picture failed.
+    import resource
+    import signal
+    mesh = write_mesh(tmp_path, "cube.obj")
+    out = tmp_path / "big.svg"
+
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+
+    r = subprocess.run([tool, "grasp", mesh, "--json", "--svg", str(out)], capture_output=True, text=True,
+                       timeout=120, preexec_fn=limit)
+    assert r.returncode == 2, r.stderr
+    assert "cannot write" in r.stderr and "File too large" in r.stderr, r.stderr
+    assert json.loads(r.stdout)["grasps"], r.stdout[:200]
+    assert not out.exists() and os.listdir(tmp_path) == ["cube.obj"]
+
+
 def test_bad_input_writes_nothing(tool, tmp_path):
     out = tmp_path / "x.svg"
     missing = str(tmp_path / "missing.obj")

@@ -13,6 +13,7 @@
 #include "output_file.h"
 #include "plan_args.h"
 #include "svg_writer.h"
+#include "utf8.h"
 
 namespace fcg::tool {
 namespace {
@@ -106,7 +107,7 @@ void print_human(const ObjectSource &src) {
     const auto &rep = m.rep;
     const double volume = m.volume, *com = m.com, *lo = m.lo, *hi = m.hi;
     const size_t nf = m.nf;
-    std::printf("mesh:           %s\n", src.name.c_str());
+    std::printf("mesh:           %s\n", terminal_text(src.name).c_str());
     std::printf("triangles:      %llu in, %llu used\n", static_cast<unsigned long long>(rep.input_triangles),
                 static_cast<unsigned long long>(rep.triangles));
     std::printf("faces:          %zu (%llu convex pieces)\n", nf, static_cast<unsigned long long>(rep.convex_pieces));
@@ -117,13 +118,13 @@ void print_human(const ObjectSource &src) {
     const auto w = object_warnings(obj);
     if (w.empty()) std::printf("warnings:       none\n");
     for (const auto &s : w) std::printf("warning:        %s\n", s.c_str());
-    std::printf("\n%5s %14s  %-32s %8s %5s %6s\n", "face", "area", "inward normal", "vertices", "holes", "pieces");
+    std::printf("\n%5s %14s  %-33s %8s %5s %6s\n", "face", "area", "inward normal", "vertices", "holes", "pieces");
     for (size_t f = 0; f < nf; ++f) {
         const FaceInfo info = face_info(obj, f);
         char normal[64];
         const auto z = [](double x) { return x == 0 ? 0.0 : x; };  // no "-0.000000"
         std::snprintf(normal, sizeof normal, "(%.6f, %.6f, %.6f)", z(info.normal[0]), z(info.normal[1]), z(info.normal[2]));
-        std::printf("%5zu %14.8g  %-32s %8zu %5zu %6zu\n", f, info.area, normal, info.loops[0].size() / 3,
+        std::printf("%5zu %14.8g  %-33s %8zu %5zu %6zu\n", f, info.area, normal, info.loops[0].size() / 3,
                     info.loops.size() - 1, info.pieces.size());
     }
 }

@@ -114,18 +114,16 @@ int grasp_command(const std::vector<std::string> &args) {
         return kExitBadInput;
     }
     const GraspReport rep = report_of_plan(src.name, load.options, o, src.object, r);
-    // The picture first: when it cannot be written, nothing is printed as if all went well.
-    if (want_svg && !write_output_file("grasp", svg, grasp_svg(svg_object(src.name, src.object), rep))) {
-        fcg_plan_result_destroy(r);
-        fcg_object_destroy(src.object);
-        return kExitBadInput;
-    }
+    // The report first, so that a picture that cannot be written (a full
+    // disk) does not lose a long search's grasps; the exit code says it failed.
     if (p.json) print_report_json(rep);
     else print_report_human(rep);
     const size_t ng = rep.grasps.size();
     if (ng == 0 && p.json) std::fprintf(stderr, "fcg-tool grasp: no force-closure grasp: %s\n", rep.reason.c_str());
+    const bool drawn = !want_svg || write_output_file("grasp", svg, grasp_svg(svg_object(src.name, src.object), rep));
     fcg_plan_result_destroy(r);
     fcg_object_destroy(src.object);
+    if (!drawn) return kExitBadInput;
     return ng ? kExitOk : kExitNoGrasp;
 }
 

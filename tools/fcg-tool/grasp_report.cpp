@@ -5,6 +5,7 @@
 #include "json_writer.h"
 #include "load_args.h"
 #include "object_source.h"
+#include "utf8.h"
 
 namespace fcg::tool {
 
@@ -121,7 +122,7 @@ void print_report_json(const GraspReport &rep) {
 void print_report_human(const GraspReport &rep) {
     const fcg_plan_stats &s = rep.stats;
     const size_t nf = rep.faces, ng = rep.grasps.size();
-    std::printf("mesh:        %s (%zu faces)\n", rep.mesh.c_str(), nf);
+    std::printf("mesh:        %s (%zu faces)\n", terminal_text(rep.mesh).c_str(), nf);
     for (const std::string &w : rep.warnings) std::printf("warning:     %s\n", w.c_str());
     std::printf("mu:          %g\n", rep.mu);
     std::printf("search:      %llu of %llu face sets%s; %llu pass orientation, %llu valid by position (%llu concurrent)\n",

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 #include "json_writer.h"
 #include "utf8.h"
@@ -136,7 +137,17 @@ private:
             if (!digits()) return fail("invalid number");
         }
         const auto r = std::from_chars(t_.data() + pos_, t_.data() + i, out);
-        if (r.ec == std::errc::result_out_of_range) return fail("number out of range");
+        if (r.ec == std::errc::result_out_of_range) {
+            // Below the smallest double (1e-400) is an underflow: zero, as
+            // strtod rounds it; above the largest is refused.
+            const std::string_view text(t_.data() + pos_, i - pos_);
+            const std::size_t e = text.find_first_of("eE");
+            if (e == std::string_view::npos || e + 1 >= text.size() || text[e + 1] != '-')
+                return fail("number out of range");
+            out = text[0] == '-' ? -0.0 : 0.0;
+            pos_ = i;
+            return true;
+        }
         if (r.ec != std::errc() || r.ptr != t_.data() + i || !std::isfinite(out)) return fail("invalid number");
         pos_ = i;
         return true;

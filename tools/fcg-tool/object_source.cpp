@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "shapes.h"
+#include "utf8.h"
 
 namespace fcg::tool {
 
@@ -25,9 +26,10 @@ bool load_object(const std::string &path, ObjectSource &out, const fcg_load_opti
         // The library's message names the file already (most do): once is enough.
         const std::string message = fcg_last_error();
         if (message.find("'" + out.name + "'") != std::string::npos)
-            std::fprintf(stderr, "fcg-tool: %s (%s)\n", message.c_str(), fcg_status_string(st));
+            std::fprintf(stderr, "fcg-tool: %s (%s)\n", terminal_text(message).c_str(), fcg_status_string(st));
         else
-            std::fprintf(stderr, "fcg-tool: %s: %s (%s)\n", out.name.c_str(), message.c_str(), fcg_status_string(st));
+            std::fprintf(stderr, "fcg-tool: %s: %s (%s)\n", terminal_text(out.name).c_str(),
+                         terminal_text(message).c_str(), fcg_status_string(st));
         return false;
     }
     return true;

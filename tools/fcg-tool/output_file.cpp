@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -20,8 +21,9 @@ bool fail(const char *cmd, const std::string &path, int err) {
 // A new, private temporary file next to `path` (so that rename() stays on
 // one file system): mkstemp creates it exclusively, so it never follows a
 // link, never clobbers a file of the user's and is never shared by two runs.
-// Its mode becomes what a plain create would give (0666 & ~umask).
-int make_temp(const std::string &path, std::string &tmp) {
+// Its mode becomes `mode`: the replaced file's, or what a plain create
+// would give (0666 & ~umask).
+int make_temp(const std::string &path, mode_t mode, std::string &tmp) {
     std::vector<char> name(path.begin(), path.end());
     name.push_back('.');
     name.insert(name.end(), 6, 'X');  // mkstemp replaces these six characters
@@ -29,9 +31,7 @@ int make_temp(const std::string &path, std::string &tmp) {
     const int fd = mkstemp(name.data());
     if (fd < 0) return -1;
     tmp.assign(name.data());
-    const mode_t mask = umask(0);
-    umask(mask);
-    if (fchmod(fd, 0666 & ~mask) != 0) {
+    if (fchmod(fd, mode) != 0) {
         const int err = errno;
         close(fd);
         unlink(tmp.c_str());
@@ -41,9 +41,42 @@ int make_temp(const std::string &path, std::string &tmp) {
     return fd;
 }
 
-bool is_directory(const std::string &path) {
+// What PATH names, resolved for writing by replacement: a symbolic link is
+// followed to its file (the link stays, the file is replaced); an existing
+// regular file keeps its mode; anything else that exists (a directory, a
+// device such as /dev/null, a FIFO, a socket) is refused, since renaming
+// over it would remove it. False with a message on stderr.
+bool resolve_target(const char *cmd, const std::string &path, std::string &target, mode_t &mode) {
+    target = path;
+    const mode_t mask = umask(0);
+    umask(mask);
+    mode = 0666 & ~mask;
     struct stat st;
-    return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+    if (lstat(path.c_str(), &st) != 0) {
+        if (errno == ENOENT) return true;  // a new file
+        return fail(cmd, path, errno);
+    }
+    if (S_ISLNK(st.st_mode)) {
+        char *real = realpath(path.c_str(), nullptr);
+        if (!real) {
+            std::fprintf(stderr, "fcg-tool %s: cannot write %s: it is a symbolic link to nothing that exists (%s)\n",
+                         cmd, path.c_str(), std::strerror(errno));
+            return false;
+        }
+        target = real;
+        std::free(real);
+        if (stat(target.c_str(), &st) != 0) return fail(cmd, path, errno);
+    }
+    if (S_ISDIR(st.st_mode)) return fail(cmd, path, EISDIR);
+    if (!S_ISREG(st.st_mode)) {
+        std::fprintf(stderr,
+                     "fcg-tool %s: cannot write %s: it is not a regular file (a device, FIFO or socket), and the "
+                     "picture replaces the file it is written to; give the name of a file\n",
+                     cmd, path.c_str());
+        return false;
+    }
+    mode = st.st_mode & 07777;
+    return true;
 }
 
 }  // namespace
@@ -59,9 +92,10 @@ bool probe_output_file(const char *cmd, const std::string &path) {
                      path.c_str(), path.c_str());
         return false;
     }
-    if (is_directory(path)) return fail(cmd, path, EISDIR);
-    std::string tmp;
-    const int fd = make_temp(path, tmp);
+    std::string target, tmp;
+    mode_t mode = 0;
+    if (!resolve_target(cmd, path, target, mode)) return false;
+    const int fd = make_temp(target, mode, tmp);
     if (fd < 0) return fail(cmd, path, errno);
     close(fd);
     unlink(tmp.c_str());
@@ -69,8 +103,10 @@ bool probe_output_file(const char *cmd, const std::string &path) {
 }
 
 bool write_output_file(const char *cmd, const std::string &path, const std::string &text) {
-    std::string tmp;
-    const int fd = make_temp(path, tmp);
+    std::string target, tmp;
+    mode_t mode = 0;
+    if (!resolve_target(cmd, path, target, mode)) return false;
+    const int fd = make_temp(target, mode, tmp);
     if (fd < 0) return fail(cmd, path, errno);
     int err = 0;
     for (size_t done = 0; done < text.size() && !err;) {
@@ -80,7 +116,7 @@ bool write_output_file(const char *cmd, const std::string &path, const std::stri
         else if (n == 0) err = EIO;
     }
     if (close(fd) != 0 && !err) err = errno;
-    if (!err && rename(tmp.c_str(), path.c_str()) != 0) err = errno;
+    if (!err && rename(tmp.c_str(), target.c_str()) != 0) err = errno;
     if (err) {
         unlink(tmp.c_str());
         return fail(cmd, path, err);

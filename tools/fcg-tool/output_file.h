@@ -2,7 +2,10 @@
 // not at all: the text goes to a new temporary file beside PATH (mkstemp:
 // exclusive, never a link or a file of the user's), which is then renamed to
 // PATH (an atomic replacement on POSIX file systems) and removed on any
-// failure. Errors go to stderr as "fcg-tool CMD: cannot write PATH: reason".
+// failure. A symbolic link is followed (the file it names is replaced), a
+// replaced file keeps its mode, and a PATH that exists but is no regular
+// file (a directory, a device, a FIFO) is refused: renaming would remove it.
+// Errors go to stderr as "fcg-tool CMD: cannot write PATH: reason".
 #pragma once
 
 #include <string>
@@ -10,7 +13,7 @@
 namespace fcg::tool {
 
 // Checks, before any long work, that PATH can be written: refuses "-" and ""
-// (stdout carries the report) and a directory, then creates a temporary file
+// (stdout carries the report) and what is not a file, then creates a temporary file
 // beside it and removes it again, so that an interrupted run leaves nothing.
 bool probe_output_file(const char *cmd, const std::string &path);
 

@@ -16,12 +16,42 @@ bool take_value(const char *cmd, const std::vector<std::string> &args, size_t &i
     return true;
 }
 
+namespace {
+
+// Plain decimal notation: [+-] digits [. digits] [e [+-] digits], no spaces,
+// no hex, no inf or nan (strtod alone takes " 0.25", "0x1p-3" and "inf").
+bool decimal_syntax(const std::string &t) {
+    size_t i = 0, digits = 0;
+    auto is_digit = [&](size_t k) { return k < t.size() && t[k] >= '0' && t[k] <= '9'; };
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    while (is_digit(i)) ++i, ++digits;
+    if (i < t.size() && t[i] == '.') {
+        ++i;
+        while (is_digit(i)) ++i, ++digits;
+    }
+    if (digits == 0) return false;
+    if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+        if (!is_digit(i)) return false;
+        while (is_digit(i)) ++i;
+    }
+    return i == t.size();
+}
+
+}  // namespace
+
 bool parse_number(const char *cmd, const std::string &flag, const std::string &text, double &out) {
-    char *end = nullptr;
-    errno = 0;
-    out = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(out)) {
+    if (!decimal_syntax(text)) {
         std::fprintf(stderr, "fcg-tool %s: %s needs a number, got '%s'\n", cmd, flag.c_str(), text.c_str());
+        return false;
+    }
+    errno = 0;
+    out = std::strtod(text.c_str(), nullptr);
+    // ERANGE is also an underflow (5e-324, 1e-400): that value stands, as
+    // rounded; only an overflow is refused.
+    if (!std::isfinite(out)) {
+        std::fprintf(stderr, "fcg-tool %s: %s is out of range, got '%s'\n", cmd, flag.c_str(), text.c_str());
         return false;
     }
     return true;
@@ -29,14 +59,21 @@ bool parse_number(const char *cmd, const std::string &flag, const std::string &t
 
 bool parse_count(const char *cmd, const std::string &flag, const std::string &text, double min, double max,
                  uint64_t &out) {
-    double v;
-    if (!parse_number(cmd, flag, text, v)) return false;
-    if (v < min || v > max || v != std::floor(v)) {
+    // Digits only: a count written as 1e1 or 2.0 is refused, and one above
+    // 2^53 is not rounded by passing through a double.
+    size_t i = text.size() > 0 && text[0] == '+' ? 1 : 0;
+    bool digits = i < text.size();
+    for (size_t k = i; k < text.size(); ++k) digits = digits && text[k] >= '0' && text[k] <= '9';
+    errno = 0;
+    const unsigned long long v = digits ? std::strtoull(text.c_str() + i, nullptr, 10) : 0;
+    // (The bounds are whole numbers of at most 1e18, exact as doubles.)
+    if (!digits || errno == ERANGE || v < static_cast<unsigned long long>(min) ||
+        v > static_cast<unsigned long long>(max)) {
         std::fprintf(stderr, "fcg-tool %s: %s must be a whole number from %.0f to %.0f, got '%s'\n", cmd,
                      flag.c_str(), min, max, text.c_str());
         return false;
     }
-    out = static_cast<uint64_t>(v);
+    out = v;
     return true;
 }
 

@@ -319,15 +319,14 @@ int request_command(const std::vector<std::string> &args) {
             const GraspReport rep = report_of_response(name, p.mu, m);
             // The picture draws the mesh as loaded here: the faces (and ids)
             // fcgd found, since both load it with the library's defaults.
-            if (want_svg && !write_request_svg(p.mesh, rep, svg)) {
-                exit_code = kExitBadInput;
-            } else {
-                if (p.json) print_report_json(rep);
-                else print_report_human(rep);
-                if (rep.grasps.empty() && p.json)
-                    std::fprintf(stderr, "fcg-tool request: no force-closure grasp: %s\n", rep.reason.c_str());
-                exit_code = rep.grasps.empty() ? kExitNoGrasp : kExitOk;
-            }
+            // The report first, as in grasp: a picture that cannot be
+            // written does not lose the answer; the exit code says it failed.
+            if (p.json) print_report_json(rep);
+            else print_report_human(rep);
+            if (rep.grasps.empty() && p.json)
+                std::fprintf(stderr, "fcg-tool request: no force-closure grasp: %s\n", rep.reason.c_str());
+            exit_code = rep.grasps.empty() ? kExitNoGrasp : kExitOk;
+            if (want_svg && !write_request_svg(p.mesh, rep, svg)) exit_code = kExitBadInput;
         } else {
             std::fprintf(stderr, "fcg-tool request: fcgd answered %s: %s\n", status_name(m.status),
                          m.status_message.c_str());

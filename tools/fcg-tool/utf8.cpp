@@ -1,5 +1,7 @@
 #include "utf8.h"
 
+#include <cstdio>
+
 namespace fcg::tool {
 
 size_t utf8_sequence(const std::string &s, size_t i, uint32_t &cp) {
@@ -33,6 +35,30 @@ void utf8_append(std::string &out, uint32_t cp) {
     static constexpr unsigned kLead[] = {0, 0, 0xC0, 0xE0, 0xF0};
     out += static_cast<char>(kLead[len] | (cp >> (6 * (len - 1))));
     for (int k = len - 2; k >= 0; --k) out += static_cast<char>(0x80 | ((cp >> (6 * k)) & 0x3F));
+}
+
+std::string terminal_text(const std::string &s) {
+    std::string out;
+    out.reserve(s.size());
+    char buf[8];
+    for (size_t i = 0; i < s.size();) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        uint32_t cp = 0;
+        const size_t len = c >= 0x80 ? utf8_sequence(s, i, cp) : 0;
+        if (c < 0x20 || c == 0x7F) {
+            std::snprintf(buf, sizeof buf, "\\x%02X", c);
+            out += buf;
+            ++i;
+        } else if (len == 2 && cp >= 0x80 && cp <= 0x9F) {  // C1, e.g. U+009B (CSI)
+            std::snprintf(buf, sizeof buf, "\\u%04X", static_cast<unsigned>(cp));
+            out += buf;
+            i += 2;
+        } else {
+            out += s[i];
+            ++i;
+        }
+    }
+    return out;
 }
 
 }  // namespace fcg::tool
