@@ -93,9 +93,12 @@ _PROTOTYPES = {
     "fcg_plan_result_grasp_count": (c_status, [POINTER(c_size_t), c_void_p]),
     "fcg_plan_result_grasp": (c_status, [POINTER(Grasp), c_void_p, c_size_t]),
     "fcg_score_options_init": (c_status, [POINTER(ScoreOptions), c_size_t]),
-    "fcg_score_contacts": (c_status, [POINTER(ContactScore), c_double * 12, c_double * 12, POINTER(ScoreOptions)]),
-    "fcg_score_contacts_on_object": (c_status, [POINTER(ContactScore), c_uint32 * 4, c_void_p, c_double * 12,
-                                                POINTER(ScoreOptions)]),
+    # Pointers, as the header declares them: a (c_double * 12) array or a
+    # grasp's points pass as they are, and out_faces may be None (NULL).
+    "fcg_score_contacts": (c_status, [POINTER(ContactScore), POINTER(c_double), POINTER(c_double),
+                                      POINTER(ScoreOptions)]),
+    "fcg_score_contacts_on_object": (c_status, [POINTER(ContactScore), POINTER(c_uint32), c_void_p,
+                                                POINTER(c_double), POINTER(ScoreOptions)]),
 }
 
 

@@ -117,6 +117,11 @@ def python_dump(lib, path, mu):
                 "score_on_object")
         put(f"score_on_object force_closure {sc.force_closure} faces {' '.join(map(str, snapped))}")
         put(f"score_on_object_epsilon {hexd([sc.epsilon])}")
+        # out_faces may be NULL (score.h); the score is the same.
+        again = F.ContactScore(struct_size=ctypes.sizeof(F.ContactScore))
+        F.check(lib, lib.fcg_score_contacts_on_object(ctypes.byref(again), None, obj, pts, ctypes.byref(so)),
+                "score_on_object without faces")
+        assert (again.force_closure, again.epsilon) == (sc.force_closure, sc.epsilon)
     lib.fcg_plan_result_destroy(res)
     lib.fcg_object_destroy(obj)
 

@@ -110,5 +110,18 @@ if [ "$have_static" = 1 ]; then
     tail -n 1 "$tmp/static.out"
   done
   ok "static: pkg-config fcg-static and fcg::fcg_static: built without libfcg.so, planned, checked"
+  # fcg::fcg needs none of the static library's dependencies: a machine
+  # without assimp's and qhull's CMake files (their -dev packages) still
+  # finds it; asking for the static component there says what is missing.
+  no_deps=(-DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON -DCMAKE_DISABLE_FIND_PACKAGE_Qhull=ON)
+  cmake_consumer "$tmp/cm_nodeps" "${no_deps[@]}" >"$tmp/nodeps.log" 2>&1 && cmake --build "$tmp/cm_nodeps" >>"$tmp/nodeps.log" 2>&1 \
+    || { cat "$tmp/nodeps.log"; fail "fcg::fcg consumer needs assimp's or qhull's CMake package"; }
+  "$tmp/cm_nodeps/plan_cube" || fail "fcg::fcg consumer without the static dependencies"
+  if cmake_consumer "$tmp/cm_nodeps_static" -DFCG_CONSUMER_STATIC=ON "${no_deps[@]}" >"$tmp/nds.log" 2>&1; then
+    fail "find_package(fcg COMPONENTS static) accepted a machine without assimp's CMake package"
+  fi
+  grep -q "fcg::fcg_static needs the CMake packages of assimp, Qhull" "$tmp/nds.log" \
+    || { cat "$tmp/nds.log"; fail "find_package(fcg COMPONENTS static) failed without naming what is missing"; }
+  ok "fcg::fcg found without assimp's and qhull's CMake packages; COMPONENTS static then names them"
 fi
 echo "install_consumers: all checks passed"
