@@ -25,12 +25,13 @@ typedef struct fcg_score_options {
                                    so epsilon does not change when the grasp is moved */
     double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
     double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0)
-                                   (fcg_score_contacts_on_object: see has_center_of_mass) */
+                                   (fcg_score_contacts_on_object/_on_faces: see
+                                   has_center_of_mass) */
     double torque_scale;        /* > 0: torques are divided by it (a length); default 1.
                                    A contact farther than 1e8 torque scales from the
                                    centre is refused: give a length near the object's
                                    size (e.g. in nm or um units, not 1) */
-    uint32_t has_center_of_mass; /* fcg_score_contacts_on_object only: 1: torques about
+    uint32_t has_center_of_mass; /* fcg_score_contacts_on_object/_on_faces only: 1: torques about
                                     center_of_mass (finite, at most 1e6 times the object's
                                     size from its volume centroid), divided by the largest
                                     distance from it to a vertex, as fcg_plan_grasps does
@@ -80,6 +81,17 @@ FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double point
 FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t out_faces[4],
                                                 const fcg_object *obj, const double points[12],
                                                 const fcg_score_options *opts);
+
+/* As fcg_score_contacts_on_object, with the face of each point given (a
+ * planned grasp's fcg_grasp.faces): each point is snapped to the nearest
+ * point of its own face, whose inward normal it takes, and must lie within
+ * 1e-3 of the bounding-box diagonal of it. A point on an edge that two faces
+ * share is so scored on the face it was planned on, as the plan verified it,
+ * not on whichever face the nearest-face search meets first. A face id past
+ * the object's faces is FCG_E_INVALID_ARGUMENT; faces may repeat. */
+FCG_API fcg_status fcg_score_contacts_on_faces(fcg_contact_score *out, const fcg_object *obj,
+                                               const double points[12], const uint32_t faces[4],
+                                               const fcg_score_options *opts);
 
 FCG_END_DECLS
 

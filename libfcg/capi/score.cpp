@@ -57,6 +57,57 @@ fcg_status score(fcg_contact_score *out, const std::vector<fcg::verify::Contact>
     return FCG_OK;
 }
 
+// Four points on obj, each snapped onto the face `faces` gives it (NULL:
+// onto its nearest face), scored with obj's centre and torque scale.
+fcg_status score_on_object(fcg_contact_score *out, uint32_t out_faces[4], const fcg_object *obj,
+                           const double points[12], const uint32_t *given, const fcg_score_options *opts,
+                           const std::string &fn) {
+    require(out != nullptr, (fn + ": out is NULL").c_str());
+    require(obj != nullptr, (fn + ": obj is NULL").c_str());
+    require(points != nullptr, (fn + ": points is NULL").c_str());
+    const ScoreOptions so = read_options(opts);
+    auto w = so.wrench;
+    const auto &poly = obj->poly;
+    if (so.has_center_of_mass) {
+        // The planner's limits, so any centre a plan accepts scores its grasps.
+        if (const std::string why = fcg::pipeline::center_of_mass_problem(poly, w.center); !why.empty())
+            fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_options." + why);
+    } else {
+        w.center = poly.center_of_mass;
+    }
+    w.torque_scale = fcg::polyhedron::largest_vertex_distance(poly, w.center);
+    const double max_snap = 1e-3 * poly.length_scale;
+    std::vector<fcg::verify::Contact> contacts(4);
+    uint32_t faces[4];  // written out only once all four are on the object
+    for (int i = 0; i < 4; ++i) {
+        const Eigen::Vector3d p(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
+        if (!p.allFinite()) fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is not finite");
+        if (given && given[i] >= poly.faces.size())
+            fcg::fail(FCG_E_INVALID_ARGUMENT, "faces[" + std::to_string(i) + "] is " + std::to_string(given[i]) +
+                                                  ", and the object has " + std::to_string(poly.faces.size()) +
+                                                  " faces (ids 0 to " + std::to_string(poly.faces.size() - 1) + ")");
+        const auto fp = given ? fcg::polyhedron::nearest_point_on_face(poly, given[i], p)
+                              : fcg::polyhedron::nearest_face_point(poly, p);
+        if (fp.distance > max_snap) {
+            if (given)
+                fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is " + fcg::number_text(fp.distance) +
+                                                      " from face " + std::to_string(given[i]) +
+                                                      ", the face given for it; it must lie on that face, within " +
+                                                      fcg::number_text(max_snap));
+            fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is " + fcg::number_text(fp.distance) +
+                                                  " from the object's surface (nearest: face " +
+                                                  std::to_string(fp.face) + "); points must lie on a face, within " +
+                                                  fcg::number_text(max_snap));
+        }
+        contacts[i].point = fp.point;
+        contacts[i].normal = poly.faces[fp.face].normal;
+        faces[i] = fp.face;
+    }
+    const fcg_status st = score(out, contacts, w);
+    if (out_faces) std::memcpy(out_faces, faces, sizeof faces);
+    return st;
+}
+
 }  // namespace
 
 extern "C" {
@@ -93,39 +144,15 @@ FCG_API fcg_status fcg_score_contacts(fcg_contact_score *out, const double point
 FCG_API fcg_status fcg_score_contacts_on_object(fcg_contact_score *out, uint32_t out_faces[4], const fcg_object *obj,
                                                 const double points[12], const fcg_score_options *opts) {
     return guarded(obj ? &obj->errors : nullptr, [&] {
-        require(out != nullptr, "fcg_score_contacts_on_object: out is NULL");
-        require(obj != nullptr, "fcg_score_contacts_on_object: obj is NULL");
-        require(points != nullptr, "fcg_score_contacts_on_object: points is NULL");
-        const ScoreOptions so = read_options(opts);
-        auto w = so.wrench;
-        const auto &poly = obj->poly;
-        if (so.has_center_of_mass) {
-            // The planner's limits, so any centre a plan accepts scores its grasps.
-            if (const std::string why = fcg::pipeline::center_of_mass_problem(poly, w.center); !why.empty())
-                fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_options." + why);
-        } else {
-            w.center = poly.center_of_mass;
-        }
-        w.torque_scale = fcg::polyhedron::largest_vertex_distance(poly, w.center);
-        const double max_snap = 1e-3 * poly.length_scale;
-        std::vector<fcg::verify::Contact> contacts(4);
-        uint32_t faces[4];  // written out only once all four are on the object
-        for (int i = 0; i < 4; ++i) {
-            const Eigen::Vector3d p(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
-            if (!p.allFinite()) fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is not finite");
-            const auto fp = fcg::polyhedron::nearest_face_point(poly, p);
-            if (fp.distance > max_snap)
-                fcg::fail(FCG_E_INVALID_ARGUMENT, "point " + std::to_string(i) + " is " + fcg::number_text(fp.distance) +
-                                                      " from the object's surface (nearest: face " +
-                                                      std::to_string(fp.face) + "); points must lie on a face, within " +
-                                                      fcg::number_text(max_snap));
-            contacts[i].point = fp.point;
-            contacts[i].normal = poly.faces[fp.face].normal;
-            faces[i] = fp.face;
-        }
-        const fcg_status st = score(out, contacts, w);
-        if (out_faces) std::memcpy(out_faces, faces, sizeof faces);
-        return st;
+        return score_on_object(out, out_faces, obj, points, nullptr, opts, "fcg_score_contacts_on_object");
+    });
+}
+
+FCG_API fcg_status fcg_score_contacts_on_faces(fcg_contact_score *out, const fcg_object *obj, const double points[12],
+                                               const uint32_t faces[4], const fcg_score_options *opts) {
+    return guarded(obj ? &obj->errors : nullptr, [&] {
+        if (faces == nullptr) fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_score_contacts_on_faces: faces is NULL");
+        return score_on_object(out, nullptr, obj, points, faces, opts, "fcg_score_contacts_on_faces");
     });
 }
 

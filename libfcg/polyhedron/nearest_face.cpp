@@ -34,16 +34,25 @@ Eigen::Vector3d closest_on_piece(const Polygon3 &piece, const Eigen::Vector3d &o
 
 }  // namespace
 
+FacePoint nearest_point_on_face(const Polyhedron &poly, uint32_t f, const Eigen::Vector3d &query) {
+    FacePoint best;
+    best.face = f;
+    best.distance = INFINITY;
+    const Face &face = poly.faces[f];
+    for (const Polygon3 &piece : face.pieces) {
+        const Eigen::Vector3d q = closest_on_piece(piece, -face.normal, query);
+        const double d = (q - query).norm();
+        if (d < best.distance) best = {f, q, d};
+    }
+    return best;
+}
+
 FacePoint nearest_face_point(const Polyhedron &poly, const Eigen::Vector3d &query) {
     FacePoint best;
     best.distance = INFINITY;
     for (uint32_t f = 0; f < poly.faces.size(); ++f) {
-        const Face &face = poly.faces[f];
-        for (const Polygon3 &piece : face.pieces) {
-            const Eigen::Vector3d q = closest_on_piece(piece, -face.normal, query);
-            const double d = (q - query).norm();
-            if (d < best.distance) best = {f, q, d};
-        }
+        const FacePoint c = nearest_point_on_face(poly, f, query);
+        if (c.distance < best.distance) best = c;
     }
     return best;
 }

@@ -16,6 +16,8 @@ struct FacePoint {
 
 // Exact over the faces' convex pieces; ties go to the lowest face id.
 FacePoint nearest_face_point(const Polyhedron &poly, const Eigen::Vector3d &query);
+// The nearest point of one face (face < poly.faces.size()).
+FacePoint nearest_point_on_face(const Polyhedron &poly, uint32_t face, const Eigen::Vector3d &query);
 
 // Largest distance from `center` to a vertex of the polyhedron.
 double largest_vertex_distance(const Polyhedron &poly, const Eigen::Vector3d &center);

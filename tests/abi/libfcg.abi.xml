@@ -42,6 +42,7 @@
     <elf-symbol name='fcg_plan_result_reason' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_plan_result_stats' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_score_contacts' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
+    <elf-symbol name='fcg_score_contacts_on_faces' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_score_contacts_on_object' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_score_options_init' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
     <elf-symbol name='fcg_status_string' version='FCG_1' is-default-version='yes' type='func-type' binding='global-binding' visibility='default-visibility' is-defined='yes'/>
@@ -601,6 +602,14 @@
       <parameter type-id='90421557' name='out_faces'/>
       <parameter type-id='114d41e8' name='obj'/>
       <parameter type-id='a6370261' name='points'/>
+      <parameter type-id='21271036' name='opts'/>
+      <return type-id='79517917'/>
+    </function-decl>
+    <function-decl name='fcg_score_contacts_on_faces' mangled-name='fcg_score_contacts_on_faces' visibility='default' binding='global' size-in-bits='64' elf-symbol-id='fcg_score_contacts_on_faces@@FCG_1'>
+      <parameter type-id='120af135' name='out'/>
+      <parameter type-id='114d41e8' name='obj'/>
+      <parameter type-id='a6370261' name='points'/>
+      <parameter type-id='a6798dcc' name='faces'/>
       <parameter type-id='21271036' name='opts'/>
       <return type-id='79517917'/>
     </function-decl>

@@ -118,6 +118,86 @@ TEST(Score, OnObjectSnapsPointsToFaces) {
     fcg_object_destroy(obj);
 }
 
+// A point on an edge two faces share: the nearest-face search takes the lower
+// id, fcg_score_contacts_on_faces the face given, as the free-standing score
+// with that face's normal has it. A planned grasp scored on its own faces
+// gets its epsilon.
+TEST(Score, OnFacesScoresEachPointOnTheFaceGiven) {
+    fcg_object *obj = fcg::test::from_mesh(fcg::shapes::box({1, 1, 1}, {0, 0, 0}));
+    ASSERT_NE(obj, nullptr);
+    auto face_along = [&](double x, double y, double z) {  // the face whose inward normal is (x, y, z)
+        for (uint32_t f = 0; f < 6; ++f) {
+            double nf[3];
+            fcg_object_face_normal(nf, obj, f);
+            if (nf[0] * x + nf[1] * y + nf[2] * z > 0.99) return f;
+        }
+        return 99u;
+    };
+    const uint32_t xp = face_along(-1, 0, 0), xm = face_along(1, 0, 0), yp = face_along(0, -1, 0),
+                   ym = face_along(0, 1, 0), zp = face_along(0, 0, -1);
+    ASSERT_TRUE(xp < 6 && xm < 6 && yp < 6 && ym < 6 && zp < 6);
+    // Contact 3 on the edge of y- and z+.
+    const double p[12] = {0.5, 0.1, -0.2, -0.5, -0.1, 0.2, 0.15, 0.5, 0.1, 0.1, -0.5, 0.5};
+    auto o = options(0.5);
+    fcg_contact_score near{};
+    near.struct_size = sizeof near;
+    uint32_t snapped[4];
+    ASSERT_EQ(fcg_score_contacts_on_object(&near, snapped, obj, p, &o), FCG_OK) << fcg_last_error();
+    EXPECT_EQ(snapped[3], std::min(ym, zp));
+    for (const uint32_t edge_face : {ym, zp}) {
+        const uint32_t faces[4] = {xp, xm, yp, edge_face};
+        fcg_contact_score s{};
+        s.struct_size = sizeof s;
+        ASSERT_EQ(fcg_score_contacts_on_faces(&s, obj, p, faces, &o), FCG_OK) << fcg_object_last_error(obj);
+        double n[12];
+        for (int i = 0; i < 4; ++i) fcg_object_face_normal(n + 3 * i, obj, faces[i]);
+        auto free_o = options(0.5);
+        free_o.torque_scale = s.torque_scale;  // the object's: sqrt(3)/2 about its centroid
+        fcg_contact_score direct{};
+        direct.struct_size = sizeof direct;
+        ASSERT_EQ(fcg_score_contacts(&direct, p, n, &free_o), FCG_OK);
+        EXPECT_NEAR(s.torque_scale, std::sqrt(0.75), 1e-12);
+        EXPECT_EQ(s.force_closure, direct.force_closure) << "edge face " << edge_face;
+        EXPECT_NEAR(s.epsilon, direct.epsilon, 1e-12) << "edge face " << edge_face;
+        if (edge_face == snapped[3]) EXPECT_EQ(s.epsilon, near.epsilon);
+        else EXPECT_GT(std::abs(s.epsilon - near.epsilon), 1e-3) << "the other face gives another grasp";
+    }
+    // A point off the face given is refused, naming both; so is a face id
+    // past the object's, and no faces at all.
+    fcg_contact_score s{};
+    s.struct_size = sizeof s;
+    const uint32_t wrong[4] = {xm, xm, yp, zp};
+    EXPECT_EQ(fcg_score_contacts_on_faces(&s, obj, p, wrong, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "point 0 is 1 from face " + std::to_string(xm) + ", the face given for it");
+    const uint32_t past[4] = {xp, 6, yp, zp};
+    EXPECT_EQ(fcg_score_contacts_on_faces(&s, obj, p, past, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_object_last_error(obj), "faces[1] is 6, and the object has 6 faces");
+    EXPECT_EQ(fcg_score_contacts_on_faces(&s, obj, p, nullptr, &o), FCG_E_INVALID_ARGUMENT);
+    EXPECT_EQ(fcg_score_contacts_on_faces(&s, nullptr, p, wrong, &o), FCG_E_INVALID_ARGUMENT);
+
+    // Every grasp of a plan with no edge margin, on its own faces: its epsilon.
+    fcg_plan_options po;
+    fcg_plan_options_init(&po, sizeof po);
+    po.mu = 0.5;
+    po.edge_margin = 0;
+    po.max_face_sets_returned = 15;
+    fcg_plan_result *r = nullptr;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_OK) << fcg_last_error();
+    size_t count = 0;
+    fcg_plan_result_grasp_count(&count, r);
+    ASSERT_GT(count, 0u);
+    for (size_t i = 0; i < count; ++i) {
+        fcg_grasp g{};
+        g.struct_size = sizeof g;
+        ASSERT_EQ(fcg_plan_result_grasp(&g, r, i), FCG_OK);
+        ASSERT_EQ(fcg_score_contacts_on_faces(&s, obj, (const double *)g.points, g.faces, &o), FCG_OK);
+        EXPECT_EQ(s.force_closure, 1u) << "grasp " << i;
+        EXPECT_NEAR(s.epsilon, g.epsilon, 1e-9) << "grasp " << i;
+    }
+    fcg_plan_result_destroy(r);
+    fcg_object_destroy(obj);
+}
+
 // A plan with a centre of mass of its own, scored back on the object about
 // that centre: the plan's epsilon, torques divided by the largest distance
 // from that centre to a vertex; without has_center_of_mass (or from a caller

@@ -99,6 +99,8 @@ _PROTOTYPES = {
                                       POINTER(ScoreOptions)]),
     "fcg_score_contacts_on_object": (c_status, [POINTER(ContactScore), POINTER(c_uint32), c_void_p,
                                                 POINTER(c_double), POINTER(ScoreOptions)]),
+    "fcg_score_contacts_on_faces": (c_status, [POINTER(ContactScore), c_void_p, POINTER(c_double),
+                                               POINTER(c_uint32), POINTER(ScoreOptions)]),
 }
 
 

@@ -122,6 +122,10 @@ def python_dump(lib, path, mu):
         F.check(lib, lib.fcg_score_contacts_on_object(ctypes.byref(again), None, obj, pts, ctypes.byref(so)),
                 "score_on_object without faces")
         assert (again.force_closure, again.epsilon) == (sc.force_closure, sc.epsilon)
+        # On the grasp's own faces: the plan's epsilon.
+        F.check(lib, lib.fcg_score_contacts_on_faces(ctypes.byref(again), obj, pts, g.faces, ctypes.byref(so)),
+                "score_on_faces")
+        assert again.force_closure == 1 and abs(again.epsilon - g.epsilon) <= 1e-9
     lib.fcg_plan_result_destroy(res)
     lib.fcg_object_destroy(obj)
 

@@ -424,3 +424,73 @@ def test_a_long_search_keeps_memory_to_the_best_sets(tool, tmp_path):
     # build's million, where keeping them all took 588 MB.
     assert s["complete"] is False and s["valid"] > 8192, s
     assert usage.ru_maxrss < 250 * 1024, (usage.ru_maxrss, s["valid"])
+
+
+CUT_CUBE_OFF = """OFF
+10 16 0
+0 0 0
+0 0 100
+0 100 0
+0 100 100
+100 0 0
+100 0 100
+100 100 0
+100 100 99.99
+100 99.99 100
+99.99 100 100
+3 8 7 9
+3 6 0 2
+3 6 4 0
+3 5 0 4
+3 5 1 0
+3 3 2 0
+3 3 0 1
+3 9 6 2
+3 9 7 6
+3 9 2 3
+3 8 4 6
+3 8 5 4
+3 8 6 7
+3 8 1 5
+3 8 3 1
+3 8 9 3
+"""
+
+
+def test_check_scores_contacts_on_the_faces_the_grasp_names(tool, tmp_path):
+    # With no edge margin, contacts lie on face edges; check snapped each to
+    # the nearest face (the lower id), so 8 of these 56 grasps came back on
+    # other faces with other epsilons (an audit). The "face" of each contact
+    # now decides, as the plan verified it.
+    mesh = tmp_path / "cut_cube.off"
+    mesh.write_text(CUT_CUBE_OFF)
+    r = run(tool, "grasp", str(mesh), "--edge-margin", "0", "--top", "20", "--json")
+    assert r.returncode == 0, r.stderr
+    planned = json.loads(r.stdout)
+    (tmp_path / "g.json").write_text(r.stdout)
+    r = run(tool, "check", str(mesh), str(tmp_path / "g.json"), "--json")
+    assert r.returncode == 0, r.stderr
+    checked = json.loads(r.stdout)["results"]
+    assert len(checked) == len(planned["grasps"]) > 40
+    on_edges = 0
+    for g, c in zip(planned["grasps"], checked):
+        assert c["faces"] == g["faces"] and c["force_closure"], (g["faces"], c)
+        assert abs(c["epsilon"] - g["epsilon"]) <= 1e-7 * max(1.0, abs(g["epsilon"])), (g["faces"], c["epsilon"], g["epsilon"])
+        # a contact with two coordinates on the cube's sides lies on an edge
+        on_edges += any(sum(min(abs(y), abs(y - 100)) < 1e-6 for y in k["point"]) >= 2 for k in g["contacts"])
+    assert on_edges > 0  # the case the faces decide
+    # Without faces the nearest face is taken, as before; some but not all is an error.
+    g = planned["grasps"][0]
+    bare = {"mu": planned["mu"], "contacts": [{"point": k["point"]} for k in g["contacts"]]}
+    (tmp_path / "bare.json").write_text(json.dumps(bare))
+    assert run(tool, "check", str(mesh), str(tmp_path / "bare.json")).returncode in (0, 3)
+    bare["contacts"][1]["face"] = g["faces"][1]
+    (tmp_path / "part.json").write_text(json.dumps(bare))
+    r = run(tool, "check", str(mesh), str(tmp_path / "part.json"))
+    assert r.returncode == 2 and "either every contact names its \"face\" or none does (1 of 4 do)" in r.stderr, r.stderr
+    # A face that does not hold its point is refused, naming it.
+    wrong = {"mu": planned["mu"], "contacts": [dict(k) for k in g["contacts"]]}
+    wrong["contacts"][0]["face"] = g["faces"][1]
+    (tmp_path / "wrong.json").write_text(json.dumps(wrong))
+    r = run(tool, "check", str(mesh), str(tmp_path / "wrong.json"))
+    assert r.returncode == 2 and f"from face {g['faces'][1]}, the face given for it" in r.stderr, r.stderr

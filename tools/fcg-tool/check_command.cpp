@@ -82,12 +82,15 @@ bool read_point(const JsonValue &v, double out[3]) {
 }
 
 // Four contacts -> 12 doubles; accepts an array of contacts or an object with "contacts".
-bool read_contacts(const JsonValue &g, double points[12], std::string &error) {
+// The four points, and the four faces when every contact names one
+// ("face", as grasp --json writes it): has_faces says so.
+bool read_contacts(const JsonValue &g, double points[12], uint32_t faces[4], bool &has_faces, std::string &error) {
     const JsonValue *list = g.kind == JsonValue::Kind::kArray ? &g : g.find("contacts");
     if (!list || list->kind != JsonValue::Kind::kArray || list->array.size() != 4) {
         error = "a grasp needs \"contacts\": an array of exactly four contacts";
         return false;
     }
+    int named = 0;
     for (int c = 0; c < 4; ++c) {
         const JsonValue &contact = list->array[c];
         const JsonValue *p = contact.kind == JsonValue::Kind::kArray ? &contact : contact.find("point");
@@ -95,7 +98,21 @@ bool read_contacts(const JsonValue &g, double points[12], std::string &error) {
             error = "contact " + std::to_string(c) + " needs \"point\": [x, y, z]";
             return false;
         }
+        const JsonValue *f = contact.kind == JsonValue::Kind::kObject ? contact.find("face") : nullptr;
+        if (!f) continue;
+        if (f->kind != JsonValue::Kind::kNumber || !(f->number >= 0 && f->number <= 4294967295.0) ||
+            f->number != std::floor(f->number)) {
+            error = "contact " + std::to_string(c) + ": \"face\" must be a face id (a whole number >= 0)";
+            return false;
+        }
+        faces[c] = static_cast<uint32_t>(f->number);
+        ++named;
     }
+    if (named != 0 && named != 4) {
+        error = "either every contact names its \"face\" or none does (" + std::to_string(named) + " of 4 do)";
+        return false;
+    }
+    has_faces = named == 4;
     return true;
 }
 
@@ -246,15 +263,20 @@ int check_command(const std::vector<std::string> &args) {
     int status = kExitOk;
     for (size_t g = 0; g < grasps.size() && status == kExitOk; ++g) {
         double points[12];
-        if (!read_contacts(*grasps[g], points, error)) {
+        uint32_t faces[4];
+        bool has_faces = false;
+        if (!read_contacts(*grasps[g], points, faces, has_faces, error)) {
             std::fprintf(stderr, "fcg-tool check: grasp %zu: %s\n", g, error.c_str());
             status = kExitBadInput;
             break;
         }
         fcg_contact_score s{};
         s.struct_size = sizeof s;
-        uint32_t faces[4];
-        if (fcg_score_contacts_on_object(&s, faces, src.object, points, &o) != FCG_OK) {
+        // On the faces the document names (a planned grasp's): a contact on
+        // an edge is then scored on the face it was planned on.
+        const fcg_status scored = has_faces ? fcg_score_contacts_on_faces(&s, src.object, points, faces, &o)
+                                            : fcg_score_contacts_on_object(&s, faces, src.object, points, &o);
+        if (scored != FCG_OK) {
             std::fprintf(stderr, "fcg-tool check: grasp %zu: %s\n", g, fcg_last_error());
             status = kExitBadInput;
             break;
