@@ -5,7 +5,6 @@
 #include <map>
 
 #include "common/error.h"
-#include "common/text.h"
 #include "common/float_rounding.h"
 #include "common/text.h"
 #include "mesh/weld.h"
@@ -37,6 +36,11 @@ constexpr double kCoplanarRoundings = 8.0;
 // length 1.0000056). Floats (every mesh file) never reach them.
 constexpr double kLargestCoordinate = 1e60;
 constexpr double kSmallestSize = 1e-60;
+
+// A float part farther than this many sizes from its origin is warned about:
+// its rounding is then 6e-5 of its size, and faces smaller than 1/1000 of the
+// largest coordinate are beyond what the README promises.
+constexpr double kFarFromOrigin = 1000.0;
 
 // One pass over the vertices the triangles use: the diagonal of the box of
 // the finite ones; the largest finite |coordinate|; and whether the
@@ -143,6 +147,15 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     }
     P.warnings = input.warnings;
     P.warnings.insert(P.warnings.end(), P.report.repair.warnings.begin(), P.report.repair.warnings.end());
+    // Floats far from their origin are rounded by much of the part's size:
+    // the grasps are then those of a distorted part, and nothing else says so.
+    if (coords.floats && coords.largest > kFarFromOrigin * diag)
+        P.warnings.push_back("the part lies about " + number_text(coords.largest / diag, 2) +
+                             " times its size from its file's origin, where its float coordinates are rounded "
+                             "by up to " + number_text(kFloatRounding * coords.largest, 3) + " (" +
+                             number_text(kFloatRounding * coords.largest / diag, 2) +
+                             " of its size): faces, Q and epsilon may differ from those of the same part near "
+                             "the origin (by several percent at 10,000 sizes); move it nearer its file's origin");
     P.volume = surface.volume;
     P.center_of_mass = surface.centroid;
     P.bounds_min = P.bounds_max = surface.mesh.vertices[0];

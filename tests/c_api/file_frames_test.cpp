@@ -140,4 +140,33 @@ TEST(FileFrames, FbxUnitIsNamed) {
     fcg_object_destroy(obj);
 }
 
+// A part stored in floats far from its file's origin is rounded by much of its
+// size: the load says so (an audit saw Q move 9% at 10,000 sizes, 66% at a
+// million, with nothing said); near the origin nothing is said.
+TEST(FileFrames, AFloatPartFarFromItsOriginIsWarnedAbout) {
+    auto warnings_at = [](double offset) {
+        std::string obj;
+        for (int i = 0; i < 8; ++i)
+            obj += "v " + num(offset + (i & 1 ? 1.3 : 0)) + " " + num(i & 2 ? 0.7 : 0) + " " + num(i & 4 ? 0.45 : 0) + "\n";
+        obj += "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";
+        fcg_object *o = nullptr;
+        EXPECT_EQ(fcg_object_load_memory(&o, obj.data(), obj.size(), "obj", nullptr), FCG_OK) << fcg_last_error();
+        std::string all;
+        size_t n = 0;
+        fcg_object_warning_count(&n, o);
+        for (size_t i = 0; i < n; ++i) {
+            const char *w = "";
+            fcg_object_warning(&w, o, i);
+            all += std::string(w) + "\n";
+        }
+        fcg_object_destroy(o);
+        return all;
+    };
+    const std::string far = warnings_at(5000.3);
+    EXPECT_NE(far.find("the part lies about 3.2e+03 times its size from its file's origin"), std::string::npos) << far;
+    EXPECT_NE(far.find("move it nearer its file's origin"), std::string::npos) << far;
+    EXPECT_EQ(warnings_at(0.3).find("times its size"), std::string::npos);
+    EXPECT_EQ(warnings_at(1000.3).find("times its size"), std::string::npos);  // 660 sizes: within the promise
+}
+
 }  // namespace

@@ -229,6 +229,29 @@ def test_no_grasp_writes_the_object_and_the_reason(tool, tmp_path):
     assert "no force-closure grasp: no face set passed orientation" in caption
 
 
+def test_a_long_reason_is_wrapped_inside_the_picture(tool, tmp_path):
+    # A plate 1e-7 thick: the default margin excludes its sides and the
+    # reason ends with the margin that would do. It was one 205-character
+    # line in a 380-unit panel, its hint cut off (an audit).
+    mesh = tmp_path / "plate.obj"
+    t = 1e-7
+    mesh.write_text("".join(f"v {x} {y} {z}\n" for z in (0, t) for y in (0, 1) for x in (0, 1)) +
+                    "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n")
+    out = tmp_path / "plate.svg"
+    r = run(tool, "grasp", str(mesh), "--svg", str(out))
+    assert r.returncode == 3, r.stderr
+    reason = next(l for l in r.stdout.splitlines() if l.startswith("no force-closure grasp:"))
+    assert "leaves four faces room for a finger" in reason and len(reason) > 150
+    root = ET.parse(out).getroot()
+    (panel,) = panels(root, "object")
+    lines = items(panel, "text", "caption")
+    assert " ".join(t.text for t in lines).startswith(reason)  # all of it, in order
+    assert all(len(t.text) <= 52 for t in lines), [t.text for t in lines]
+    height = float(root.get("height"))
+    assert float(root.get("viewBox").split()[3]) == height
+    assert max(float(t.get("y")) for t in lines) + 8 <= height  # the last line inside the picture
+
+
 def test_unwritable_svg_path(tool, tmp_path):
     mesh = write_mesh(tmp_path, "cube.obj")
     r = run(tool, "grasp", mesh, "--svg", "/nonexistent-dir/x.svg")

@@ -50,9 +50,11 @@ std::string base_name(const std::string &path) {
     return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-std::string document_start(const SvgObject &obj, size_t panels, const char *what) {
+// extra_height: room below the panels for a caption of more than four lines.
+std::string document_start(const SvgObject &obj, size_t panels, const char *what, double extra_height = 0) {
     const size_t cols = std::min(panels, kColumns), rows = (panels + kColumns - 1) / kColumns;
-    const std::string w = num(static_cast<double>(cols) * kPanelW), h = num(static_cast<double>(rows) * kPanelH);
+    const std::string w = num(static_cast<double>(cols) * kPanelW),
+                      h = num(static_cast<double>(rows) * kPanelH + extra_height);
     return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
            "<!-- " + std::string(what) + " by fcg-tool " FCG_VERSION_STRING ". Each <g class=\"panel\"> draws point p\n"
            "     (file coordinates) at x = ox + s (p . right), y = oy - s (p . up), with right, up, s and (ox, oy)\n"
@@ -115,11 +117,39 @@ std::string draw_axes(const View &v, const Point2 &corner) {
     return out + "</g>\n";
 }
 
+// Text broken at spaces into lines of at most `width` characters (a longer
+// word keeps a line of its own), so that a long reason stays inside its
+// panel; joined with spaces, the lines are the text again.
+std::vector<std::string> wrapped(const std::string &text, size_t width) {
+    std::vector<std::string> lines;
+    std::string line;
+    size_t start = 0;
+    while (start <= text.size()) {
+        size_t end = text.find(' ', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string word = text.substr(start, end - start);
+        if (!line.empty() && line.size() + 1 + word.size() > width) {
+            lines.push_back(line);
+            line.clear();
+        }
+        line += (line.empty() ? "" : " ") + word;
+        start = end + 1;
+    }
+    if (!line.empty() || lines.empty()) lines.push_back(line);
+    return lines;
+}
+
+// Characters of caption text a panel holds on one line (font-size 12).
+constexpr size_t kCaptionWidth = 52;
+// Caption lines a panel has room for; the line pitch.
+constexpr size_t kCaptionLines = 4;
+constexpr double kCaptionPitch = 16;
+
 std::string draw_caption(const Point2 &corner, const std::vector<std::string> &lines) {
     std::string out;
     for (size_t i = 0; i < lines.size(); ++i)
         out += "<text class=\"caption\" x=\"" + num(corner.x + kPad) + "\" y=\"" +
-               num(corner.y + kPad + kBoxH + 18 + 16 * static_cast<double>(i)) + "\">" + xml_text(lines[i]) +
+               num(corner.y + kPad + kBoxH + 18 + kCaptionPitch * static_cast<double>(i)) + "\">" + xml_text(lines[i]) +
                "</text>\n";
     return out;
 }
@@ -208,11 +238,16 @@ std::string grasp_svg(const SvgObject &obj, const GraspReport &rep) {
     const size_t ng = rep.grasps.size();
     const auto nothing = [](const Projection &) { return std::string(); };
     const std::string mu = "mu " + shortest_text(rep.mu);
-    if (ng == 0)
-        return document_start(obj, 1, "no force-closure grasp") +
-               panel(obj, 0, candidate_view(0), {}, "object", "", {}, nothing,
-                     {"no force-closure grasp: " + rep.reason, mu}) +
-               "</svg>\n";
+    if (ng == 0) {
+        // The reason is the point of this picture: all of it, wrapped, the
+        // document taller when it takes more lines than a panel has.
+        std::vector<std::string> caption = wrapped("no force-closure grasp: " + rep.reason, kCaptionWidth);
+        caption.push_back(mu);
+        const size_t lines = caption.size() + 2;  // and the mesh's name, the view
+        const double extra = lines > kCaptionLines ? kCaptionPitch * static_cast<double>(lines - kCaptionLines) : 0;
+        return document_start(obj, 1, "no force-closure grasp", extra) +
+               panel(obj, 0, candidate_view(0), {}, "object", "", {}, nothing, caption) + "</svg>\n";
+    }
     std::string out = document_start(obj, ng, "four-finger force-closure grasps");
     std::vector<View> views;
     for (size_t i = 0; i < ng; ++i) {
