@@ -17,8 +17,8 @@ from test_fcg_tool_grasp import check_grasps
 # set is evaluated (--no-symmetry: its 120 rotations would spare all but one
 # set in about 120). The default margin would leave no room on its narrow sides.
 SETS = 557845
-PROGRESS = re.compile(r"^fcg-tool grasp: (\d+) of (\d+) face sets \(\d+\.\d%\), (\d+) valid, [0-9.]+ (s|min|h|days)"
-                      r"(, about [0-9.]+ (s|min|h|days) left)?$")
+PROGRESS = re.compile(r"^fcg-tool grasp: (\d+) of (\d+) face sets \((\d+\.\d)%\)(?:, capped \((\d+) in all\))?, "
+                      r"(\d+) valid, [0-9.]+ (s|min|h|days)(, about [0-9.]+ (s|min|h|days) left)?$")
 
 
 def prism(tmp_path):
@@ -41,8 +41,10 @@ def test_progress_reports_on_request_and_silence_otherwise(tool, tmp_path):
     for line in lines:
         m = PROGRESS.match(line)
         assert m, line  # no hint either: the search has a cap
-        examined, total, valid = int(m.group(1)), int(m.group(2)), int(m.group(3))
-        assert total == SETS and valid <= examined < 600
+        examined, end, valid = int(m.group(1)), int(m.group(2)), int(m.group(5))
+        # Counted against the cap (the percentage was of all sets, the time left of the cap).
+        assert end == 600 and int(m.group(4)) == SETS and valid <= examined < 600
+        assert abs(float(m.group(3)) - 100 * examined / 600) <= 0.05
         assert examined >= seen[0] and valid >= seen[1]
         seen = [examined, valid]
     drop_time = lambda text: [l for l in text.splitlines() if not l.startswith("time:")]  # noqa: E731

@@ -91,10 +91,13 @@ int SearchWatch::report(uint64_t examined, uint64_t total, uint64_t valid, doubl
         w->line_open_ = false;
     }
     if (w->show_) {
-        const double pct = total ? 100.0 * static_cast<double>(examined) / static_cast<double>(total) : 100.0;
-        std::fprintf(stderr, "%sfcg-tool %s: %llu of %llu face sets (%s%%), %llu valid, %s%s%s",
+        // Counted against the cap when there is one, as the time left is.
+        const double pct = end ? 100.0 * static_cast<double>(examined) / static_cast<double>(end) : 100.0;
+        const std::string capped =
+            end < total ? ", capped (" + std::to_string(static_cast<unsigned long long>(total)) + " in all)" : "";
+        std::fprintf(stderr, "%sfcg-tool %s: %llu of %llu face sets (%s%%)%s, %llu valid, %s%s%s",
                      w->tty_ ? "\r\033[K" : "", w->cmd_, static_cast<unsigned long long>(examined),
-                     static_cast<unsigned long long>(total), fixed_text(pct, 1).c_str(),
+                     static_cast<unsigned long long>(end), fixed_text(pct, 1).c_str(), capped.c_str(),
                      static_cast<unsigned long long>(valid),
                      duration_text(elapsed_s).c_str(), eta.c_str(), w->tty_ ? "" : "\n");
         w->line_open_ = w->tty_;
