@@ -19,10 +19,13 @@ typedef struct fcg_score_options {
     uint32_t cone_edges;        /* edges of the inscribed friction cones; 3..64, default 8.
                                    Edge k of a contact at p with normal n is
                                    n + mu (cos(2 pi k/m) u + sin(2 pi k/m) n x u), normalised,
-                                   u the unit part of (center_of_mass - p) orthogonal to n
-                                   (when that is shorter than 1e-6 torque_scale: n x a
-                                   normalised, a the axis with the smallest |n_i|),
-                                   so epsilon does not change when the grasp is moved */
+                                   u the unit part of (center_of_mass - p) orthogonal to n;
+                                   when that is shorter than 1e-6 torque_scale (the centre
+                                   on the normal line), that of (p_j - p) for the first
+                                   other contact j, in order, for which it is not; when
+                                   there is none, n x a normalised, a the axis with the
+                                   smallest |n_i|. So epsilon does not change when the
+                                   grasp is moved, turned or scaled with its centre */
     double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
     double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0)
                                    (fcg_score_contacts_on_object/_on_faces: see

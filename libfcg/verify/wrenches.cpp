@@ -15,16 +15,33 @@ void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d
     v = n.cross(u);
 }
 
-void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
-                           Eigen::Vector3d &u, Eigen::Vector3d &v) {
+namespace {
+
+// u along the part of `towards` orthogonal to n, when that is longer than
+// min_length; false (u, v untouched) otherwise.
+bool tangent_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length, Eigen::Vector3d &u,
+                     Eigen::Vector3d &v) {
     const Eigen::Vector3d t = towards - towards.dot(n) * n;
     const double len = t.norm();
-    if (!(len > min_length)) {
-        tangent_basis(n, u, v);
-        return;
-    }
+    if (!(len > min_length)) return false;
     u = t / len;
     v = n.cross(u);
+    return true;
+}
+
+}  // namespace
+
+void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
+                           Eigen::Vector3d &u, Eigen::Vector3d &v) {
+    if (!tangent_towards(n, towards, min_length, u, v)) tangent_basis(n, u, v);
+}
+
+void contact_tangent_basis(const std::vector<Contact> &contacts, size_t i, const Eigen::Vector3d &n,
+                           const Eigen::Vector3d &center, double min_length, Eigen::Vector3d &u, Eigen::Vector3d &v) {
+    if (tangent_towards(n, center - contacts[i].point, min_length, u, v)) return;
+    for (size_t j = 0; j < contacts.size(); ++j)
+        if (j != i && tangent_towards(n, contacts[j].point - contacts[i].point, min_length, u, v)) return;
+    tangent_basis(n, u, v);
 }
 
 Eigen::Matrix3Xd cone_edges(const Eigen::Vector3d &n, double mu, int m) {
@@ -55,11 +72,12 @@ WrenchMatrix contact_wrenches(const std::vector<Contact> &contacts, const Wrench
     const int per_contact = options.mu == 0.0 ? 1 : options.cone_edges;
     WrenchMatrix w(6, static_cast<Eigen::Index>(contacts.size()) * per_contact);
     Eigen::Index col = 0;
-    for (const Contact &c : contacts) {
+    for (size_t i = 0; i < contacts.size(); ++i) {
+        const Contact &c = contacts[i];
         // Re-normalise: validate() allowed a slack of kNormalUnitSlack.
         const Eigen::Vector3d n = c.normal.normalized();
         Eigen::Vector3d u, v;
-        tangent_basis_towards(n, options.center - c.point, kTowardsCentreMin * options.torque_scale, u, v);
+        contact_tangent_basis(contacts, i, n, options.center, kTowardsCentreMin * options.torque_scale, u, v);
         const Eigen::Matrix3Xd e = cone_edges(n, options.mu, per_contact, u, v);
         const Eigen::Vector3d arm = (c.point - options.center) / options.torque_scale;
         for (Eigen::Index k = 0; k < e.cols(); ++k, ++col) {

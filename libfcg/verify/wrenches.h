@@ -16,16 +16,23 @@ using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 // u = normalize(n x a), v = n x u.
 void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v);
 
-// The tangent basis the wrenches use, part of the contract because the
-// polyhedral cone's orientation (and so epsilon, by a little) depends on
-// it: u points from the contact towards the centre c, t = (c - p) minus its
-// part along n, u = t / |t|, v = n x u; when |t| <= kTowardsCentreMin * L
-// (the centre on the normal line) the axis rule above. So moving, turning
-// or scaling a grasp together with its centre leaves epsilon unchanged,
-// except at a contact that falls back to the axes.
-constexpr double kTowardsCentreMin = 1e-6;
+// u along t = towards minus its part along n, u = t / |t|, v = n x u; when
+// |t| <= min_length the axis rule above.
 void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
                            Eigen::Vector3d &u, Eigen::Vector3d &v);
+
+// The tangent basis the wrenches use for contact i (normal n), part of the
+// contract because the polyhedral cone's orientation (and so epsilon, by a
+// little) depends on it: u towards the centre c (t = c - p_i); when the
+// centre is on the normal line (|t| <= kTowardsCentreMin * L, as for every
+// contact of a concurrent grasp through c), towards the first other contact
+// j, in the contacts' order, that is not (t = p_j - p_i); when every one is,
+// the axis rule. All of it turns with the grasp, so moving, turning or
+// scaling a grasp together with its centre leaves epsilon unchanged (the
+// axis rule alone made it move by up to a few percent with the pose).
+constexpr double kTowardsCentreMin = 1e-6;
+void contact_tangent_basis(const std::vector<Contact> &contacts, size_t i, const Eigen::Vector3d &n,
+                           const Eigen::Vector3d &center, double min_length, Eigen::Vector3d &u, Eigen::Vector3d &v);
 
 // Unit edge directions of the friction cone of normal n, as columns:
 // e_k = normalize(n + mu (cos t_k u + sin t_k v)), t_k = 2 pi k / m,

@@ -36,12 +36,15 @@ def driver_path():
 
 def tangent_basis(n, towards, min_length):
     # The rule stated in verify/wrenches.h: u towards the centre, t = (c - p)
-    # minus its part along n, unless |t| <= 1e-6 L; then the axis with the
-    # smallest |n_i| (np.argmin takes the lowest index on ties), u = n x a / |n x a|.
-    t = towards - np.dot(towards, n) * n
-    if np.linalg.norm(t) > min_length:
-        u = t / np.linalg.norm(t)
-        return u, np.cross(n, u)
+    # minus its part along n, unless |t| <= 1e-6 L; then towards the first
+    # other contact j (in order) whose p_j - p has such a part; then the axis
+    # with the smallest |n_i| (np.argmin takes the lowest index on ties),
+    # u = n x a / |n x a|. `towards`: the candidates in that order.
+    for d in towards:
+        t = d - np.dot(d, n) * n
+        if np.linalg.norm(t) > min_length:
+            u = t / np.linalg.norm(t)
+            return u, np.cross(n, u)
     a = np.zeros(3)
     a[int(np.argmin(np.abs(n)))] = 1.0
     u = np.cross(n, a)
@@ -51,11 +54,12 @@ def tangent_basis(n, towards, min_length):
 
 def wrenches(s):
     blocks = []
-    for p, n in zip(s["points"], s["normals"]):
+    for i, (p, n) in enumerate(zip(s["points"], s["normals"])):
         if s["mu"] == 0.0:
             edges = n[None, :]
         else:
-            u, v = tangent_basis(n, s["c"] - p, 1e-6 * s["L"])
+            towards = [s["c"] - p] + [q - p for j, q in enumerate(s["points"]) if j != i]
+            u, v = tangent_basis(n, towards, 1e-6 * s["L"])
             th = 2.0 * np.pi * np.arange(s["m"]) / s["m"]
             edges = n + s["mu"] * (np.outer(np.cos(th), u) + np.outer(np.sin(th), v))
             edges = edges / np.linalg.norm(edges, axis=1, keepdims=True)

@@ -126,5 +126,49 @@ TEST(VerifyWrenches, EpsilonDoesNotChangeWhenTheGraspIsTurned) {
     EXPECT_EQ(compared, 40);
 }
 
+TEST(VerifyWrenches, ContactsFacingTheCentreTurnWithTheGraspToo) {
+    // A concurrent grasp through the centre (every regular solid's best):
+    // each normal line passes through c, so no contact has a direction
+    // towards it, and the coordinate axes made epsilon move with the pose
+    // (an audit: 1.65% over 40 poses of one hull grasp). The first other
+    // contact off the normal line turns the cone instead, so it turns with
+    // the grasp. Also a cube's centres, where the opposite face's centre
+    // lies on the normal line and the next contact is taken.
+    std::mt19937 rng(5);
+    std::normal_distribution<double> g;
+    auto dir = [&] { return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized(); };
+    const double s3 = 1 / std::sqrt(3.0);
+    const std::vector<std::vector<Eigen::Vector3d>> sets = {
+        {{s3, s3, s3}, {s3, -s3, -s3}, {-s3, s3, -s3}, {-s3, -s3, s3}},  // a regular tetrahedron's face centres
+        {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, 0, 1}},                   // a cube's
+        {dir(), dir(), dir(), dir()}};                                    // anywhere on a sphere about c
+    for (size_t k = 0; k < sets.size(); ++k) {
+        std::vector<Contact> cs;
+        for (const Eigen::Vector3d &p : sets[k]) cs.push_back({p, -p.normalized()});
+        WrenchOptions o = testing::options(0.3, 1.0);
+        o.center = Eigen::Vector3d::Zero();
+        const WrenchCheck base = check_wrench_space(cs, o);
+        for (int r = 0; r < 20; ++r) {
+            const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3 + r, dir()).toRotationMatrix();
+            const Eigen::Vector3d shift = 5 * dir();
+            std::vector<Contact> turned;
+            for (const Contact &c : cs) turned.push_back({R * c.point + shift, R * c.normal});
+            WrenchOptions ot = o;
+            ot.center = shift;
+            const WrenchCheck t = check_wrench_space(turned, ot);
+            EXPECT_EQ(t.force_closure, base.force_closure) << k << " " << r;
+            EXPECT_NEAR(t.epsilon, base.epsilon, 1e-9) << k << " " << r;
+        }
+    }
+    // Contact 0 of the cube: the centre and contact 1 lie on its normal line,
+    // so its cone's u points towards contact 2, (-1, 1, 0) minus its part along x.
+    std::vector<Contact> cube;
+    for (const Eigen::Vector3d &p : sets[1]) cube.push_back({p, -p});
+    Eigen::Vector3d u, v;
+    contact_tangent_basis(cube, 0, cube[0].normal, Eigen::Vector3d::Zero(), 1e-6, u, v);
+    EXPECT_TRUE(u.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15)) << u.transpose();
+    EXPECT_TRUE(v.isApprox(cube[0].normal.cross(u), 1e-15));
+}
+
 }  // namespace
 }  // namespace fcg::verify
