@@ -49,6 +49,12 @@ std::vector<Item> corpus(bool quick) {
     // 500 and 1,000 faces: latitude-longitude spheres (planar trapezoids).
     c.push_back({"uv-sphere-500", fcg::shapes::uv_sphere(20, 25), 0.005});
     c.push_back({"uv-sphere-1000", fcg::shapes::uv_sphere(25, 40), 0.005});
+    // Scan-sized: geodesic spheres of 5,120 and 20,480 triangles, their
+    // vertices jittered so that no two faces are parallel and no rotation
+    // maps the object onto itself, for the time to the first grasp on meshes
+    // of the size users bring; the margin leaves their faces room.
+    c.push_back({"geosphere-5120", fcg::shapes::geodesic_sphere(4, 0.3, 20240604), 0.001});
+    c.push_back({"geosphere-20480", fcg::shapes::geodesic_sphere(5, 0.3, 20240605), 0.001});
     return c;
 }
 

@@ -19,13 +19,15 @@ typedef struct fcg_score_options {
     uint32_t cone_edges;        /* edges of the inscribed friction cones; 3..64, default 8.
                                    Edge k of a contact at p with normal n is
                                    n + mu (cos(2 pi k/m) u + sin(2 pi k/m) n x u), normalised,
-                                   u the unit part of (center_of_mass - p) orthogonal to n;
-                                   when that is shorter than 1e-6 torque_scale (the centre
-                                   on the normal line), that of (p_j - p) for the first
-                                   other contact j, in order, for which it is not; when
-                                   there is none, n x a normalised, a the axis with the
-                                   smallest |n_i|. So epsilon does not change when the
-                                   grasp is moved, turned or scaled with its centre */
+                                   u the unit part orthogonal to n of the first of these
+                                   that is longer than 1e-6 torque_scale: center_of_mass - p;
+                                   the other three contacts' centroid - p (the centre on
+                                   the normal line); p_j - p for the other contact j
+                                   farthest off the normal line (the first in order among
+                                   those within 1e-6 of it); else n x a normalised, a the
+                                   axis with the smallest |n_i|. So epsilon does not change
+                                   when the grasp is moved, turned or scaled with its
+                                   centre, nor (but for exact ties) with the contacts' order */
     double mu;                  /* Coulomb friction coefficient, >= 0 and finite. Required */
     double center_of_mass[3];   /* torques are taken about this point; default (0, 0, 0)
                                    (fcg_score_contacts_on_object/_on_faces: see

@@ -5,6 +5,8 @@
 // projection along n_f can stretch that by 1/cos(angle to the normal)), and
 // the grasp-wrench-space test (inscribed cones with cone_edges edges, torques
 // about the centre of mass divided by torque_scale, tolerance 1e-9).
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
@@ -37,7 +39,15 @@ bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
     wo.center = opt.com;
     wo.torque_scale = opt.torque_scale;
     wo.tolerance = 1e-9;
-    const verify::WrenchCheck w = verify::check_wrench_space(cs, wo);
+    // In ascending face id, the order the grasp is returned in, so that its
+    // contacts scored as returned (fcg-tool check) get this epsilon: a cone
+    // whose normal line meets the centre may be turned by the others' order.
+    std::array<size_t, 4> by_face{0, 1, 2, 3};
+    std::sort(by_face.begin(), by_face.end(),
+              [&](size_t a, size_t b) { return grasp.faces[a] < grasp.faces[b]; });
+    std::vector<verify::Contact> ordered;
+    for (size_t k : by_face) ordered.push_back(cs[k]);
+    const verify::WrenchCheck w = verify::check_wrench_space(ordered, wo);
     grasp.epsilon = w.epsilon;
     grasp.force_closure = w.force_closure;
     return w.force_closure;

@@ -92,7 +92,8 @@ struct SpreadOrder::State {
         if (grid_allowed && R < kGridBelow && count < n) start_grid();
     }
 
-    // Allocates everything first: should that throw, the scan goes on.
+    // Allocates everything first: should that throw, the state is as before
+    // (the step that called it is done), and the exception ends the plan.
     void start_grid() {
         const int g = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(n) / 12.0)), 1, 128);
         G = g;  // about four normals per occupied cell: the sphere meets ~3 G^2 cells

@@ -1,6 +1,7 @@
 #include "verify/wrenches.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace fcg::verify {
@@ -38,9 +39,32 @@ void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towa
 
 void contact_tangent_basis(const std::vector<Contact> &contacts, size_t i, const Eigen::Vector3d &n,
                            const Eigen::Vector3d &center, double min_length, Eigen::Vector3d &u, Eigen::Vector3d &v) {
-    if (tangent_towards(n, center - contacts[i].point, min_length, u, v)) return;
-    for (size_t j = 0; j < contacts.size(); ++j)
-        if (j != i && tangent_towards(n, contacts[j].point - contacts[i].point, min_length, u, v)) return;
+    const Eigen::Vector3d &p = contacts[i].point;
+    if (tangent_towards(n, center - p, min_length, u, v)) return;
+    const size_t m = contacts.size();
+    if (m < 2) {
+        tangent_basis(n, u, v);
+        return;
+    }
+    // Towards the other contacts' centroid: it does not depend on their order.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (size_t j = 0; j < m; ++j)
+        if (j != i) sum += contacts[j].point - p;
+    if (tangent_towards(n, sum / static_cast<double>(m - 1), min_length, u, v)) return;
+    // The centroid on the normal line too (a symmetric grasp: a regular
+    // tetrahedron's face centres): towards the other contact farthest off the
+    // line, the first in order among those within kTieRelative of it.
+    auto off_line = [&](size_t j) {
+        const Eigen::Vector3d d = contacts[j].point - p;
+        return (d - d.dot(n) * n).norm();
+    };
+    double farthest = 0;
+    for (size_t j = 0; j < m; ++j)
+        if (j != i) farthest = std::max(farthest, off_line(j));
+    for (size_t j = 0; j < m; ++j)
+        if (j != i && off_line(j) >= (1 - kTieRelative) * farthest &&
+            tangent_towards(n, contacts[j].point - p, min_length, u, v))
+            return;
     tangent_basis(n, u, v);
 }
 

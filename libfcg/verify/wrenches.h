@@ -23,14 +23,20 @@ void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towa
 
 // The tangent basis the wrenches use for contact i (normal n), part of the
 // contract because the polyhedral cone's orientation (and so epsilon, by a
-// little) depends on it: u towards the centre c (t = c - p_i); when the
-// centre is on the normal line (|t| <= kTowardsCentreMin * L, as for every
-// contact of a concurrent grasp through c), towards the first other contact
-// j, in the contacts' order, that is not (t = p_j - p_i); when every one is,
-// the axis rule. All of it turns with the grasp, so moving, turning or
-// scaling a grasp together with its centre leaves epsilon unchanged (the
-// axis rule alone made it move by up to a few percent with the pose).
+// little) depends on it. u is the unit part orthogonal to n of, the first
+// that is longer than kTowardsCentreMin * L:
+//   1. c - p_i, towards the centre;
+//   2. the centroid of the other contacts minus p_i (the centre on the
+//      normal line, as for every contact of a concurrent grasp through c);
+//   3. p_j - p_i for the other contact j farthest off the normal line, the
+//      first in the contacts' order among those within kTieRelative of the
+//      farthest (the centroid on the line too: a symmetric grasp);
+// and v = n x u; else the axis rule. All of it turns with the grasp, so
+// moving, turning or scaling a grasp together with its centre leaves epsilon
+// unchanged (the axis rule alone made it move by up to 2% with the pose);
+// only step 3 depends on the contacts' order, and only on ties.
 constexpr double kTowardsCentreMin = 1e-6;
+constexpr double kTieRelative = 1e-6;
 void contact_tangent_basis(const std::vector<Contact> &contacts, size_t i, const Eigen::Vector3d &n,
                            const Eigen::Vector3d &center, double min_length, Eigen::Vector3d &u, Eigen::Vector3d &v);
 

@@ -306,9 +306,12 @@ def test_check_reads_strict_json(tool, tmp_path):
     refused('{"mu": 01}', "invalid number (leading zero) at byte 7")
     refused('{"mu": -00.5}', "invalid number (leading zero) at byte 7")
     refused('{"mu": 1e400}', "number out of range at byte 7")
-    # An underflow is zero, as strtod has it (it was "out of range"): mu 0 here.
-    r = check('{"mu": 1e-400, "contacts": [[0.5, 0, 0.5], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}')
-    assert r.returncode == 3 and "out of range" not in r.stderr, (r.returncode, r.stderr)
+    # An underflow is zero, as strtod has it (it was "out of range"): mu 0 here;
+    # an overflow with a negative exponent is still one.
+    for tiny in ("1e-400", "0." + "0" * 400 + "1"):
+        r = check('{"mu": ' + tiny + ', "contacts": [[0.5, 0, 0.5], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}')
+        assert r.returncode == 3 and "out of range" not in r.stderr, (tiny[:10], r.returncode, r.stderr)
+    refused('{"mu": 1' + "0" * 400 + 'e-1}', "number out of range at byte 7")
     # ... and these are, with \u escapes decoded (a key "mu" spelled so).
     r = check('{"\\u006du": 25e-2, "contacts": [[5E-1, -0, 0.5e+0], [0.5, 1, 0.5], [0, 0.5, 0.5], [1, 0.5, 0.5]]}')
     assert r.returncode == 0 and "force closure" in r.stdout, r.stderr
@@ -488,9 +491,33 @@ def test_check_scores_contacts_on_the_faces_the_grasp_names(tool, tmp_path):
     (tmp_path / "part.json").write_text(json.dumps(bare))
     r = run(tool, "check", str(mesh), str(tmp_path / "part.json"))
     assert r.returncode == 2 and "either every contact names its \"face\" or none does (1 of 4 do)" in r.stderr, r.stderr
-    # A face that does not hold its point is refused, naming it.
+    # Faces that do not hold their points (another mesh, other load options):
+    # the nearest faces, with a warning naming the one that did not.
     wrong = {"mu": planned["mu"], "contacts": [dict(k) for k in g["contacts"]]}
     wrong["contacts"][0]["face"] = g["faces"][1]
     (tmp_path / "wrong.json").write_text(json.dumps(wrong))
+    r = run(tool, "check", str(mesh), str(tmp_path / "wrong.json"), "--json")
+    assert r.returncode == 0, r.stderr
+    assert f"from face {g['faces'][1]}, the face given for it" in r.stderr and "nearest face instead" in r.stderr
+    assert json.loads(r.stdout)["results"][0]["faces"][0] == g["faces"][0]
+    wrong["contacts"][0]["face"] = 10**6
+    (tmp_path / "wrong.json").write_text(json.dumps(wrong))
     r = run(tool, "check", str(mesh), str(tmp_path / "wrong.json"))
-    assert r.returncode == 2 and f"from face {g['faces'][1]}, the face given for it" in r.stderr, r.stderr
+    assert r.returncode == 0 and "faces[0] is 1000000" in r.stderr, r.stderr
+
+
+def test_check_gives_every_planned_grasp_its_epsilon(tool, tmp_path):
+    # The example's concurrent grasps have contacts whose normal lines pass
+    # through the centre; their cones are turned by the other contacts, so
+    # epsilon depends on how the contacts are ordered: the planner scores
+    # them in the order it returns them (it had scored them in its own order,
+    # and check differed for 12 of 30 grasps, by up to 0.4%; a review).
+    for mu in ("0.25", "0.5"):
+        r = run(tool, "grasp", "--top", "10", "--mu", mu, "--json")
+        assert r.returncode == 0, r.stderr
+        planned = json.loads(r.stdout)["grasps"]
+        (tmp_path / "g.json").write_text(r.stdout)
+        r = run(tool, "check", str(tmp_path / "g.json"), "--json")
+        assert r.returncode == 0, r.stderr
+        for g, c in zip(planned, json.loads(r.stdout)["results"]):
+            assert abs(c["epsilon"] - g["epsilon"]) <= 1e-12, (mu, g["faces"], g["type"], c["epsilon"], g["epsilon"])

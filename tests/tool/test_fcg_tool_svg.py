@@ -330,6 +330,36 @@ def test_svg_replaces_the_file_a_link_names_and_keeps_its_mode(tool, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cube.obj", "link.svg", "private.svg", "shared.svg"]
 
 
+def test_another_users_link_in_a_shared_directory_is_not_followed(tool, tmp_path):
+    # fcg-tool follows a link itself (realpath), so the kernel's rule for
+    # links in sticky world-writable directories (fs.protected_symlinks) is
+    # its to apply: otherwise a link planted in /tmp by another user sends
+    # root's picture over any file (a review). Needs root to give the link
+    # another owner; the suite runs as root (tools/test.sh).
+    if os.geteuid() != 0:
+        pytest.skip("needs root to make a link owned by another user")
+    mesh = write_mesh(tmp_path, "cube.obj")
+    shared = tmp_path / "shared"
+    shared.mkdir()
+    os.chmod(shared, 0o1777)
+    victim = tmp_path / "victim"
+    victim.write_text("secret")
+    os.chmod(victim, 0o600)
+    planted = shared / "pic.svg"
+    os.symlink(victim, planted)
+    os.lchown(planted, 65534, 65534)
+    r = run(tool, "faces", mesh, "--svg", str(planted))
+    assert r.returncode == 2 and "symbolic link of another user in a shared directory" in r.stderr, r.stderr
+    assert victim.read_text() == "secret" and os.path.islink(planted)
+    # The caller's own link there is followed, as the kernel would.
+    own = shared / "own.svg"
+    os.symlink(victim, own)
+    r = run(tool, "faces", mesh, "--svg", str(own))
+    assert r.returncode == 0, r.stderr
+    ET.parse(victim)
+    assert os.stat(victim).st_mode & 0o7777 == 0o600
+
+
 def test_a_picture_that_cannot_be_written_keeps_the_report(tool, tmp_path):
     # A full disk (here: a 4 KiB file size limit) after the search: the
     # report is printed all the same, and the exit code says the picture failed.

@@ -34,17 +34,32 @@ def driver_path():
 
 # ---------------------------------------------------------------- wrenches --
 
-def tangent_basis(n, towards, min_length):
-    # The rule stated in verify/wrenches.h: u towards the centre, t = (c - p)
-    # minus its part along n, unless |t| <= 1e-6 L; then towards the first
-    # other contact j (in order) whose p_j - p has such a part; then the axis
-    # with the smallest |n_i| (np.argmin takes the lowest index on ties),
-    # u = n x a / |n x a|. `towards`: the candidates in that order.
-    for d in towards:
-        t = d - np.dot(d, n) * n
+BASIS_STEPS = {"centre": 0, "centroid": 0, "farthest": 0, "axes": 0}  # which rule decided, for coverage
+
+
+def off_line(d, n):
+    return d - np.dot(d, n) * n
+
+
+def tangent_basis(i, points, n, c, min_length):
+    # The rule stated in verify/wrenches.h, written again: u is the unit part
+    # orthogonal to n of the first of these longer than 1e-6 L: c - p; the
+    # other contacts' centroid - p; p_j - p for the other contact farthest off
+    # the normal line (the first in order within a relative 1e-6 of it);
+    # else the axis with the smallest |n_i| (np.argmin takes the lowest index
+    # on ties), u = n x a / |n x a|.
+    p = points[i]
+    others = [q - p for j, q in enumerate(points) if j != i]
+    lengths = [np.linalg.norm(off_line(d, n)) for d in others]
+    farthest = max(lengths)
+    tied = [d for d, l in zip(others, lengths) if l >= (1 - 1e-6) * farthest]
+    for step, d in [("centre", c - p), ("centroid", sum(others) / len(others))] + [("farthest", d) for d in tied]:
+        t = off_line(d, n)
         if np.linalg.norm(t) > min_length:
+            BASIS_STEPS[step] += 1
             u = t / np.linalg.norm(t)
             return u, np.cross(n, u)
+    BASIS_STEPS["axes"] += 1
     a = np.zeros(3)
     a[int(np.argmin(np.abs(n)))] = 1.0
     u = np.cross(n, a)
@@ -58,8 +73,7 @@ def wrenches(s):
         if s["mu"] == 0.0:
             edges = n[None, :]
         else:
-            towards = [s["c"] - p] + [q - p for j, q in enumerate(s["points"]) if j != i]
-            u, v = tangent_basis(n, towards, 1e-6 * s["L"])
+            u, v = tangent_basis(i, list(s["points"]), n, s["c"], 1e-6 * s["L"])
             th = 2.0 * np.pi * np.arange(s["m"]) / s["m"]
             edges = n + s["mu"] * (np.outer(np.cos(th), u) + np.outer(np.sin(th), v))
             edges = edges / np.linalg.norm(edges, axis=1, keepdims=True)
@@ -278,3 +292,54 @@ def test_driver_reports_bad_input():
     assert out.returncode == 1
     assert rows[0].split()[0] == "1"               # cube sides, mu 0.5: closes
     assert rows[1].startswith("error 1 ") and "mu" in rows[1]
+
+
+def rotation(rng):
+    q, r = np.linalg.qr(rng.normal(size=(3, 3)))
+    q = q * np.sign(np.diag(r))
+    return q if np.linalg.det(q) > 0 else -q
+
+
+def facing_sets(rng):
+    """Contacts whose normal lines all pass through the centre, as in a
+    concurrent grasp through it: on a sphere about c (the other contacts'
+    centroid decides their cones), at a regular tetrahedron's face centres
+    and at a cube's (the centroid on the line too: the farthest other
+    contact, on a tie the first), each turned, scaled and placed at random."""
+    s3 = 1 / np.sqrt(3.0)
+    tetra = np.array([[s3, s3, s3], [s3, -s3, -s3], [-s3, s3, -s3], [-s3, -s3, s3]])
+    cube = np.array([[1.0, 0, 0], [-1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
+    sets = []
+    for k in range(60):
+        shape = (np.array([unit(rng.normal(size=3)) for _ in range(4)]), tetra, cube)[k % 3]
+        R, r, c = rotation(rng), 10.0 ** rng.uniform(-2, 2), rng.uniform(-5, 5, size=3)
+        points = np.array([c + r * (R @ d) for d in shape])
+        normals = np.array([-(R @ d) / np.linalg.norm(d) for d in shape])
+        sets.append({"points": points, "normals": normals, "c": c, "L": 1.2 * r,
+                     "mu": float(rng.uniform(0.2, 1.0)), "m": int(rng.integers(3, 9))})
+    return sets
+
+
+def test_cones_of_contacts_facing_the_centre():
+    # The first step of the cone rule never decides here: the library and
+    # this file must agree on the later ones, which take over for every
+    # contact, and both must be the same in every pose.
+    rng = np.random.default_rng(SEED + 1)
+    sets = facing_sets(rng)
+    before = dict(BASIS_STEPS)
+    reference = [hull_epsilon(wrenches(s)) for s in sets]
+    used = {k: BASIS_STEPS[k] - before[k] for k in BASIS_STEPS}
+    assert used["centre"] == 0 and used["centroid"] > 0 and used["farthest"] > 0, used
+    results = run_driver([driver_line(s) for s in sets])
+    for s, (fc, eps), ref in zip(sets, results, reference):
+        assert abs(eps - ref) <= 1e-9 * max(1.0, abs(ref)), (eps, ref)
+    # Each shape again in other poses: the same epsilon (the axes made it move).
+    for k in range(3):
+        base = sets[k]
+        moved = []
+        for _ in range(10):
+            R, t = rotation(rng), rng.uniform(-50, 50, size=3)
+            moved.append(dict(base, points=np.array([R @ p + t for p in base["points"]]),
+                              normals=np.array([R @ n for n in base["normals"]]), c=R @ base["c"] + t))
+        for fc, eps in run_driver([driver_line(m) for m in moved]):
+            assert abs(eps - results[k][1]) <= 1e-9, (k, eps, results[k][1])

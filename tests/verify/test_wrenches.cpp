@@ -130,10 +130,10 @@ TEST(VerifyWrenches, ContactsFacingTheCentreTurnWithTheGraspToo) {
     // A concurrent grasp through the centre (every regular solid's best):
     // each normal line passes through c, so no contact has a direction
     // towards it, and the coordinate axes made epsilon move with the pose
-    // (an audit: 1.65% over 40 poses of one hull grasp). The first other
-    // contact off the normal line turns the cone instead, so it turns with
-    // the grasp. Also a cube's centres, where the opposite face's centre
-    // lies on the normal line and the next contact is taken.
+    // (an audit: 1.65% over 40 poses of one hull grasp). The other
+    // contacts' centroid turns the cone instead, or, when that is on the
+    // line too (a regular tetrahedron's face centres), the farthest other
+    // contact; both turn with the grasp.
     std::mt19937 rng(5);
     std::normal_distribution<double> g;
     auto dir = [&] { return Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized(); };
@@ -160,14 +160,25 @@ TEST(VerifyWrenches, ContactsFacingTheCentreTurnWithTheGraspToo) {
             EXPECT_NEAR(t.epsilon, base.epsilon, 1e-9) << k << " " << r;
         }
     }
-    // Contact 0 of the cube: the centre and contact 1 lie on its normal line,
-    // so its cone's u points towards contact 2, (-1, 1, 0) minus its part along x.
+    // Contact 0 of the cube at (1, 0, 0): the others' centroid (0, 1, 1) / 3
+    // lies off its normal line, so u is (0, 1, 1) / sqrt 2, whatever their order.
     std::vector<Contact> cube;
     for (const Eigen::Vector3d &p : sets[1]) cube.push_back({p, -p});
     Eigen::Vector3d u, v;
     contact_tangent_basis(cube, 0, cube[0].normal, Eigen::Vector3d::Zero(), 1e-6, u, v);
-    EXPECT_TRUE(u.isApprox(Eigen::Vector3d(0, 1, 0), 1e-15)) << u.transpose();
+    EXPECT_TRUE(u.isApprox(Eigen::Vector3d(0, 1, 1).normalized(), 1e-15)) << u.transpose();
     EXPECT_TRUE(v.isApprox(cube[0].normal.cross(u), 1e-15));
+    std::swap(cube[2], cube[3]);
+    Eigen::Vector3d u2, v2;
+    contact_tangent_basis(cube, 0, cube[0].normal, Eigen::Vector3d::Zero(), 1e-6, u2, v2);
+    EXPECT_TRUE(u2.isApprox(u, 1e-15));
+    // The tetrahedron's: the others' centroid is -p_0 / 3, on the line; all
+    // three are equally far off it, and the first in order, contact 1, decides.
+    std::vector<Contact> tet;
+    for (const Eigen::Vector3d &p : sets[0]) tet.push_back({p, -p});
+    contact_tangent_basis(tet, 0, tet[0].normal, Eigen::Vector3d::Zero(), 1e-6, u, v);
+    const Eigen::Vector3d d = tet[1].point - tet[0].point, n0 = tet[0].normal;
+    EXPECT_TRUE(u.isApprox((d - d.dot(n0) * n0).normalized(), 1e-12)) << u.transpose();
 }
 
 }  // namespace

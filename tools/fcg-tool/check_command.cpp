@@ -19,6 +19,7 @@
 #include "load_args.h"
 #include "object_source.h"
 #include "plan_args.h"
+#include "utf8.h"
 
 namespace fcg::tool {
 namespace {
@@ -171,12 +172,12 @@ int check_command(const std::vector<std::string> &args) {
     const std::string contacts_path = positional.back();
     std::string text, error;
     if (!read_contacts_file(contacts_path, text, error)) {
-        std::fprintf(stderr, "fcg-tool check: %s: %s\n", contacts_path.c_str(), error.c_str());
+        std::fprintf(stderr, "fcg-tool check: %s: %s\n", terminal_text(contacts_path).c_str(), error.c_str());
         return kExitBadInput;
     }
     JsonValue doc;
     if (!parse_json(text, doc, error)) {
-        std::fprintf(stderr, "fcg-tool check: %s: not valid JSON: %s\n", contacts_path.c_str(), error.c_str());
+        std::fprintf(stderr, "fcg-tool check: %s: not valid JSON: %s\n", terminal_text(contacts_path).c_str(), error.c_str());
         return kExitBadInput;
     }
     if (std::isnan(mu)) {
@@ -186,7 +187,7 @@ int check_command(const std::vector<std::string> &args) {
             return kExitBadInput;
         }
         if (m->kind != JsonValue::Kind::kNumber) {
-            std::fprintf(stderr, "fcg-tool check: %s: \"mu\" must be a number, got %s\n", contacts_path.c_str(),
+            std::fprintf(stderr, "fcg-tool check: %s: \"mu\" must be a number, got %s\n", terminal_text(contacts_path).c_str(),
                          kind_name(m->kind));
             return kExitBadInput;
         }
@@ -199,7 +200,7 @@ int check_command(const std::vector<std::string> &args) {
         grasps.push_back(&doc);
     }
     if (grasps.empty()) {
-        std::fprintf(stderr, "fcg-tool check: %s holds no grasp to check\n", contacts_path.c_str());
+        std::fprintf(stderr, "fcg-tool check: %s holds no grasp to check\n", terminal_text(contacts_path).c_str());
         return kExitBadInput;
     }
 
@@ -212,7 +213,8 @@ int check_command(const std::vector<std::string> &args) {
             std::fprintf(stderr,
                          "fcg-tool check: %s was planned on the mesh '%s' (its \"mesh\"): give that mesh, "
                          "fcg-tool check MESH %s\n",
-                         contacts_path.c_str(), m->string.c_str(), contacts_path.c_str());
+                         terminal_text(contacts_path).c_str(), terminal_text(m->string).c_str(),
+                         terminal_text(contacts_path).c_str());
             return kExitBadInput;
         }
     // What the document says of how it was planned, where the command line is silent.
@@ -220,7 +222,7 @@ int check_command(const std::vector<std::string> &args) {
         fcg_load_options recorded;
         fcg_load_options_init(&recorded, sizeof recorded);
         if (!read_load_object(*l, recorded, error)) {
-            std::fprintf(stderr, "fcg-tool check: %s: %s\n", contacts_path.c_str(), error.c_str());
+            std::fprintf(stderr, "fcg-tool check: %s: %s\n", terminal_text(contacts_path).c_str(), error.c_str());
             return kExitBadInput;
         }
         apply_given(load, recorded);
@@ -228,7 +230,7 @@ int check_command(const std::vector<std::string> &args) {
     }
     if (const JsonValue *c = doc.find("center_of_mass"); c && !com_given) {
         if (!read_point(*c, com)) {
-            std::fprintf(stderr, "fcg-tool check: %s: \"center_of_mass\" must be [x, y, z]\n", contacts_path.c_str());
+            std::fprintf(stderr, "fcg-tool check: %s: \"center_of_mass\" must be [x, y, z]\n", terminal_text(contacts_path).c_str());
             return kExitBadInput;
         }
         com_given = true;
@@ -237,7 +239,7 @@ int check_command(const std::vector<std::string> &args) {
         if (e->kind != JsonValue::Kind::kNumber || !(e->number >= 3 && e->number <= 64) ||
             e->number != std::floor(e->number)) {
             std::fprintf(stderr, "fcg-tool check: %s: \"cone_edges\" must be a whole number from 3 to 64\n",
-                         contacts_path.c_str());
+                         terminal_text(contacts_path).c_str());
             return kExitBadInput;
         }
         cone_edges = static_cast<uint64_t>(e->number);
@@ -274,8 +276,20 @@ int check_command(const std::vector<std::string> &args) {
         s.struct_size = sizeof s;
         // On the faces the document names (a planned grasp's): a contact on
         // an edge is then scored on the face it was planned on.
-        const fcg_status scored = has_faces ? fcg_score_contacts_on_faces(&s, src.object, points, faces, &o)
-                                            : fcg_score_contacts_on_object(&s, faces, src.object, points, &o);
+        fcg_status scored = has_faces ? fcg_score_contacts_on_faces(&s, src.object, points, faces, &o)
+                                      : fcg_score_contacts_on_object(&s, faces, src.object, points, &o);
+        if (scored == FCG_E_INVALID_ARGUMENT && has_faces) {
+            // The faces named do not hold the points (the document was
+            // planned on another mesh, or with other load options): their
+            // nearest faces, then, saying so.
+            const std::string why = fcg_object_last_error(src.object);
+            scored = fcg_score_contacts_on_object(&s, faces, src.object, points, &o);
+            if (scored == FCG_OK)
+                std::fprintf(stderr,
+                             "fcg-tool check: warning: grasp %zu: %s; scored each point on its nearest face "
+                             "instead (was it planned on another mesh, or with other load options?)\n",
+                             g, terminal_text(why).c_str());
+        }
         if (scored != FCG_OK) {
             std::fprintf(stderr, "fcg-tool check: grasp %zu: %s\n", g, fcg_last_error());
             status = kExitBadInput;

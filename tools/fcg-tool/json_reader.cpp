@@ -2,7 +2,8 @@
 
 #include <charconv>
 #include <cmath>
-#include <string_view>
+#include <cstdlib>
+#include <string>
 
 #include "json_writer.h"
 #include "utf8.h"
@@ -138,13 +139,14 @@ private:
         }
         const auto r = std::from_chars(t_.data() + pos_, t_.data() + i, out);
         if (r.ec == std::errc::result_out_of_range) {
-            // Below the smallest double (1e-400) is an underflow: zero, as
-            // strtod rounds it; above the largest is refused.
-            const std::string_view text(t_.data() + pos_, i - pos_);
-            const std::size_t e = text.find_first_of("eE");
-            if (e == std::string_view::npos || e + 1 >= text.size() || text[e + 1] != '-')
-                return fail("number out of range");
-            out = text[0] == '-' ? -0.0 : 0.0;
+            // Below the smallest double (1e-400, 0.000...1) is an underflow:
+            // zero, as strtod rounds it; above the largest (1e400, also
+            // 1000...0e-1) is refused. strtod tells them apart (the tool runs
+            // in the C locale: it never calls setlocale).
+            const std::string text(t_.data() + pos_, i - pos_);
+            const double v = std::strtod(text.c_str(), nullptr);
+            if (!std::isfinite(v)) return fail("number out of range");
+            out = v;
             pos_ = i;
             return true;
         }

@@ -10,11 +10,13 @@
 #include <cstring>
 #include <vector>
 
+#include "utf8.h"
+
 namespace fcg::tool {
 namespace {
 
 bool fail(const char *cmd, const std::string &path, int err) {
-    std::fprintf(stderr, "fcg-tool %s: cannot write %s: %s\n", cmd, path.c_str(), std::strerror(err ? err : EIO));
+    std::fprintf(stderr, "fcg-tool %s: cannot write %s: %s\n", cmd, terminal_text(path).c_str(), std::strerror(err ? err : EIO));
     return false;
 }
 
@@ -42,7 +44,8 @@ int make_temp(const std::string &path, mode_t mode, std::string &tmp) {
 }
 
 // What PATH names, resolved for writing by replacement: a symbolic link is
-// followed to its file (the link stays, the file is replaced); an existing
+// followed to its file (the link stays, the file is replaced; not another
+// user's link in a shared directory, as the kernel would not); an existing
 // regular file keeps its mode; anything else that exists (a directory, a
 // device such as /dev/null, a FIFO, a socket) is refused, since renaming
 // over it would remove it. False with a message on stderr.
@@ -57,10 +60,27 @@ bool resolve_target(const char *cmd, const std::string &path, std::string &targe
         return fail(cmd, path, errno);
     }
     if (S_ISLNK(st.st_mode)) {
+        // Followed here, not by the kernel, so its rule for links in sticky
+        // world-writable directories (fs.protected_symlinks) is applied here
+        // too: there a link is followed only if it is the caller's or the
+        // directory owner's, or another user's link in /tmp could send
+        // root's picture over any file.
+        const size_t slash = path.find_last_of('/');
+        const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+        struct stat ds;
+        if (stat(dir.c_str(), &ds) != 0) return fail(cmd, path, errno);
+        const bool shared = (ds.st_mode & S_ISVTX) && (ds.st_mode & S_IWOTH);
+        if (shared && st.st_uid != geteuid() && st.st_uid != ds.st_uid) {
+            std::fprintf(stderr,
+                         "fcg-tool %s: cannot write %s: it is a symbolic link of another user in a shared "
+                         "directory (sticky and world-writable, as /tmp), which is not followed\n",
+                         cmd, terminal_text(path).c_str());
+            return false;
+        }
         char *real = realpath(path.c_str(), nullptr);
         if (!real) {
             std::fprintf(stderr, "fcg-tool %s: cannot write %s: it is a symbolic link to nothing that exists (%s)\n",
-                         cmd, path.c_str(), std::strerror(errno));
+                         cmd, terminal_text(path).c_str(), std::strerror(errno));
             return false;
         }
         target = real;
@@ -72,7 +92,7 @@ bool resolve_target(const char *cmd, const std::string &path, std::string &targe
         std::fprintf(stderr,
                      "fcg-tool %s: cannot write %s: it is not a regular file (a device, FIFO or socket), and the "
                      "picture replaces the file it is written to; give the name of a file\n",
-                     cmd, path.c_str());
+                     cmd, terminal_text(path).c_str());
         return false;
     }
     mode = st.st_mode & 07777;
@@ -89,7 +109,7 @@ bool probe_output_file(const char *cmd, const std::string &path) {
     }
     if (path[0] == '-') {  // most likely the next option, taken as the file name
         std::fprintf(stderr, "fcg-tool %s: --svg needs a file name, got '%s' (write ./%s for such a file)\n", cmd,
-                     path.c_str(), path.c_str());
+                     terminal_text(path).c_str(), terminal_text(path).c_str());
         return false;
     }
     std::string target, tmp;

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <numeric>
+#include <random>
 
 namespace fcg::shapes {
 namespace {
@@ -125,6 +127,49 @@ Mesh rhombicuboctahedron(double edge) {
     signs(p, 1, a, 1);
     signs(p, a, 1, 1);
     return scaled_hull(p, 2, edge);
+}
+
+Mesh geodesic_sphere(int levels, double jitter, uint32_t seed) {
+    Mesh m = icosahedron(1);
+    auto unit = [](Point p) {
+        const double r = norm(p);
+        for (double &c : p) c /= r;
+        return p;
+    };
+    for (Point &v : m.vertices) v = unit(v);
+    double edge = norm(sub(m.vertices[m.triangles[0][0]], m.vertices[m.triangles[0][1]]));
+    for (int l = 0; l < levels; ++l) {
+        std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
+        auto middle = [&](uint32_t a, uint32_t b) {
+            const auto key = std::minmax(a, b);
+            const auto it = mid.find(key);
+            if (it != mid.end()) return it->second;
+            const Point &p = m.vertices[a], &q = m.vertices[b];
+            m.vertices.push_back(unit({p[0] + q[0], p[1] + q[1], p[2] + q[2]}));
+            return mid[key] = static_cast<uint32_t>(m.vertices.size() - 1);
+        };
+        std::vector<std::array<uint32_t, 3>> split;
+        for (const auto &t : m.triangles) {
+            const uint32_t ab = middle(t[0], t[1]), bc = middle(t[1], t[2]), ca = middle(t[2], t[0]);
+            split.push_back({t[0], ab, ca});
+            split.push_back({ab, t[1], bc});
+            split.push_back({ca, bc, t[2]});
+            split.push_back({ab, bc, ca});
+        }
+        m.triangles = std::move(split);
+        edge /= 2;
+    }
+    // std::mt19937's output is fixed by the standard (its distributions are not).
+    std::mt19937 rng(seed);
+    for (Point &v : m.vertices) {
+        Point r;
+        for (double &c : r) c = 2.0 * (rng() / 4294967296.0) - 1.0;
+        const double along = dot(r, v);
+        Point moved;
+        for (int k = 0; k < 3; ++k) moved[k] = v[k] + jitter * edge * (r[k] - along * v[k]);
+        v = unit(moved);
+    }
+    return m;
 }
 
 Mesh box(Point size, Point center) {

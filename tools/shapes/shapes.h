@@ -30,6 +30,12 @@ Mesh box(Point size, Point center);
 // Latitude-longitude sphere of radius 1: `stacks` bands (>= 2) of `slices`
 // (>= 3) planar trapezoids, triangle fans at the poles: stacks * slices faces.
 Mesh uv_sphere(int stacks, int slices);
+// Geodesic sphere of radius 1: an icosahedron's triangles split in four
+// `levels` times (20 * 4^levels triangles), each vertex then moved along the
+// sphere by up to `jitter` of the edge length (deterministic in `seed`), so
+// that the normals scatter as a scan's do. Closed; with jitter, slightly
+// concave at a few edges.
+Mesh geodesic_sphere(int levels, double jitter, uint32_t seed);
 
 // A right prism over a simple counter-clockwise polygon (x, y) from z0 to z1.
 Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double z1);
