@@ -93,8 +93,8 @@ double min_time(int repeat, F &&f) {
     return best;
 }
 
-void usage() {
-    std::fprintf(stderr,
+void usage(std::FILE *to) {
+    std::fprintf(to,
                  "usage: fcg-verify-bench [--repeat R] [--quick] [--mu M]\n"
                  "  --repeat R  calls per grasp and path, the minimum is kept (default 5)\n"
                  "  --quick     only objects up to 26 faces, edge counts 4 and 8\n"
@@ -114,13 +114,16 @@ int main(int argc, char **argv) {
             quick = true;
         } else if (!std::strcmp(argv[i], "--mu") && i + 1 < argc) {
             mu = std::strtod(argv[++i], nullptr);
+        } else if (!std::strcmp(argv[i], "--help")) {
+            usage(stdout);
+            return 0;
         } else {
-            usage();
+            usage(stderr);
             return 2;
         }
     }
     if (repeat < 1 || !(mu > 0) || !std::isfinite(mu)) {
-        usage();
+        usage(stderr);
         return 2;
     }
     std::vector<int> edge_counts = {4, 8, 12, 16};

@@ -90,7 +90,8 @@ FCG_API const char *fcg_plan_result_last_error(const fcg_plan_result *result);
 typedef struct fcg_plan_stats {
     uint32_t struct_size;         /* set by the caller */
     uint32_t complete;            /* 1 when every face set was examined */
-    uint64_t face_sets_total;     /* C(F, 4) */
+    uint64_t face_sets_total;     /* C(F - faces_excluded, 4): the sets of faces that keep
+                                     room for a finger inside the edge margin */
     uint64_t face_sets_examined;
     uint64_t orientation_ok;      /* sets whose friction cones span R^3 */
     uint64_t position_ok;         /* sets also valid by position (flat-pencil at least) */

@@ -31,8 +31,10 @@ typedef struct fcg_load_options {
                                    this may form one face. Default 1e-3 rad */
     double coplanar_distance;   /* relative; largest distance of a vertex from
                                    its face's plane. Default 1e-6. At least
-                                   8 * 2^-24 of the largest coordinate is
-                                   allowed whatever this says (float rounding) */
+                                   8 roundings of the largest coordinate are
+                                   allowed whatever this says: 8 * 2^-24 of it
+                                   for float coordinates (every file),
+                                   8 * 2^-53 for doubles (fcg_object_create) */
     uint32_t flags;             /* FCG_LOAD_* bits; default 0 */
 } fcg_load_options;
 

@@ -131,7 +131,9 @@ void check_usage() {
               "  array of four contacts. mu, the centre of mass, the cone edges and the load options\n"
               "  come from the command line, else from the document (\"mu\", \"center_of_mass\",\n"
               "  \"cone_edges\", \"load\": what grasp --json records), else the defaults (volume\n"
-              "  centroid, 8 edges, as fcg-tool grasp loads).\n"
+              "  centroid, 8 edges, as fcg-tool grasp loads); mu has none: give --mu when the document\n"
+              "  has no \"mu\". A contact's \"face\" (as grasp --json writes it) is the face its point\n"
+              "  is scored on, else its nearest face.\n"
               "  CONTACTS.json must be a regular file of at most 16 MiB of strict JSON (RFC 8259: no\n"
               "  key twice in an object, no trailing comma); a leading UTF-8 byte order mark is skipped.\n"
               "  Exit codes: 0 every set is force closure, 3 some set is not, 2 bad input.");
