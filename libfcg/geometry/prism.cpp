@@ -82,7 +82,9 @@ ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vec
 
 }  // namespace
 
-Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
+Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) { return validatePolygon(Polygon3(poly), tol); }
+
+Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) {
     const double eps = tol.eps();
     // (The message is built only for a point that fails: the search
     // validates thousands of polygons a second.)
@@ -90,9 +92,12 @@ Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
         if (!poly.points[i].allFinite()) requireFinite(poly.points[i], "polygon point " + std::to_string(i));
     Polygon3 r;
     r.normal = unitDirection(poly.normal, "polygon normal");
-    r.points.reserve(poly.points.size());
-    for (const Vector3d &p : poly.points)
-        if (r.points.empty() || (p - r.points.back()).norm() > eps) r.points.push_back(p);
+    // Points within eps of the one kept before them are merged, in place.
+    r.points = std::move(poly.points);
+    size_t kept = 0;
+    for (size_t i = 0; i < r.points.size(); ++i)
+        if (kept == 0 || (r.points[i] - r.points[kept - 1]).norm() > eps) r.points[kept++] = r.points[i];
+    r.points.resize(kept);
     while (r.points.size() > 1 && (r.points.back() - r.points.front()).norm() <= eps) r.points.pop_back();
     const size_t n = r.points.size();
     if (n < 3)
@@ -125,6 +130,20 @@ Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) {
     // to one full turn (a pentagram turns left everywhere but winds twice;
     // a clockwise loop adds up to minus one turn), and no turn goes right by
     // more than eps.
+    //   A triangle turning left at every corner, in a plane within 1e-9
+    // (1 - cos) of the normal's, turns once to far better than 1e-6: its
+    // turns in its own plane add up to 2 pi, and each one measured about the
+    // normal is off by at most (1 - cos) / 2. Such a triangle (most pieces
+    // of a scan) skips the atan2s, with the outcome they would give.
+    if (n == 3) {
+        bool once = true;
+        for (size_t i = 0; i < 3 && once; ++i) {
+            const Vector3d e1 = r.points[i] - r.points[(i + 2) % 3], e2 = r.points[(i + 1) % 3] - r.points[i];
+            const Vector3d x = e1.cross(e2);
+            once = r.normal.dot(x) > (1 - 1e-9) * x.norm();
+        }
+        if (once) return r;
+    }
     double turning = 0.0;
     size_t right_turn = n;  // the first point where the next one lies more than eps right of the edge
     for (size_t i = 0; i < n; ++i) {

@@ -29,6 +29,7 @@ struct Polygon3 {
 // or a star that winds twice). Points within eps of the line through their
 // neighbours are accepted.
 Polygon3 validatePolygon(const Polygon3 &polygon, const Tolerance &tol);
+Polygon3 validatePolygon(Polygon3 &&polygon, const Tolerance &tol);  // the same, reusing its points
 
 // One slab plane per polygon edge: the plane through the edge that contains
 // d, oriented outward. d must make an angle of at least tol.angle() with the

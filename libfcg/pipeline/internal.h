@@ -2,6 +2,7 @@
 // planner.h). One job per source file:
 //   options.cpp       validation and defaults of PlanOptions
 //   shrunk_faces.cpp  convex pieces shrunk by the edge margin
+//   face_axis.cpp     the in-plane axis of a shrunk face, on first use
 //   position.cpp      prisms D_i, pair intersections, pairings, D_T
 //   quality.cpp       C_D per pairing, and q1 q2 q3 over all valid sets
 //   contacts.cpp      contact points of concurrent / flat-pencil / regulus grasps
@@ -54,15 +55,7 @@ struct ShrunkFace {
     std::vector<geometry::Polygon3> pieces;
     std::vector<double> areas;
     Eigen::Vector3d centroid{0, 0, 0};  // of the pieces together (area centroid)
-    // A direction in the plane that turns with the face: that of the
-    // integral of |x|^2 x over the pieces about the centroid (a trapezoid's
-    // points to its wider side); where that is below 1e-4 of its scale (a
-    // centrally symmetric face), the major axis of area, towards the side of
-    // positive third moment; where that is below 1e-4 too (a rectangle) the
-    // sign is the eigen-solver's; zero when the two in-plane moments are
-    // within 1e-4 of each other (a square, a regular polygon). Turns the
-    // orientation stage's frame when neither normals nor positions can.
-    Eigen::Vector3d axis{0, 0, 0};
+    // (Its in-plane axis is face_axis.h's, computed when the search needs it.)
 };
 // Pieces that vanish are dropped; faces left without a piece are not returned
 // (excluded counts them).

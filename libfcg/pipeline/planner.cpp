@@ -32,7 +32,9 @@
 
 #include "common/text.h"
 #include "orientation/canonical_order.h"
+#include "pipeline/face_axis.h"
 #include "pipeline/internal.h"
+#include "pipeline/lazy_per_face.h"
 #include "pipeline/planner.h"
 
 namespace fcg::pipeline {
@@ -241,7 +243,7 @@ double normal_rounding(const polyhedron::Face &f, double rounding) {
 
 // A set's tie window for directions: twice its faces' largest normal
 // rounding (its frame comes from two of them), from 1e-6 up to 1e-4 rad.
-double set_rounding(const std::vector<double> &face_rounding, const std::array<uint32_t, 4> &slots) {
+double set_rounding(const detail::LazyPerFace<double> &face_rounding, const std::array<uint32_t, 4> &slots) {
     double r = 0;
     for (uint32_t s : slots) r = std::max(r, face_rounding[s]);
     return std::clamp(2.0 * r, 1e-6, 1e-4);
@@ -346,19 +348,23 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // Computed as far as the search reads it (a capped search reads a few faces).
     const std::unique_ptr<detail::SpreadOrder> order_of = detail::spread_order(object, shrunk);
     const detail::SpreadOrder &search_order = *order_of;
+    // Also computed as the search reads them: the faces' axes and how far
+    // their normals may be off by the mesh's rounding.
+    const detail::LazyPerFace<Eigen::Vector3d> face_axes(n, [&](size_t i) { return detail::face_axis(shrunk[i]); });
+    const detail::LazyPerFace<double> face_rounding(n, [&](size_t i) {
+        return normal_rounding(original.faces[shrunk[i].face], original.coordinate_rounding);
+    });
     // Per face, for the order of each set's faces: shrunk area, plane offset
     // from c_m, and where the face lies (its centroid from c_m, over the
     // object's size), which also turns the frame of a set whose normals lie
     // on one line.
     std::vector<double> face_area(n, 0.0), face_offset(n);
     std::vector<Eigen::Vector3d> face_position(n);
-    std::vector<double> face_rounding(n);  // normal_rounding() of each face
     for (uint32_t i = 0; i < n; ++i) {
         for (double x : shrunk[i].areas) face_area[i] += x;
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
         face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;
-        face_rounding[i] = normal_rounding(original.faces[shrunk[i].face], original.coordinate_rounding);
     }
     st.face_sets_total = detail::choose(n, 4);
     // c_d within the rounding of the mesh's coordinates of c_m is at c_m
@@ -426,7 +432,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                 slots[i] = s0[perm[i]];
                 normals[i] = object.faces[shrunk[slots[i]].face].normal;
                 positions[i] = where[perm[i]];
-                axes[i] = shrunk[slots[i]].axis;
+                axes[i] = face_axes[slots[i]];
             }
         }
         const auto t0 = Clock::now();

@@ -119,6 +119,26 @@ TEST(BadInput, Polygons) {
     }
     expectError([&] { prismHalfspaces(p, d, kTol); }, FCG_E_INVALID_ARGUMENT, "winds more than once");
 
+    // A small triangle tilted 5e-3 rad from its normal, flat to the
+    // planarity tolerance: its turns measured about the normal add up to
+    // 2 pi + 1.6e-5, and it is refused, as before triangles skipped the
+    // turning sum when their plane is within 1e-9 (1 - cos) of the normal's;
+    // tilted 1e-5 rad (1 - cos = 5e-11) it skips it, and one tilted 1e-4
+    // (5e-9) is measured and accepted.
+    auto tilted = [](double angle) {
+        const Vector3d u(1, 0, 0), v(0, std::cos(angle), std::sin(angle));
+        Polygon3 t;
+        for (int k = 0; k < 3; ++k) {
+            const double a = 2.0 * 3.14159265358979323846 * k / 3;
+            t.points.push_back(1e-4 * (std::cos(a) * u + std::sin(a) * v));
+        }
+        t.normal = Vector3d::UnitZ();
+        return t;
+    };
+    expectError([&] { prismHalfspaces(tilted(5e-3), d, kTol); }, FCG_E_INVALID_ARGUMENT, "winds more than once");
+    EXPECT_NO_THROW(prismHalfspaces(tilted(1e-5), d, kTol));
+    EXPECT_NO_THROW(prismHalfspaces(tilted(1e-4), d, kTol));
+
     p = unitSquare();
     p.points.resize(2);
     expectError([&] { prismHalfspaces(p, d, kTol); }, FCG_E_INVALID_ARGUMENT, "fewer than 3 distinct points");

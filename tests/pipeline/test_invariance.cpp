@@ -65,6 +65,7 @@
 #include <Eigen/Geometry>
 
 #include "helpers.h"
+#include "pipeline/face_axis.h"
 #include "pipeline/internal.h"
 
 using namespace fcg;
@@ -292,7 +293,7 @@ TEST(Invariance, FaceAxesTurnWithTheirFaces) {
         const auto shrunk = pipeline::detail::shrink_faces(obj, 0.01, geometry::Tolerance(obj.length_scale), excluded);
         std::vector<Eigen::Vector3d> a;
         normals.clear();
-        for (const auto &sf : shrunk) a.push_back(sf.axis), normals.push_back(obj.faces[sf.face].normal);
+        for (const auto &sf : shrunk) a.push_back(pipeline::detail::face_axis(sf)), normals.push_back(obj.faces[sf.face].normal);
         return a;
     };
     const shapes::Mesh trapezoid = shapes::prism({{-2, 0}, {2, 0}, {1, 1}, {-1, 1}}, 0, 0.8);

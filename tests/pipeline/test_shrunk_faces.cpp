@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "helpers.h"
+#include "pipeline/face_axis.h"
 #include "pipeline/internal.h"
 
 namespace {
@@ -20,7 +21,7 @@ void expect_same(const std::vector<ShrunkFace> &a, const std::vector<ShrunkFace>
         ASSERT_EQ(a[i].face, b[i].face) << i;
         ASSERT_EQ(a[i].areas, b[i].areas) << i;
         ASSERT_TRUE(same_bits(a[i].centroid, b[i].centroid)) << i;
-        ASSERT_TRUE(same_bits(a[i].axis, b[i].axis)) << i;
+        ASSERT_TRUE(same_bits(fcg::pipeline::detail::face_axis(a[i]), fcg::pipeline::detail::face_axis(b[i]))) << i;
         ASSERT_EQ(a[i].pieces.size(), b[i].pieces.size()) << i;
         for (size_t p = 0; p < a[i].pieces.size(); ++p) {
             ASSERT_EQ(a[i].pieces[p].points.size(), b[i].pieces[p].points.size());
