@@ -21,14 +21,18 @@ void clip(const std::vector<Eigen::Vector3d> &poly, const Eigen::Vector3d &a, do
           std::vector<Eigen::Vector3d> &out) {
     out.clear();
     const size_t n = poly.size();
+    if (n == 0) return;
+    const double s0 = a.dot(poly[0]) - b;
+    double sp = s0;  // each point's side, computed once
     for (size_t i = 0; i < n; ++i) {
         const Eigen::Vector3d &p = poly[i], &q = poly[(i + 1) % n];
-        const double sp = a.dot(p) - b, sq = a.dot(q) - b;
+        const double sq = i + 1 < n ? a.dot(q) - b : s0;
         if (sp >= 0) out.push_back(p);
         if ((sp >= 0) != (sq >= 0)) {
             const double t = sp / (sp - sq);
             out.push_back(p + t * (q - p));
         }
+        sp = sq;
     }
 }
 
@@ -209,6 +213,7 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
     std::vector<std::exception_ptr> errors(workers);
     run_workers(workers, [&](unsigned w) {
         try {
+            parts[w].reserve(n * (w + 1) / workers - n * w / workers);
             for (size_t f = n * w / workers; f < n * (w + 1) / workers; ++f) {
                 if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol))
                     parts[w].push_back(std::move(*sf));
