@@ -192,6 +192,37 @@ def test_check_asks_for_the_mesh_a_grasp_output_names(tool, tmp_path):
     assert r.returncode == 0, r.stderr
 
 
+def test_check_scores_on_nearest_faces_a_document_of_another_face_count(tool, tmp_path):
+    # A cube with one corner raised 0.005: 7 faces by default, 6 when the
+    # bent sides are merged. A document planned on the 7 names faces that
+    # the 6-face object numbers otherwise: its points go to their nearest
+    # faces, with a warning, and the epsilon is that of those faces.
+    mesh = tmp_path / "bent.obj"
+    mesh.write_text(CUBE_OBJ.replace("v 1 1 1", "v 1 1 1.005"))
+    merge = ["--coplanar-angle", "1", "--coplanar-distance", "1e-2"]
+    r = run(tool, "grasp", str(mesh), "--top", "5", "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["faces"] == 7
+    (tmp_path / "g.json").write_text(r.stdout)
+    r = run(tool, "check", str(mesh), str(tmp_path / "g.json"), "--json")
+    assert r.returncode == 0 and "warning" not in r.stderr, r.stderr
+    r = run(tool, "check", str(mesh), str(tmp_path / "g.json"), "--json", *merge)
+    assert r.returncode in (0, 3), r.stderr
+    assert "was planned on a mesh of 7 faces (its \"faces\"), and " in r.stderr and "has 6:" in r.stderr, r.stderr
+    assert r.stderr.count("warning") == 1, r.stderr
+    # The same as a document naming no faces, on the 6-face object.
+    bare = {"mu": doc["mu"], "grasps": [{"contacts": [{"point": k["point"]} for k in g["contacts"]]} for g in doc["grasps"]]}
+    (tmp_path / "bare.json").write_text(json.dumps(bare))
+    r2 = run(tool, "check", str(mesh), str(tmp_path / "bare.json"), "--json", *merge)
+    assert r2.returncode == r.returncode, r2.stderr
+    assert json.loads(r.stdout)["results"] == json.loads(r2.stdout)["results"]
+    for bad in ("7.5", "-1", "\"seven\""):
+        (tmp_path / "b.json").write_text('{"faces": %s, "mu": 0.25, "contacts": %s}' % (bad, json.dumps(bare["grasps"][0]["contacts"])))
+        r = run(tool, "check", str(mesh), str(tmp_path / "b.json"))
+        assert r.returncode == 2 and "\"faces\" must be the face count of the mesh it was planned on" in r.stderr, (bad, r.stderr)
+
+
 def test_check_bad_input(tool, tmp_path):
     mesh = tmp_path / "cube.obj"
     mesh.write_text(CUBE_OBJ)
