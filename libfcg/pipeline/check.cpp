@@ -15,6 +15,12 @@
 
 namespace fcg::pipeline::detail {
 
+std::array<int, 4> ascending_face_order(const std::array<uint32_t, 4> &faces) {
+    std::array<int, 4> order{0, 1, 2, 3};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return faces[a] < faces[b]; });
+    return order;
+}
+
 bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
                   const std::vector<ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
                   const Resolved &opt, const geometry::Tolerance &tol) {
@@ -42,11 +48,8 @@ bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
     // In ascending face id, the order the grasp is returned in, so that its
     // contacts scored as returned (fcg-tool check) get this epsilon: a cone
     // whose normal line meets the centre may be turned by the others' order.
-    std::array<size_t, 4> by_face{0, 1, 2, 3};
-    std::sort(by_face.begin(), by_face.end(),
-              [&](size_t a, size_t b) { return grasp.faces[a] < grasp.faces[b]; });
     std::vector<verify::Contact> ordered;
-    for (size_t k : by_face) ordered.push_back(cs[k]);
+    for (int k : ascending_face_order(grasp.faces)) ordered.push_back(cs[k]);
     const verify::WrenchCheck w = verify::check_wrench_space(ordered, wo);
     grasp.epsilon = w.epsilon;
     grasp.force_closure = w.force_closure;

@@ -266,8 +266,12 @@ double regulus_room(const SetGeometry &s, const Candidate &c, const Eigen::Vecto
                     const Eigen::Vector3d &p2);
 
 // ---- check.cpp
+// The order of a grasp's contacts by ascending face id, the order it is
+// returned in (the four are distinct in every grasp verified).
+std::array<int, 4> ascending_face_order(const std::array<uint32_t, 4> &faces);
 // Wrench-space test plus the geometric checks (on the plane, inside a shrunk
-// piece, four different faces). Fills epsilon and force_closure.
+// piece, four different faces), the contacts scored in ascending_face_order.
+// Fills epsilon and force_closure.
 bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
                   const std::vector<ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
                   const Resolved &opt, const geometry::Tolerance &tol);
@@ -296,8 +300,9 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
 // each on a thread of its own. Those whose thread cannot start (no threads
 // or memory left: std::system_error, std::bad_alloc) run on this thread
 // after w = 0, in order, and no thread is left unjoined. So work must give
-// the same results whatever thread runs it and in whatever order; work must
-// not throw.
+// the same results whatever thread runs it and in whatever order. When
+// workers throw, every worker still runs to its end, and the exception of
+// the lowest w is rethrown here.
 void run_workers(unsigned workers, const std::function<void(unsigned)> &work);
 
 }  // namespace fcg::pipeline::detail

@@ -388,7 +388,6 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         size_t drop_at = 0, dropped = 0;  // drop_at 0: not set yet
         bool stopped = false;
         bool interrupted = false;  // by the time budget or the progress callback
-        std::exception_ptr error;
     };
     // A valid set's candidate: its d_c and V_c count in the maxima; it is
     // kept if it allows a grasp type asked for. A worker drops those that
@@ -455,64 +454,60 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
     auto work = [&](unsigned w) {
         Local &L = locals[w];
-        try {
-            uint64_t order = 0;
-            std::vector<detail::SetOrbits::Image> images;
-            for (uint32_t a = 0; a < n && !L.stopped; ++a) {
-                if (orbits && !orbits->may_lead_from(a)) {
-                    // No set from here leads its orbit; the leaders of those
-                    // below the limit come earlier.
-                    order += orbits->sets_from(a);
-                    if (order >= limit) {
-                        L.stopped = limit < st.face_sets_total;
-                        break;
-                    }
-                    continue;
+        uint64_t order = 0;
+        std::vector<detail::SetOrbits::Image> images;
+        for (uint32_t a = 0; a < n && !L.stopped; ++a) {
+            if (orbits && !orbits->may_lead_from(a)) {
+                // No set from here leads its orbit; the leaders of those
+                // below the limit come earlier.
+                order += orbits->sets_from(a);
+                if (order >= limit) {
+                    L.stopped = limit < st.face_sets_total;
+                    break;
                 }
-                for (uint32_t b = a + 1; b < n && !L.stopped; ++b)
-                    for (uint32_t c = b + 1; c < n && !L.stopped; ++c)
-                        for (uint32_t d = c + 1; d < n; ++d, ++order) {
-                            if (order >= limit) {
-                                L.stopped = limit < st.face_sets_total;
-                                goto done;
-                            }
-                            if (order % workers != w) continue;
-                            const std::array<uint32_t, 4> at{a, b, c, d};
-                            if (orbits && !orbits->leads(at, order)) continue;  // its leader counts it
-                            progress.poll(w, L.examined, L.position_ok);
-                            if ((opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) ||
-                                progress.stop_requested()) {
-                                L.stopped = L.interrupted = true;
-                                break;
-                            }
-                            uint64_t copies = 1;
-                            if (orbits) {
-                                orbits->images(at, limit, images);
-                                copies = images.size();
-                            }
-                            L.examined += copies;
-                            ++L.evaluated;
-                            bool oriented = false;
-                            const std::optional<SetChoice> best = evaluate_set(at, L, oriented);
-                            if (!oriented) continue;
-                            L.orientation_ok += copies;
-                            if (!best) continue;
-                            L.position_ok += copies;
-                            if (best->geometry.concurrent) L.concurrent_ok += copies;
-                            if (!orbits) {
-                                detail::Candidate c = best->cand;
-                                c.order = order;
-                                keep_candidate(L, std::move(c));
-                            } else {
-                                for (const auto &im : images)
-                                    keep_candidate(L, detail::rotated(best->cand, rotations[im.rotation], im.rank));
-                            }
-                        }
+                continue;
             }
-        done:;
-        } catch (...) {
-            L.error = std::current_exception();
+            for (uint32_t b = a + 1; b < n && !L.stopped; ++b)
+                for (uint32_t c = b + 1; c < n && !L.stopped; ++c)
+                    for (uint32_t d = c + 1; d < n; ++d, ++order) {
+                        if (order >= limit) {
+                            L.stopped = limit < st.face_sets_total;
+                            goto done;
+                        }
+                        if (order % workers != w) continue;
+                        const std::array<uint32_t, 4> at{a, b, c, d};
+                        if (orbits && !orbits->leads(at, order)) continue;  // its leader counts it
+                        progress.poll(w, L.examined, L.position_ok);
+                        if ((opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) ||
+                            progress.stop_requested()) {
+                            L.stopped = L.interrupted = true;
+                            break;
+                        }
+                        uint64_t copies = 1;
+                        if (orbits) {
+                            orbits->images(at, limit, images);
+                            copies = images.size();
+                        }
+                        L.examined += copies;
+                        ++L.evaluated;
+                        bool oriented = false;
+                        const std::optional<SetChoice> best = evaluate_set(at, L, oriented);
+                        if (!oriented) continue;
+                        L.orientation_ok += copies;
+                        if (!best) continue;
+                        L.position_ok += copies;
+                        if (best->geometry.concurrent) L.concurrent_ok += copies;
+                        if (!orbits) {
+                            detail::Candidate c = best->cand;
+                            c.order = order;
+                            keep_candidate(L, std::move(c));
+                        } else {
+                            for (const auto &im : images)
+                                keep_candidate(L, detail::rotated(best->cand, rotations[im.rotation], im.rank));
+                        }
+                    }
         }
+    done:;
     };
     // Worker w's sets, counts and candidates are its own (locals[w]), and
     // the candidates are merged by their search order below, so a worker
@@ -523,7 +518,6 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     double t_orient = 0, t_pos = 0, t_qual = 0, d_max = 0, v_max = 0;
     size_t dropped = 0;
     for (Local &L : locals) {
-        if (L.error) std::rethrow_exception(L.error);
         candidates.insert(candidates.end(), L.candidates.begin(), L.candidates.end());
         d_max = std::max(d_max, L.d_max);
         v_max = std::max(v_max, L.v_max);
@@ -649,8 +643,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
 
     // Contacts in ascending face id, whatever order the set was evaluated in.
     for (Grasp &gr : result.grasps) {
-        std::array<int, 4> by_face{0, 1, 2, 3};
-        std::sort(by_face.begin(), by_face.end(), [&](int a, int b) { return gr.faces[a] < gr.faces[b]; });
+        const std::array<int, 4> by_face = detail::ascending_face_order(gr.faces);
         const Grasp g0 = gr;
         for (int i = 0; i < 4; ++i) {
             gr.faces[i] = g0.faces[by_face[i]];

@@ -210,22 +210,15 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
     // parts joined in order are the list one thread makes.
     std::vector<std::vector<ShrunkFace>> parts(workers);
     std::vector<uint64_t> dropped(workers, 0);
-    std::vector<std::exception_ptr> errors(workers);
     run_workers(workers, [&](unsigned w) {
-        try {
-            parts[w].reserve(n * (w + 1) / workers - n * w / workers);
-            for (size_t f = n * w / workers; f < n * (w + 1) / workers; ++f) {
-                if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol))
-                    parts[w].push_back(std::move(*sf));
-                else
-                    ++dropped[w];
-            }
-        } catch (...) {
-            errors[w] = std::current_exception();
+        parts[w].reserve(n * (w + 1) / workers - n * w / workers);
+        for (size_t f = n * w / workers; f < n * (w + 1) / workers; ++f) {
+            if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol))
+                parts[w].push_back(std::move(*sf));
+            else
+                ++dropped[w];
         }
     });
-    for (const std::exception_ptr &e : errors)
-        if (e) std::rethrow_exception(e);
     excluded = 0;
     size_t total = 0;
     for (unsigned w = 0; w < workers; ++w) excluded += dropped[w], total += parts[w].size();

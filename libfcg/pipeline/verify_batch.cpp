@@ -63,16 +63,26 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
 }
 
 void run_workers(unsigned workers, const std::function<void(unsigned)> &work) {
+    std::vector<std::exception_ptr> errors(workers);
+    auto guarded = [&](unsigned w) {
+        try {
+            work(w);
+        } catch (...) {
+            errors[w] = std::current_exception();
+        }
+    };
     std::vector<std::thread> pool;
     try {
         pool.reserve(workers > 0 ? workers - 1 : 0);
-        for (unsigned w = 1; w < workers; ++w) pool.emplace_back(work, w);
+        for (unsigned w = 1; w < workers; ++w) pool.emplace_back(guarded, w);
     } catch (...) {
         // No more threads (or memory for them): this one runs the rest.
     }
-    if (workers > 0) work(0);
-    for (auto w = static_cast<unsigned>(pool.size()) + 1; w < workers; ++w) work(w);
+    if (workers > 0) guarded(0);
+    for (auto w = static_cast<unsigned>(pool.size()) + 1; w < workers; ++w) guarded(w);
     for (std::thread &th : pool) th.join();
+    for (const std::exception_ptr &e : errors)
+        if (e) std::rethrow_exception(e);
 }
 
 }  // namespace fcg::pipeline::detail

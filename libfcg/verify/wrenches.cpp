@@ -32,11 +32,6 @@ bool tangent_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, d
 
 }  // namespace
 
-void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
-                           Eigen::Vector3d &u, Eigen::Vector3d &v) {
-    if (!tangent_towards(n, towards, min_length, u, v)) tangent_basis(n, u, v);
-}
-
 void contact_tangent_basis(const std::vector<Contact> &contacts, size_t i, const Eigen::Vector3d &n,
                            const Eigen::Vector3d &center, double min_length, Eigen::Vector3d &u, Eigen::Vector3d &v) {
     const Eigen::Vector3d &p = contacts[i].point;

@@ -16,11 +16,6 @@ using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 // u = normalize(n x a), v = n x u.
 void tangent_basis(const Eigen::Vector3d &n, Eigen::Vector3d &u, Eigen::Vector3d &v);
 
-// u along t = towards minus its part along n, u = t / |t|, v = n x u; when
-// |t| <= min_length the axis rule above.
-void tangent_basis_towards(const Eigen::Vector3d &n, const Eigen::Vector3d &towards, double min_length,
-                           Eigen::Vector3d &u, Eigen::Vector3d &v);
-
 // The tangent basis the wrenches use for contact i (normal n), part of the
 // contract because the polyhedral cone's orientation (and so epsilon, by a
 // little) depends on it. u is the unit part orthogonal to n of, the first

@@ -107,7 +107,7 @@ void expect_same(const Answer &a, const Answer &b, const std::string &what, doub
     for (size_t i = 0; i < a.eps.size(); ++i) de = std::max(de, std::abs(a.eps[i] - b.eps[i]) / a.eps[i]);
     EXPECT_LT(dq, q_tol) << what << ": Q differs by " << dq << " (best " << a.q.back() << ")";
     // The best epsilon too: the friction cones' polygons are turned towards
-    // the centre of mass (verify::tangent_basis_towards), not by the axes.
+    // the centre of mass (verify::contact_tangent_basis), not by the axes.
     EXPECT_NEAR(a.best_eps, b.best_eps, q_tol) << what << ": best epsilon";
     // The others to 10%: a contact straight in front of c_m has no direction
     // towards it, and its cone falls back to the axes. (Regulus grasps are

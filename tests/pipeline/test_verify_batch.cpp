@@ -138,3 +138,26 @@ TEST(RunWorkers, RunsEveryWorkerOnceAndTheFirstOnTheCallingThread) {
         }
     }
 }
+
+TEST(RunWorkers, EveryWorkerEndsAndTheLowestThrowerIsRethrown) {
+    // Workers 2 and 5 throw (5 at once, 2 after the others had time to
+    // start): every worker still runs, no thread is left unjoined, and 2's
+    // exception is the one rethrown, as on one thread.
+    for (int round = 0; round < 20; ++round) {
+        std::vector<std::atomic<int>> runs(7);
+        try {
+            detail::run_workers(7, [&](unsigned w) {
+                ++runs[w];
+                if (w == 5) throw std::runtime_error("worker 5");
+                if (w == 2) {
+                    std::this_thread::sleep_for(std::chrono::milliseconds(round % 3));
+                    throw std::logic_error("worker 2");
+                }
+            });
+            ADD_FAILURE() << "nothing rethrown";
+        } catch (const std::logic_error &e) {
+            EXPECT_STREQ(e.what(), "worker 2");
+        }
+        for (unsigned w = 0; w < 7; ++w) EXPECT_EQ(runs[w].load(), 1) << w;
+    }
+}

@@ -85,13 +85,14 @@ TEST(VerifyWrenches, ConesAreTurnedTowardsTheCentre) {
     Eigen::Vector3d u, v;
     // Normal +z, the centre at (-2, 0, 1) from the contact: the tangential
     // part of (c - p) is (-2, 0, 0), so u = -x and v = z x -x = -y.
-    tangent_basis_towards({0, 0, 1}, Eigen::Vector3d(-2, 0, 1), 1e-6, u, v);
+    const std::vector<Contact> one{{Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(0, 0, 1)}};
+    contact_tangent_basis(one, 0, {0, 0, 1}, Eigen::Vector3d(-1, 1, 2), 1e-6, u, v);
     EXPECT_TRUE(u.isApprox(Eigen::Vector3d(-1, 0, 0)));
     EXPECT_TRUE(v.isApprox(Eigen::Vector3d(0, -1, 0)));
-    // The centre on the normal line: the axis rule.
+    // The centre on the normal line, and no other contact: the axis rule.
     Eigen::Vector3d ua, va;
     tangent_basis({0, 0, 1}, ua, va);
-    tangent_basis_towards({0, 0, 1}, Eigen::Vector3d(0, 0, 3), 1e-6, u, v);
+    contact_tangent_basis(one, 0, {0, 0, 1}, Eigen::Vector3d(1, 1, 4), 1e-6, u, v);
     EXPECT_EQ(u, ua);
     EXPECT_EQ(v, va);
 }
