@@ -8,7 +8,7 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 debs=(build-essential cmake ninja-build pkg-config
       libeigen3-dev libccd-dev libassimp-dev liblcm-dev liblcm-bin libglib2.0-dev
       libqhull-dev libgtest-dev libbenchmark-dev abigail-tools assimp-testmodels
-      python3 python3-venv iproute2 locales)
+      python3 python3-venv iproute2 locales libc-l10n)
 missing=()
 for p in "${debs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -1,6 +1,9 @@
 #include "common/text.h"
 
 #include <charconv>
+#include <string.h>
+
+#include <locale.h>
 
 namespace fcg {
 
@@ -13,6 +16,14 @@ std::string number_text(double value, int significant) {
 std::string point_text(const Eigen::Vector3d &p, int significant) {
     return "(" + number_text(p.x(), significant) + ", " + number_text(p.y(), significant) + ", " +
            number_text(p.z(), significant) + ")";
+}
+
+std::string system_error_text(int err) {
+    // One C locale for the process (its creation is thread-safe as a local
+    // static); strerror_l does not depend on the thread's locale.
+    static const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(0));
+    if (c == static_cast<locale_t>(0)) return "error " + std::to_string(err);
+    return strerror_l(err, c);
 }
 
 }  // namespace fcg

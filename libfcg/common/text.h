@@ -1,5 +1,6 @@
-// Numbers in messages, formatted without the C locale (std::to_chars), so a
-// host program's setlocale() never turns 0.5 into "0,5".
+// Text in messages that does not depend on the host's locale: numbers
+// formatted without it (std::to_chars), so a host program's setlocale()
+// never turns 0.5 into "0,5", and system errors in English.
 #pragma once
 
 #include <string>
@@ -10,5 +11,11 @@ namespace fcg {
 
 std::string number_text(double value, int significant = 9);
 std::string point_text(const Eigen::Vector3d &p, int significant = 9);  // "(x, y, z)"
+// strerror's text for errno value `err` in the C locale ("No such file or
+// directory"), whatever the host's setlocale() or uselocale().
+std::string system_error_text(int err);
+// A..Z to a..z and nothing else: tolower() follows the locale (a Turkish
+// one keeps 'I', or makes it a dotless i).
+inline char ascii_lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
 
 }  // namespace fcg

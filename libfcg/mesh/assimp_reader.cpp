@@ -197,13 +197,18 @@ TriangleMesh read_mesh_file(const std::string &path, const ReadOptions &options)
     const std::string what = "'" + path + "'";
     struct stat st {};
     if (path.empty()) fail(FCG_E_IO, "no mesh file given (empty path)");
-    if (::stat(path.c_str(), &st) != 0)
-        fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
+    if (::stat(path.c_str(), &st) != 0) {
+        const int err = errno;
+        fail(FCG_E_IO, "cannot open " + what + ": " + system_error_text(err));
+    }
     if (S_ISDIR(st.st_mode)) fail(FCG_E_IO, "cannot read " + what + ": it is a directory");
     if (!S_ISREG(st.st_mode)) fail(FCG_E_IO, "cannot read " + what + ": not a regular file");
     // Opened once for the checks below (assimp opens it again itself).
     std::FILE *f = std::fopen(path.c_str(), "rb");
-    if (!f) fail(FCG_E_IO, "cannot open " + what + ": " + std::strerror(errno));
+    if (!f) {
+        const int err = errno;
+        fail(FCG_E_IO, "cannot open " + what + ": " + system_error_text(err));
+    }
     struct Closer {
         std::FILE *f;
         ~Closer() { std::fclose(f); }

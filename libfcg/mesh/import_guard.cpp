@@ -1,7 +1,6 @@
 #include "mesh/import_guard.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <cstdlib>
 #include <functional>
@@ -14,6 +13,7 @@
 #include <assimp/importerdesc.h>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace fcg::mesh {
 namespace {
@@ -24,7 +24,7 @@ const char *const kRisky[] = {"lws", "lwo", "lxo", "md5mesh", "md5anim", "md5cam
                               "ifczip", "stp", "mdc", "pk3", "bsp"};
 
 std::string lower(std::string s) {
-    for (char &c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char &c : s) c = ascii_lower(c);
     return s;
 }
 

@@ -2,7 +2,6 @@
 
 #include <sys/stat.h>
 
-#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/text.h"
 
 namespace fcg::mesh {
 
@@ -280,9 +280,7 @@ void walk(Bytes &in, const std::string &what) {
 
 bool looks_like_ply(const char *head, std::size_t n) {
     // As assimp's PLY reader takes it: "ply" in any case, whatever follows.
-    return n >= 3 && std::tolower(static_cast<unsigned char>(head[0])) == 'p' &&
-           std::tolower(static_cast<unsigned char>(head[1])) == 'l' &&
-           std::tolower(static_cast<unsigned char>(head[2])) == 'y';
+    return n >= 3 && ascii_lower(head[0]) == 'p' && ascii_lower(head[1]) == 'l' && ascii_lower(head[2]) == 'y';
 }
 
 void check_ply_data(const char *data, std::size_t size, const std::string &what) {

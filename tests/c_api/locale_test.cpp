@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cerrno>
 #include <clocale>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -90,6 +92,45 @@ TEST(Locale, MeshesLoadTheSameUnderADecimalCommaWithoutAThreadToSpare) {
     ASSERT_EQ(cap.failure, "");
     EXPECT_EQ(cap.started, 0);
     EXPECT_EQ(report, "amf 0.125, x3d 0.125, decimal point ,");
+}
+
+// The formats refused as risky are refused in a Turkish locale too, whose
+// tolower('I') is not 'i' (".IFC" and ".IRR" loaded there), and a file that
+// cannot be opened is reported in English, the C locale's strerror, under a
+// locale whose own is German.
+TEST(Locale, RiskyFormatsAndFileErrorsDoNotFollowTheLocale) {
+    std::string obj = "";
+    for (const auto &v : kCorners)
+        obj += std::string("v ") + coordinate(v[0]) + " " + coordinate(v[1]) + " " + coordinate(v[2]) + "\n";
+    for (const auto &t : kTriangles)
+        obj += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    const fcg::test::TempDir dir;
+    {
+        const fcg::test::CommaLocale turkish("tr_TR.UTF-8", "tr_TR");
+        ASSERT_EQ(turkish.error(), "");
+        for (const char *ext : {"IFC", "IRR", "IRRMESH", "Ifc", "ifc"}) {
+            fcg_object *o = nullptr;
+            EXPECT_EQ(fcg_object_load_memory(&o, obj.data(), obj.size(), ext, nullptr), FCG_E_FORMAT) << ext;
+            EXPECT_CONTAINS(fcg_last_error(), "known memory-safety bugs");
+            fcg_object_destroy(o);
+            o = nullptr;
+            EXPECT_EQ(fcg_object_load_file(&o, dir.write(std::string("cube.") + ext, obj).c_str(), nullptr), FCG_E_FORMAT)
+                << ext;
+            EXPECT_CONTAINS(fcg_last_error(), "known memory-safety bugs");
+            fcg_object_destroy(o);
+        }
+    }
+    {
+        const fcg::test::CommaLocale german;
+        ASSERT_EQ(german.error(), "");
+        // Else this test could not fail: the locale must say it in German.
+        ASSERT_STRNE(std::strerror(ENOENT), "No such file or directory")
+            << "de_DE.UTF-8 has no German messages (the Debian package libc-l10n: tools/setup.sh installs it)";
+        fcg_object *o = nullptr;
+        EXPECT_EQ(fcg_object_load_file(&o, dir.path("missing.obj").c_str(), nullptr), FCG_E_IO);
+        EXPECT_CONTAINS(fcg_last_error(), "missing.obj': No such file or directory");
+        EXPECT_EQ(o, nullptr);
+    }
 }
 
 // Numbers in messages are C numbers under a decimal comma, in the C and in

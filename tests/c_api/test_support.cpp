@@ -65,10 +65,9 @@ std::string TempDir::write(const std::string &name, const std::string &content) 
     return p;
 }
 
-CommaLocale::CommaLocale() {
-    const char *name = "de_DE.UTF-8";
+CommaLocale::CommaLocale(const char *name, const char *source) {
     if (!std::setlocale(LC_ALL, name)) {
-        const std::string command = "localedef -i de_DE -f UTF-8 '" + dir_.path(name) + "' 2>&1";
+        const std::string command = std::string("localedef -i ") + source + " -f UTF-8 '" + dir_.path(name) + "' 2>&1";
         std::string said;
         int status = -1;
         if (std::FILE *p = popen(command.c_str(), "r")) {

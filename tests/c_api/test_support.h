@@ -32,13 +32,14 @@ private:
 };
 
 // While it lives, the C and the C++ global locale are one with a decimal
-// comma (de_DE.UTF-8): the installed one, or else one that localedef builds
-// into a temporary folder (found through LOCPATH). error() says why there is
-// none ("" when there is): a test fails then, it does not skip. The
-// destructor sets both back to "C".
+// comma (de_DE.UTF-8, or another such as tr_TR.UTF-8 from its source
+// tr_TR): the installed one, or else one that localedef builds into a
+// temporary folder (found through LOCPATH). error() says why there is none
+// ("" when there is): a test fails then, it does not skip. The destructor
+// sets both back to "C".
 class CommaLocale {
 public:
-    CommaLocale();
+    explicit CommaLocale(const char *name = "de_DE.UTF-8", const char *source = "de_DE");
     ~CommaLocale();
     const std::string &error() const { return error_; }
 
