@@ -1,9 +1,9 @@
 #include "common/text.h"
 
+#include "common/c_locale.h"
+
 #include <charconv>
 #include <string.h>
-
-#include <locale.h>
 
 namespace fcg {
 
@@ -18,12 +18,16 @@ std::string point_text(const Eigen::Vector3d &p, int significant) {
            number_text(p.z(), significant) + ")";
 }
 
-std::string system_error_text(int err) {
-    // One C locale for the process (its creation is thread-safe as a local
-    // static); strerror_l does not depend on the thread's locale.
+locale_t c_locale() {
+    // Made once (a local static's initialisation is thread-safe), never freed.
     static const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(0));
-    if (c == static_cast<locale_t>(0)) return "error " + std::to_string(err);
-    return strerror_l(err, c);
+    return c;
+}
+
+std::string system_error_text(int err) {
+    // strerror_l does not depend on the thread's locale.
+    if (!c_locale()) return "error " + std::to_string(err);
+    return strerror_l(err, c_locale());
 }
 
 }  // namespace fcg

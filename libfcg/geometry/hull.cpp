@@ -8,6 +8,7 @@
 
 #include <libqhull_r/qhull_ra.h>
 
+#include "common/c_locale.h"
 #include "common/error.h"
 #include "geometry/brep.h"
 #include "geometry/validate.h"
@@ -50,6 +51,7 @@ detail::Brep qhullBrep(const std::vector<Eigen::Vector3d> &pts) {
     qhT *q = qh.get();
     qh_zero(q, err.f);
     char cmd[] = "qhull";
+    const ScopedCLocale c_numbers;  // qhull prints its messages' numbers with fprintf
     const int code =
         qh_new_qhull(q, 3, static_cast<int>(pts.size()), coords.data(), False, cmd, nullptr, err.f ? err.f : stderr);
     std::vector<Face> faces;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <functional>
+#include <locale>
 #include <sstream>
 #include <vector>
 
@@ -59,6 +60,7 @@ std::size_t harden_importer(Assimp::Importer &importer, bool allow_risky) {
         const aiImporterDesc *d = importer.GetImporterInfo(i);
         if (!d || !d->mFileExtensions) continue;
         std::istringstream exts(d->mFileExtensions);
+        exts.imbue(std::locale::classic());  // as every stream here
         std::string e;
         bool risky = false;
         while (exts >> e) risky |= is_risky_extension(e);
@@ -82,6 +84,7 @@ std::string ac3d_subdivision_warning(const std::function<int()> &next_byte) {
             continue;
         }
         std::istringstream l(line);
+        l.imbue(std::locale::classic());  // not the host's global C++ locale: "1.000" is 1
         std::string w;
         unsigned long long n = 0;
         if (l >> w && w == "subdiv" && l >> n && n > 0) ++objects, deepest = std::max(deepest, n);
@@ -117,6 +120,7 @@ void check_header_counts(const std::string &extension, const char *head, std::si
     if (extension == "off") {
         // "OFF" (maybe with prefixes such as "COFF"), then "nv nf ne".
         std::istringstream in(text);
+        in.imbue(std::locale::classic());  // not the host's global C++ locale: "1.000" is 1
         std::string magic;
         unsigned long long nv = 0, nf = 0;
         in >> magic;

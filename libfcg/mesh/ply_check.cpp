@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <locale>
 #include <sstream>
 #include <vector>
 
@@ -135,6 +136,7 @@ Header read_header(Bytes &in, const std::string &what) {
             bad("its PLY header does not end (no end_header line in its first " + std::to_string(kMaxHeaderBytes) +
                 " bytes)");
         std::istringstream l(line);
+        l.imbue(std::locale::classic());  // not the host's global C++ locale: "1.000" is 1
         std::string w;
         l >> w;
         if (first) continue;  // "ply", checked by looks_like_ply

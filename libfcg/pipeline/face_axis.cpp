@@ -73,7 +73,6 @@ Eigen::Vector3d principal_axis(const std::vector<geometry::Polygon3> &pieces, co
     return w;
 }
 
-
 }  // namespace
 
 Eigen::Vector3d face_axis(const ShrunkFace &face) { return principal_axis(face.pieces, face.centroid); }

@@ -2,7 +2,8 @@
 // planner.h). One job per source file:
 //   options.cpp       validation and defaults of PlanOptions
 //   shrunk_faces.cpp  convex pieces shrunk by the edge margin
-//   face_axis.cpp     the in-plane axis of a shrunk face, on first use
+//   face_axis.cpp     the in-plane axis of a shrunk face
+//   lazy_per_face.h   per-face values the planner computes on first use
 //   position.cpp      prisms D_i, pair intersections, pairings, D_T
 //   quality.cpp       C_D per pairing, and q1 q2 q3 over all valid sets
 //   contacts.cpp      contact points of concurrent / flat-pencil / regulus grasps

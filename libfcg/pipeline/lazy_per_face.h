@@ -6,17 +6,16 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <vector>
 
 namespace fcg::pipeline::detail {
 
 template <class T>
 class LazyPerFace {
 public:
-    // make(i) is the value of face i; it must outlive this, and give the
-    // same value whichever thread calls it.
+    // make(i) is the value of face i, the same whichever thread calls it;
+    // what it refers to must outlive this.
     LazyPerFace(size_t n, std::function<T(size_t)> make)
-        : make_(std::move(make)), values_(n), once_(new std::once_flag[n]) {}
+        : make_(std::move(make)), values_(std::make_unique<T[]>(n)), once_(std::make_unique<std::once_flag[]>(n)) {}
     // Safe to call from several threads.
     const T &operator[](size_t i) const {
         std::call_once(once_[i], [this, i] { values_[i] = make_(i); });
@@ -25,7 +24,7 @@ public:
 
 private:
     std::function<T(size_t)> make_;
-    mutable std::vector<T> values_;
+    std::unique_ptr<T[]> values_;  // (not a vector: vector<bool> shares words between faces)
     std::unique_ptr<std::once_flag[]> once_;
 };
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <exception>
 #include <iterator>
 #include <string>
 
@@ -150,7 +149,6 @@ std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron
         if (!face_kept(object.faces[kept.second], shown, tol)) return std::nullopt;
     return shown;
 }
-
 
 bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
                     const Eigen::Vector3d &p, double tol) {

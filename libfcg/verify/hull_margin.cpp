@@ -11,6 +11,8 @@ extern "C" {
 #include <libqhull_r/libqhull_r.h>
 }
 
+#include "common/c_locale.h"
+
 namespace fcg::verify {
 namespace {
 
@@ -46,6 +48,7 @@ public:
     // would move the facets and so the margin. No output file: we read the
     // facet list directly.
     int run(int dim, int count, double *coords, bool merge) {
+        const ScopedCLocale c_numbers;  // qhull prints its messages' numbers with fprintf
         char merged[] = "qhull Qx", unmerged[] = "qhull Q0";
         return qh_new_qhull(&qh_, dim, count, coords, False, merge ? merged : unmerged, nullptr, err_);
     }

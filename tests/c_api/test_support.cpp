@@ -66,6 +66,12 @@ std::string TempDir::write(const std::string &name, const std::string &content) 
 }
 
 CommaLocale::CommaLocale(const char *name, const char *source) {
+    // gettext prefers LANGUAGE (often "en_US:en") to the locale's messages.
+    if (const char *language = std::getenv("LANGUAGE")) {
+        saved_language_ = language;
+        had_language_ = true;
+        unsetenv("LANGUAGE");
+    }
     if (!std::setlocale(LC_ALL, name)) {
         const std::string command = std::string("localedef -i ") + source + " -f UTF-8 '" + dir_.path(name) + "' 2>&1";
         std::string said;
@@ -100,6 +106,7 @@ CommaLocale::~CommaLocale() {
     std::locale::global(std::locale::classic());
     std::setlocale(LC_ALL, "C");
     if (set_locpath_) unsetenv("LOCPATH");  // with LOCPATH set, glibc does not look in its locale archive
+    if (had_language_) setenv("LANGUAGE", saved_language_.c_str(), 1);
 }
 
 namespace {

@@ -35,8 +35,9 @@ private:
 // comma (de_DE.UTF-8, or another such as tr_TR.UTF-8 from its source
 // tr_TR): the installed one, or else one that localedef builds into a
 // temporary folder (found through LOCPATH). error() says why there is none
-// ("" when there is): a test fails then, it does not skip. The destructor
-// sets both back to "C".
+// ("" when there is): a test fails then, it does not skip. LANGUAGE is unset
+// meanwhile, so that messages follow the locale. The destructor sets both
+// back to "C".
 class CommaLocale {
 public:
     explicit CommaLocale(const char *name = "de_DE.UTF-8", const char *source = "de_DE");
@@ -47,6 +48,8 @@ private:
     TempDir dir_;
     std::string error_;
     bool set_locpath_ = false;
+    std::string saved_language_;  // LANGUAGE, unset while it lives
+    bool had_language_ = false;
 };
 
 // Runs fn in a forked child that may start at most `extra_threads` more

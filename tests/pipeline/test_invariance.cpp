@@ -48,7 +48,7 @@
 // A square frame rotated: four of its walls face +-y with their centroids
 // on one line through c_m, so neither the normals nor the positions fix the
 // frame about that line, and it followed an axis rule of the pose (Q by up
-// to 0.013 of 0.20). The faces' major axes of area (ShrunkFace::axis) now
+// to 0.013 of 0.20). The faces' major axes of area (face_axis) now
 // turn it.
 //
 // Not checked, because it does not hold yet: a 5-point star prism
@@ -265,7 +265,7 @@ TEST(Invariance, FloatRoundingFarFromTheOriginDoesNotChooseTheGrasp) {
 }
 
 // The direction in each face's plane that turns the orientation frame when
-// normals and positions cannot (ShrunkFace::axis): a trapezoid's points to
+// normals and positions cannot (face_axis): a trapezoid's points to
 // its wider side and turns with the face; a rectangle's lies along its long
 // side (its sign is the eigen-solver's); a square has none.
 TEST(Invariance, DoubleMeshesFarFromTheOriginKeepTheirGrasps) {

@@ -217,10 +217,10 @@ def test_check_scores_on_nearest_faces_a_document_of_another_face_count(tool, tm
     r2 = run(tool, "check", str(mesh), str(tmp_path / "bare.json"), "--json", *merge)
     assert r2.returncode == r.returncode, r2.stderr
     assert json.loads(r.stdout)["results"] == json.loads(r2.stdout)["results"]
-    for bad in ("7.5", "-1", "\"seven\""):
+    for bad, got in (("7.5", "got 7.5"), ("-1", "got -1"), ("\"seven\"", "got a string")):
         (tmp_path / "b.json").write_text('{"faces": %s, "mu": 0.25, "contacts": %s}' % (bad, json.dumps(bare["grasps"][0]["contacts"])))
         r = run(tool, "check", str(mesh), str(tmp_path / "b.json"))
-        assert r.returncode == 2 and "\"faces\" must be the face count of the mesh it was planned on" in r.stderr, (bad, r.stderr)
+        assert r.returncode == 2 and f"\"faces\" must be the face count of the mesh it was planned on (a whole number), {got}" in r.stderr, (bad, r.stderr)
 
 
 def test_check_bad_input(tool, tmp_path):

@@ -134,7 +134,8 @@ void check_usage() {
               "  centroid, 8 edges, as fcg-tool grasp loads); mu has none: give --mu when the document\n"
               "  has no \"mu\". A contact's \"face\" (as grasp --json writes it) is the face its point\n"
               "  is scored on, else its nearest face; a document whose \"faces\" (the face count it was\n"
-              "  planned on) is not MESH's has its points scored on their nearest faces, with a warning.\n"
+              "  planned on, a whole number) is not the mesh's has its points scored on their nearest\n"
+              "  faces, with a warning.\n"
               "  CONTACTS.json must be a regular file of at most 16 MiB of strict JSON (RFC 8259: no\n"
               "  key twice in an object, no trailing comma); a leading UTF-8 byte order mark is skipped.\n"
               "  Exit codes: 0 every set is force closure, 3 some set is not, 2 bad input.");
@@ -247,26 +248,37 @@ int check_command(const std::vector<std::string> &args) {
         }
         cone_edges = static_cast<uint64_t>(e->number);
     }
+    // The face count the document was planned on (grasp --json's "faces";
+    // a single grasp's "faces" is its four face ids), checked before loading.
+    const JsonValue *planned_faces = doc.find("faces");
+    if (planned_faces && planned_faces->kind == JsonValue::Kind::kArray) planned_faces = nullptr;
+    if (planned_faces && (planned_faces->kind != JsonValue::Kind::kNumber || !(planned_faces->number >= 0) ||
+                          planned_faces->number != std::floor(planned_faces->number))) {
+        char got[64];
+        if (planned_faces->kind == JsonValue::Kind::kNumber) std::snprintf(got, sizeof got, "%.17g", planned_faces->number);
+        else std::snprintf(got, sizeof got, "%s", kind_name(planned_faces->kind));
+        std::fprintf(stderr,
+                     "fcg-tool check: %s: \"faces\" must be the face count of the mesh it was planned on (a whole "
+                     "number), got %s\n",
+                     terminal_text(contacts_path).c_str(), got);
+        return kExitBadInput;
+    }
     ObjectSource src;
     if (!load_object(positional.size() == 2 ? positional[0] : "", src, &load.options)) return kExitBadInput;
-    // A document planned on a mesh of another face count (its "faces")
-    // names faces of that mesh: its contacts go to their nearest faces here.
+    // Planned on a mesh of another face count, the document names faces of
+    // that mesh: its contacts go to their nearest faces here.
     bool faces_are_this_mesh = true;
-    if (const JsonValue *f = doc.find("faces"); f && f->kind != JsonValue::Kind::kArray) {
+    if (planned_faces) {
         size_t count = 0;
         fcg_object_face_count(&count, src.object);
-        if (f->kind != JsonValue::Kind::kNumber || !(f->number >= 0) || f->number != std::floor(f->number)) {
-            std::fprintf(stderr, "fcg-tool check: %s: \"faces\" must be the face count of the mesh it was planned on\n",
-                         terminal_text(contacts_path).c_str());
-            return kExitBadInput;
-        }
-        if (f->number != static_cast<double>(count)) {
+        if (planned_faces->number != static_cast<double>(count)) {
             faces_are_this_mesh = false;
             std::fprintf(stderr,
                          "fcg-tool check: warning: %s was planned on a mesh of %.17g faces (its \"faces\"), and %s has "
                          "%zu: the faces its contacts name are not this mesh's; each point is scored on its nearest "
                          "face instead\n",
-                         terminal_text(contacts_path).c_str(), f->number, terminal_text(src.name).c_str(), count);
+                         terminal_text(contacts_path).c_str(), planned_faces->number, terminal_text(src.name).c_str(),
+                         count);
         }
     }
     fcg_score_options o;
