@@ -1,5 +1,6 @@
 #include "mesh/weld.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -56,28 +57,41 @@ WeldResult weld_vertices(const TriangleMesh &input, double tolerance) {
                 else remap[v] = it->second;
             }
     } else {
-        // A grid of cells of the tolerance's size: a vertex's partners lie in
-        // the 27 cells around it.
-        std::unordered_map<std::array<int64_t, 3>, std::vector<uint32_t>, CellHash> grid;
-        auto cell_of = [&](const Eigen::Vector3d &p) {
-            return std::array<int64_t, 3>{static_cast<int64_t>(std::floor(p.x() / tolerance)),
-                                          static_cast<int64_t>(std::floor(p.y() / tolerance)),
-                                          static_cast<int64_t>(std::floor(p.z() / tolerance))};
-        };
+        // A grid of cells twice the reach wide: a vertex's partners lie in
+        // the one or two cells per axis that its reach meets (8 cells at most;
+        // cells of the tolerance's size needed 27). The reach is the tolerance
+        // widened for rounding, by 0.1% of it and a few units in the last
+        // place of the largest coordinate (which, far from the origin, may be
+        // coarser than the tolerance). Which partner is taken does not depend
+        // on the cells looked in, as long as they hold every vertex within the
+        // tolerance: the nearest, then the first added.
+        double largest = 0;
+        for (const Eigen::Vector3d &p : input.vertices)
+            if (p.allFinite()) largest = std::max(largest, p.cwiseAbs().maxCoeff());  // (others are unused)
+        const double reach = 1.001 * tolerance + 4e-16 * largest, cell = 2 * reach;
+        auto index = [&](double x) { return static_cast<int64_t>(std::floor(x / cell)); };
+        // Each cell's vertices as a chain: the last one added, then next[r].
+        std::unordered_map<std::array<int64_t, 3>, uint32_t, CellHash> last_in_cell;
+        last_in_cell.reserve(n);
+        std::vector<uint32_t> next;
         const double tol2 = tolerance * tolerance;
         for (const Triangle &t : input.triangles)
             for (uint32_t v : t) {
                 if (remap[v] != unset) continue;
                 const auto &p = input.vertices[v];
-                const auto c = cell_of(p);
+                std::array<int64_t, 3> lo, hi;
+                for (int a = 0; a < 3; ++a) {
+                    lo[a] = index(p[a] - reach);
+                    hi[a] = index(p[a] + reach);
+                }
                 uint32_t best = unset;
                 double best_d2 = tol2;
-                for (int dx = -1; dx <= 1; ++dx)
-                    for (int dy = -1; dy <= 1; ++dy)
-                        for (int dz = -1; dz <= 1; ++dz) {
-                            auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
-                            if (it == grid.end()) continue;
-                            for (uint32_t r : it->second) {
+                for (int64_t x = lo[0]; x <= hi[0]; ++x)
+                    for (int64_t y = lo[1]; y <= hi[1]; ++y)
+                        for (int64_t z = lo[2]; z <= hi[2]; ++z) {
+                            auto it = last_in_cell.find({x, y, z});
+                            if (it == last_in_cell.end()) continue;
+                            for (uint32_t r = it->second; r != unset; r = next[r]) {
                                 const double d2 = (out.vertices[r] - p).squaredNorm();
                                 if (d2 <= best_d2 && (best == unset || d2 < best_d2 || r < best)) {
                                     best = r;
@@ -89,7 +103,13 @@ WeldResult weld_vertices(const TriangleMesh &input, double tolerance) {
                     remap[v] = best;
                 } else {
                     add(v);
-                    grid[c].push_back(remap[v]);
+                    const uint32_t r = remap[v];
+                    next.push_back(unset);
+                    auto [it, fresh] = last_in_cell.try_emplace({index(p.x()), index(p.y()), index(p.z())}, r);
+                    if (!fresh) {
+                        next[r] = it->second;
+                        it->second = r;
+                    }
                 }
             }
     }

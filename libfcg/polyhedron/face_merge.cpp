@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace fcg::polyhedron {
 
@@ -35,17 +36,31 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
             tilt[t] = std::sqrt(3.0) * vertex_rounding * perimeter / (2.0 * area[t]);
         }
     }
-    std::unordered_map<uint64_t, std::array<uint32_t, 2>> edge_tris;
-    edge_tris.reserve(n * 2);
+    // Each triangle's neighbour across each of its edges, from the edges
+    // sorted by their vertex pair (then by triangle and edge): across an edge
+    // its first triangle sees its last, the others its first (a boundary
+    // edge's one triangle sees itself). Sorting is a third of the cost of a
+    // hash map of the edges on a scan.
     auto key = [](uint32_t a, uint32_t b) {
         if (a > b) std::swap(a, b);
         return (static_cast<uint64_t>(a) << 32) | b;
     };
+    std::vector<std::pair<uint64_t, uint64_t>> edges;  // (key, 3 t + k)
+    edges.reserve(3 * n);
     for (uint32_t t = 0; t < n; ++t)
-        for (int k = 0; k < 3; ++k) {
-            auto [it, fresh] = edge_tris.try_emplace(key(T[t][k], T[t][(k + 1) % 3]), std::array<uint32_t, 2>{t, t});
-            if (!fresh) it->second[1] = t;
+        for (int k = 0; k < 3; ++k) edges.emplace_back(key(T[t][k], T[t][(k + 1) % 3]), 3 * uint64_t{t} + k);
+    std::sort(edges.begin(), edges.end());
+    std::vector<uint32_t> across(3 * n);
+    for (size_t i = 0; i < edges.size();) {
+        size_t j = i;
+        while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+        const auto first = static_cast<uint32_t>(edges[i].second / 3), last = static_cast<uint32_t>(edges[j - 1].second / 3);
+        for (size_t e = i; e < j; ++e) {
+            const auto t = static_cast<uint32_t>(edges[e].second / 3);
+            across[edges[e].second] = t == first ? last : first;
         }
+        i = j;
+    }
 
     std::vector<uint32_t> order(n);
     std::iota(order.begin(), order.end(), 0u);
@@ -76,8 +91,7 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
             stack.pop_back();
             r.triangles.push_back(t);
             for (int k = 0; k < 3; ++k) {
-                const auto &pair = edge_tris[key(T[t][k], T[t][(k + 1) % 3])];
-                const uint32_t u = pair[0] == t ? pair[1] : pair[0];
+                const uint32_t u = across[3 * uint64_t{t} + k];
                 if (!assigned[u] && coplanar(u)) {
                     assigned[u] = 1;
                     stack.push_back(u);

@@ -69,7 +69,7 @@ CoordinateSummary summarize_coordinates(const mesh::TriangleMesh &m) {
             for (double x : m.vertices[v]) {
                 if (!std::isfinite(x)) continue;
                 c.largest = std::max(c.largest, std::abs(x));
-                if (x == 0) continue;
+                if (x == 0 || !all_float) continue;  // one double is enough to decide the rest
                 // A normal float: 24 significant bits, exponent in float's
                 // range. (Not by a float cast: gcc may drop the round trip.)
                 int exponent = 0;
