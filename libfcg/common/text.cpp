@@ -2,6 +2,7 @@
 
 #include "common/c_locale.h"
 
+#include <atomic>
 #include <charconv>
 #include <string.h>
 
@@ -19,8 +20,15 @@ std::string point_text(const Eigen::Vector3d &p, int significant) {
 }
 
 locale_t c_locale() {
-    // Made once (a local static's initialisation is thread-safe), never freed.
-    static const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(0));
+    // Made once and never freed; made again next time if memory ran out
+    // (as mesh loading's own newlocale per load was).
+    static std::atomic<locale_t> made{static_cast<locale_t>(0)};
+    locale_t c = made.load(std::memory_order_acquire);
+    if (c) return c;
+    const locale_t fresh = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(0));
+    if (!fresh) return fresh;
+    if (made.compare_exchange_strong(c, fresh, std::memory_order_acq_rel)) return fresh;
+    freelocale(fresh);  // another thread's came first
     return c;
 }
 

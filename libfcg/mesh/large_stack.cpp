@@ -1,10 +1,11 @@
 #include "mesh/large_stack.h"
 
-#include <locale.h>
 #include <pthread.h>
 
 #include <exception>
 #include <new>
+
+#include "common/c_locale.h"
 
 namespace fcg::mesh {
 namespace {
@@ -15,15 +16,8 @@ namespace {
 // a decimal comma they read "0.5" as 0. A new thread starts in the global
 // locale, whatever the calling thread's uselocale() was.
 void in_c_locale(const std::function<void()> &fn) {
-    const locale_t c = newlocale(LC_ALL_MASK, "C", static_cast<locale_t>(0));
-    if (c == static_cast<locale_t>(0)) throw std::bad_alloc();  // its only failure: ENOMEM
-    struct Restore {
-        locale_t c, before;
-        ~Restore() {
-            uselocale(before);
-            freelocale(c);
-        }
-    } restore{c, uselocale(c)};
+    if (!c_locale()) throw std::bad_alloc();  // newlocale's only failure: ENOMEM
+    const ScopedCLocale c;
     fn();
 }
 
