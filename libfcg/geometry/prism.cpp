@@ -80,11 +80,27 @@ ConvexPolytope sweptPrism(const Polygon3 &p, const Vector3d &dir, const std::vec
     return detail::makePolytope(std::move(b), tol);
 }
 
+// dot > k sqrt(s2), decided on the squares when they are clearly apart (their
+// rounding is far below the 1e-12 allowed), else as written: the same
+// outcome, without the square root for nearly all corners.
+bool leftTurnWithin(double dot, double s2, double k) {
+    if (!(dot > 0)) return false;
+    if (s2 > 1e-200 && s2 < 1e200 && dot < 1e100) {
+        const double lhs = dot * dot, rhs = k * k * s2;
+        if (lhs > rhs * (1 + 1e-12)) return true;
+        if (lhs < rhs * (1 - 1e-12)) return false;
+    }
+    return dot > k * std::sqrt(s2);
+}
+
 }  // namespace
 
 Polygon3 validatePolygon(const Polygon3 &poly, const Tolerance &tol) { return validatePolygon(Polygon3(poly), tol); }
 
-Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) {
+namespace {
+
+// validatePolygon; `merged`: the points come merged (validateMergedPolygon).
+Polygon3 validate(Polygon3 &&poly, const Tolerance &tol, bool merged) {
     const double eps = tol.eps();
     // (The message is built only for a point that fails: the search
     // validates thousands of polygons a second.)
@@ -92,13 +108,15 @@ Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) {
         if (!poly.points[i].allFinite()) requireFinite(poly.points[i], "polygon point " + std::to_string(i));
     Polygon3 r;
     r.normal = unitDirection(poly.normal, "polygon normal");
-    // Points within eps of the one kept before them are merged, in place.
     r.points = std::move(poly.points);
-    size_t kept = 0;
-    for (size_t i = 0; i < r.points.size(); ++i)
-        if (kept == 0 || (r.points[i] - r.points[kept - 1]).norm() > eps) r.points[kept++] = r.points[i];
-    r.points.resize(kept);
-    while (r.points.size() > 1 && (r.points.back() - r.points.front()).norm() <= eps) r.points.pop_back();
+    if (!merged) {
+        // Points within eps of the one kept before them are merged, in place.
+        size_t kept = 0;
+        for (size_t i = 0; i < r.points.size(); ++i)
+            if (kept == 0 || (r.points[i] - r.points[kept - 1]).norm() > eps) r.points[kept++] = r.points[i];
+        r.points.resize(kept);
+        while (r.points.size() > 1 && (r.points.back() - r.points.front()).norm() <= eps) r.points.pop_back();
+    }
     const size_t n = r.points.size();
     if (n < 3)
         fail(FCG_E_INVALID_ARGUMENT,
@@ -118,11 +136,14 @@ Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) {
 
     // Zero area (all points on a line, within eps) cannot bound a prism, and
     // would fool the turning test below (back-and-forth adds up to 2 pi too).
-    double area2 = 0.0, diam = 0.0;
+    // (The largest distance is the root of the largest square, exactly: a
+    // correctly rounded square root is monotonic.)
+    double area2 = 0.0, diam2 = 0.0;
     for (size_t i = 0; i < n; ++i) {
         area2 += r.normal.dot((r.points[i] - r.points[0]).cross(r.points[(i + 1) % n] - r.points[0]));
-        diam = std::max(diam, (r.points[i] - r.points[0]).norm());
+        diam2 = std::max(diam2, (r.points[i] - r.points[0]).squaredNorm());
     }
+    const double diam = std::sqrt(diam2);
     if (std::abs(area2) <= 2.0 * eps * diam)
         fail(FCG_E_INVALID_ARGUMENT, "geometry: polygon is degenerate (its points lie on a line within eps)");
 
@@ -140,7 +161,7 @@ Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) {
         for (size_t i = 0; i < 3 && once; ++i) {
             const Vector3d e1 = r.points[i] - r.points[(i + 2) % 3], e2 = r.points[(i + 1) % 3] - r.points[i];
             const Vector3d x = e1.cross(e2);
-            once = r.normal.dot(x) > (1 - 1e-9) * x.norm();
+            once = leftTurnWithin(r.normal.dot(x), x.squaredNorm(), 1 - 1e-9);
         }
         if (once) return r;
     }
@@ -164,6 +185,12 @@ Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) {
                                          number_text(turning) + " rad, expected 2 pi)");
     return r;
 }
+
+}  // namespace
+
+Polygon3 validatePolygon(Polygon3 &&poly, const Tolerance &tol) { return validate(std::move(poly), tol, false); }
+
+Polygon3 validateMergedPolygon(Polygon3 &&poly, const Tolerance &tol) { return validate(std::move(poly), tol, true); }
 
 namespace {
 

@@ -30,6 +30,11 @@ struct Polygon3 {
 // neighbours are accepted.
 Polygon3 validatePolygon(const Polygon3 &polygon, const Tolerance &tol);
 Polygon3 validatePolygon(Polygon3 &&polygon, const Tolerance &tol);  // the same, reusing its points
+// The same for points already merged as above (every point, the first after
+// the last included, more than eps from the one before it: what the merge
+// leaves), which are then taken as they are. The search's shrunk pieces come
+// merged, and merging again cost a square root per point.
+Polygon3 validateMergedPolygon(Polygon3 &&polygon, const Tolerance &tol);
 
 // One slab plane per polygon edge: the plane through the edge that contains
 // d, oriented outward. d must make an angle of at least tol.angle() with the

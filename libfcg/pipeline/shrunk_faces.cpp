@@ -53,12 +53,20 @@ Eigen::Vector3d loop_moment(const std::vector<Eigen::Vector3d> &loop, const Eige
 
 }  // namespace
 
+namespace {
+
+// Working loops of one thread: a scan's 23,000 faces made 100,000 small
+// allocations here.
+struct ShrinkScratch {
+    std::vector<Eigen::Vector3d> poly, next;
+};
+
+// shrink_polygon, with the loops it works in given, and the area of what is
+// left (loop_area, computed anyway for the test below) into `area`.
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
                                                            const Eigen::Vector3d &outward, double margin,
-                                                           double eps) {
-    // Working loops of this thread: a scan's 23,000 faces made 100,000
-    // small allocations here.
-    static thread_local std::vector<Eigen::Vector3d> poly, next;
+                                                           double eps, ShrinkScratch &scratch, double &area) {
+    std::vector<Eigen::Vector3d> &poly = scratch.poly, &next = scratch.next;
     poly.assign(loop.begin(), loop.end());
     const size_t n = loop.size();
     for (size_t i = 0; i < n && poly.size() >= 3; ++i) {
@@ -68,7 +76,7 @@ std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eig
         clip(poly, in, in.dot(loop[i]) + margin, next);
         poly.swap(next);
     }
-    // Merge near-duplicate consecutive points.
+    // Merge near-duplicate consecutive points (as validatePolygon does).
     std::vector<Eigen::Vector3d> out;
     out.reserve(poly.size());
     for (const auto &p : poly)
@@ -76,20 +84,33 @@ std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eig
     while (out.size() > 1 && (out.front() - out.back()).norm() <= eps) out.pop_back();
     if (out.size() < 3) return std::nullopt;
     // Something of area must be left: wider than ~1000 eps.
-    if (loop_area(out, outward) <= 1e6 * eps * eps) return std::nullopt;
+    area = loop_area(out, outward);
+    if (area <= 1e6 * eps * eps) return std::nullopt;
     return out;
+}
+
+}  // namespace
+
+std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
+                                                           const Eigen::Vector3d &outward, double margin,
+                                                           double eps) {
+    static thread_local ShrinkScratch scratch;
+    double area = 0;
+    return shrink_polygon(loop, outward, margin, eps, scratch, area);
 }
 
 namespace {
 
-// One convex piece shrunk by the margin, as the search takes it, or nothing.
+// One convex piece shrunk by the margin, as the search takes it, or
+// nothing; `area`: its loop_area (validation takes the merged points as they are).
 std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d> &piece,
                                                const Eigen::Vector3d &outward, double margin,
-                                               const geometry::Tolerance &tol) {
-    auto s = shrink_polygon(piece, outward, margin, tol.eps());
+                                               const geometry::Tolerance &tol, ShrinkScratch &scratch,
+                                               double &area) {
+    auto s = shrink_polygon(piece, outward, margin, tol.eps(), scratch, area);
     if (!s) return std::nullopt;
     try {
-        return geometry::validatePolygon(geometry::Polygon3{std::move(*s), outward}, tol);
+        return geometry::validateMergedPolygon(geometry::Polygon3{std::move(*s), outward}, tol);
     } catch (const fcg::Error &) {
         return std::nullopt;  // a sliver the geometry layer does not accept: it cannot hold a finger
     }
@@ -97,8 +118,10 @@ std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d
 
 // Whether some piece of the face keeps room for a finger at this margin.
 bool face_kept(const polyhedron::Face &face, double margin, const geometry::Tolerance &tol) {
+    ShrinkScratch scratch;
+    double area = 0;
     for (const auto &piece : face.pieces)
-        if (shrunk_piece(piece, -face.normal, margin, tol)) return true;
+        if (shrunk_piece(piece, -face.normal, margin, tol, scratch, area)) return true;
     return false;
 }
 
@@ -164,18 +187,27 @@ bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vecto
 
 namespace {
 
+// A worker's buffers for shrink_face (passed down rather than thread_local:
+// each thread_local costs a call in a shared library).
+struct FaceScratch {
+    ShrinkScratch shrink;
+    std::vector<std::pair<double, geometry::Polygon3>> kept;  // pieces and their areas
+};
+
 // One face shrunk by the margin, or nothing when no piece keeps room.
 std::optional<ShrunkFace> shrink_face(const polyhedron::Polyhedron &object, uint32_t f, double margin,
-                                      const geometry::Tolerance &tol) {
+                                      const geometry::Tolerance &tol, FaceScratch &scratch) {
     const auto &face = object.faces[f];
     const Eigen::Vector3d outward = -face.normal;
     ShrunkFace sf;
     sf.face = f;
-    static thread_local std::vector<std::pair<double, geometry::Polygon3>> kept;  // this thread's
+    std::vector<std::pair<double, geometry::Polygon3>> &kept = scratch.kept;
     kept.clear();
-    for (const auto &piece : face.pieces)
-        if (auto poly = shrunk_piece(piece, outward, margin, tol))
-            kept.emplace_back(loop_area(poly->points, outward), std::move(*poly));
+    for (const auto &piece : face.pieces) {
+        double area = 0;
+        if (auto poly = shrunk_piece(piece, outward, margin, tol, scratch.shrink, area))
+            kept.emplace_back(area, std::move(*poly));
+    }
     if (kept.empty()) return std::nullopt;
     // (stable_sort allocates even for the one piece of most faces)
     if (kept.size() > 1)
@@ -210,8 +242,9 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
     std::vector<uint64_t> dropped(workers, 0);
     run_workers(workers, [&](unsigned w) {
         parts[w].reserve(n * (w + 1) / workers - n * w / workers);
+        FaceScratch scratch;
         for (size_t f = n * w / workers; f < n * (w + 1) / workers; ++f) {
-            if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol))
+            if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol, scratch))
                 parts[w].push_back(std::move(*sf));
             else
                 ++dropped[w];

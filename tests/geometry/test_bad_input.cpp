@@ -154,6 +154,39 @@ TEST(BadInput, Polygons) {
     expectError([&] { prismHalfspaces(p, d, kTol); }, FCG_E_INVALID_ARGUMENT, "polygon normal is a zero direction");
 }
 
+// validateMergedPolygon (points already merged, as the search's shrunk
+// pieces come) refuses what validatePolygon refuses and, given merged
+// points, returns what it returns.
+TEST(BadInput, MergedPolygons) {
+    const Vector3d d = Vector3d::UnitZ();
+    auto both = [](const Polygon3 &p) {
+        const Polygon3 a = validatePolygon(p, kTol);
+        const Polygon3 b = validateMergedPolygon(Polygon3(p), kTol);
+        EXPECT_EQ(a.points, b.points);
+        EXPECT_EQ(a.normal, b.normal);
+    };
+    both(unitSquare());
+    both(Polygon3{{{0, 0, 0}, {1, 0, 0}, {0.5, 0.9, 0}}, Vector3d(0, 0, 2)});  // a normal to make unit
+    Polygon3 p = unitSquare();
+    p.points[2].z() = 1e-3;
+    expectError([&] { validateMergedPolygon(Polygon3(p), kTol); }, FCG_E_INVALID_ARGUMENT, "polygon is not planar");
+    p = unitSquare();
+    p.points[2] = Vector3d(0.4, 0.4, 0);
+    expectError([&] { validateMergedPolygon(Polygon3(p), kTol); }, FCG_E_INVALID_ARGUMENT,
+                "polygon is not convex (right turn at point 2)");
+    p = unitSquare();
+    std::reverse(p.points.begin(), p.points.end());
+    expectError([&] { validateMergedPolygon(Polygon3(p), kTol); }, FCG_E_INVALID_ARGUMENT, "clockwise");
+    p = Polygon3{{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, d};
+    expectError([&] { validateMergedPolygon(Polygon3(p), kTol); }, FCG_E_INVALID_ARGUMENT, "polygon is degenerate");
+    p = unitSquare();
+    p.points.resize(2);
+    expectError([&] { validateMergedPolygon(Polygon3(p), kTol); }, FCG_E_INVALID_ARGUMENT, "fewer than 3 distinct points");
+    p = unitSquare();
+    p.points[1].x() = std::numeric_limits<double>::quiet_NaN();
+    expectError([&] { validateMergedPolygon(Polygon3(p), kTol); }, FCG_E_NON_FINITE, "polygon point 1 is not finite");
+}
+
 TEST(BadInput, Misc) {
     expectError([] { ConvexPolytope(kTol).centroid(); }, FCG_E_DEGENERATE, "centroid of an empty polytope");
     expectError([] { intersect(std::vector<ConvexPolytope>{}); }, FCG_E_INVALID_ARGUMENT, "empty list");

@@ -3,7 +3,12 @@
 // threads before the first set).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+
+#include "common/error.h"
+#include "geometry/prism.h"
 
 #include "helpers.h"
 #include "pipeline/face_axis.h"
@@ -50,6 +55,97 @@ TEST(ShrinkFaces, AnyThreadCountGivesTheSameList) {
             expect_same(one, many);
         }
     }
+}
+
+// shrink_faces validates its pieces without merging their points again
+// (validateMergedPolygon): shrink_polygon leaves them merged. The list is the
+// one made piece by piece with validatePolygon, which merges, and with the
+// areas of the validated loops: on a star prism (caps of several pieces), a
+// jittered geodesic sphere and a UV sphere, at margins that clip and exclude.
+TEST(ShrinkFaces, PiecesAreTheOnesValidatePolygonGives) {
+    using fcg::geometry::Polygon3;
+    auto loop_area = [](const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward) {
+        Eigen::Vector3d s = Eigen::Vector3d::Zero();
+        for (size_t i = 0; i < loop.size(); ++i) s += loop[i].cross(loop[(i + 1) % loop.size()]);
+        return 0.5 * s.dot(outward);
+    };
+    const std::vector<fcg::shapes::Mesh> meshes{fcg::shapes::prism(fcg::shapes::star(5, 1.0, 0.4), 0, 0.5),
+                                                fcg::shapes::geodesic_sphere(2, 0.3, 7), fcg::shapes::uv_sphere(12, 16)};
+    size_t pieces_seen = 0, multi_piece_faces = 0, excluded_seen = 0;
+    for (const auto &mesh : meshes) {
+        const fcg::polyhedron::Polyhedron obj = fcg::test::to_polyhedron(mesh);
+        const fcg::geometry::Tolerance tol(obj.length_scale);
+        for (double margin : {0.0, 0.01, 0.05, 0.2}) {
+            std::vector<ShrunkFace> want;
+            uint64_t want_excluded = 0;
+            for (uint32_t f = 0; f < obj.faces.size(); ++f) {
+                const auto &face = obj.faces[f];
+                std::vector<std::pair<double, Polygon3>> kept;
+                for (const auto &piece : face.pieces) {
+                    auto s = fcg::pipeline::detail::shrink_polygon(piece, -face.normal, margin, tol.eps());
+                    if (!s) continue;
+                    try {
+                        Polygon3 v = fcg::geometry::validatePolygon(Polygon3{*s, -face.normal}, tol);
+                        EXPECT_EQ(v.points, *s) << "validatePolygon merged points shrink_polygon left";
+                        kept.emplace_back(loop_area(v.points, -face.normal), std::move(v));
+                    } catch (const fcg::Error &) {
+                    }
+                }
+                if (kept.empty()) {
+                    ++want_excluded;
+                    continue;
+                }
+                std::stable_sort(kept.begin(), kept.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+                ShrunkFace sf;
+                sf.face = f;
+                for (auto &k : kept) sf.areas.push_back(k.first), sf.pieces.push_back(std::move(k.second));
+                multi_piece_faces += sf.pieces.size() > 1;
+                pieces_seen += sf.pieces.size();
+                want.push_back(std::move(sf));
+            }
+            uint64_t excluded = 0;
+            const auto got = fcg::pipeline::detail::shrink_faces(obj, margin, tol, excluded, 1);
+            EXPECT_EQ(excluded, want_excluded) << margin;
+            excluded_seen += excluded;
+            ASSERT_EQ(got.size(), want.size()) << margin;
+            for (size_t i = 0; i < got.size(); ++i) {
+                ASSERT_EQ(got[i].face, want[i].face);
+                ASSERT_EQ(got[i].areas, want[i].areas) << "face " << got[i].face << ", margin " << margin;
+                ASSERT_EQ(got[i].pieces.size(), want[i].pieces.size());
+                for (size_t p = 0; p < got[i].pieces.size(); ++p) {
+                    EXPECT_EQ(got[i].pieces[p].points, want[i].pieces[p].points);
+                    EXPECT_TRUE(same_bits(got[i].pieces[p].normal, want[i].pieces[p].normal));
+                }
+            }
+        }
+    }
+    // The corpus exercises what it is meant to: several pieces, exclusions.
+    EXPECT_GT(multi_piece_faces, 0u);
+    EXPECT_GT(excluded_seen, 0u);
+    EXPECT_GT(pieces_seen, 100u);
+
+    // Loops with points closer than eps, which only the merge removes: a
+    // unit square with a corner cut off by 2e-10 (eps is 1e-9), in several
+    // planes, at margins that keep the cut corner's two points (the cut's
+    // edge is too short to clip) and that clip it away.
+    const fcg::geometry::Tolerance unit(1.0);
+    size_t merged_seen = 0;
+    for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector3d n = Eigen::Vector3d(std::sin(0.7 * k), std::cos(1.3 * k), 0.5 + k).normalized();
+        const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+        const double c = 2e-10 * (1 + k % 3);
+        std::vector<Eigen::Vector3d> loop;
+        for (auto [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {1, 0}, {1, 1 - c}, {1 - c, 1}, {0, 1}})
+            loop.push_back(x * u + y * w + 0.1 * k * n);
+        for (double margin : {0.0, 1e-12, 0.1}) {
+            auto s = fcg::pipeline::detail::shrink_polygon(loop, n, margin, unit.eps());
+            ASSERT_TRUE(s);
+            merged_seen += s->size() == 4;
+            const Polygon3 v = fcg::geometry::validatePolygon(Polygon3{*s, n}, unit);
+            EXPECT_EQ(v.points, *s) << "validatePolygon merged points shrink_polygon left, k " << k;
+        }
+    }
+    EXPECT_GT(merged_seen, 0u);  // the cut corner's two points became one
 }
 
 }  // namespace
