@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -303,7 +304,9 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
 // after w = 0, in order, and no thread is left unjoined. So work must give
 // the same results whatever thread runs it and in whatever order. When
 // workers throw, every worker still runs to its end, and the exception of
-// the lowest w is rethrown here.
-void run_workers(unsigned workers, const std::function<void(unsigned)> &work);
+// the lowest w is rethrown here. `failed`, when given, is set as soon as a
+// worker throws, so that the others can stop early (what they would still
+// compute is thrown away with the rethrow).
+void run_workers(unsigned workers, const std::function<void(unsigned)> &work, std::atomic<bool> *failed = nullptr);
 
 }  // namespace fcg::pipeline::detail

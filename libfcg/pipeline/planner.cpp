@@ -452,6 +452,9 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     std::optional<detail::SetOrbits> orbits;
     if (rotations.size() > 1) orbits.emplace(rotations, search_order.all());
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
+    // Set when a worker throws (bad_alloc, a progress callback's exception):
+    // the others stop at their next set, since the search's result is lost.
+    std::atomic<bool> worker_failed{false};
     auto work = [&](unsigned w) {
         Local &L = locals[w];
         uint64_t order = 0;
@@ -477,6 +480,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                         if (order % workers != w) continue;
                         const std::array<uint32_t, 4> at{a, b, c, d};
                         if (orbits && !orbits->leads(at, order)) continue;  // its leader counts it
+                        if (worker_failed.load(std::memory_order_relaxed)) goto done;
                         progress.poll(w, L.examined, L.position_ok);
                         if ((opt.time_budget_s > 0 && since(t_start) > opt.time_budget_s) ||
                             progress.stop_requested()) {
@@ -512,7 +516,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // Worker w's sets, counts and candidates are its own (locals[w]), and
     // the candidates are merged by their search order below, so a worker
     // run on this thread, after others, changes nothing.
-    detail::run_workers(workers, work);
+    detail::run_workers(workers, work, &worker_failed);
     std::vector<detail::Candidate> candidates;
     bool stopped = false, interrupted = false;
     double t_orient = 0, t_pos = 0, t_qual = 0, d_max = 0, v_max = 0;

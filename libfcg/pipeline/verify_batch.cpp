@@ -62,13 +62,14 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
     }
 }
 
-void run_workers(unsigned workers, const std::function<void(unsigned)> &work) {
+void run_workers(unsigned workers, const std::function<void(unsigned)> &work, std::atomic<bool> *failed) {
     std::vector<std::exception_ptr> errors(workers);
     auto guarded = [&](unsigned w) {
         try {
             work(w);
         } catch (...) {
             errors[w] = std::current_exception();
+            if (failed) failed->store(true, std::memory_order_relaxed);
         }
     };
     std::vector<std::thread> pool;

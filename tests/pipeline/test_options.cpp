@@ -1,5 +1,7 @@
 // Bad options are refused with fcg::Error (FCG_E_INVALID_ARGUMENT).
+#include <atomic>
 #include <limits>
+#include <stdexcept>
 
 #include "common/error.h"
 #include "helpers.h"
@@ -145,6 +147,37 @@ TEST(PlanOptions, AStoppedSearchSaysHowFarItGot) {
     EXPECT_EQ(r.stats.no_grasp_reason,
               "the search stopped before it examined a face set: the time budget went on preparing the faces (or "
               "the progress callback stopped it)");
+}
+
+// A progress callback's exception comes out of plan_grasps, and the other
+// worker stops at its next face set rather than running the search to its
+// end (it called the callback before every set, so it would have called it
+// some 2,000 more times; a few calls may slip in while the exception unwinds).
+TEST(PlanOptions, AThrowingProgressCallbackStopsEveryWorker) {
+    const auto sphere = test::to_polyhedron(shapes::uv_sphere(8, 12));
+    auto o = test::opts(0.25);
+    o.threads = 2;
+    o.max_face_sets = 4000;
+    o.use_symmetry = false;
+    o.progress_interval_s = 1e-9;
+    std::atomic<int> calls{0}, calls_after{0};
+    std::atomic<bool> thrown{false};
+    o.progress = [&](const pipeline::SearchProgress &) {
+        ++calls;
+        if (thrown.exchange(true)) {
+            ++calls_after;
+            return false;
+        }
+        throw std::runtime_error("stop here");
+    };
+    try {
+        (void)pipeline::plan_grasps(sphere, o);
+        ADD_FAILURE() << "nothing thrown";
+    } catch (const std::runtime_error &e) {
+        EXPECT_STREQ(e.what(), "stop here");
+    }
+    EXPECT_GE(calls.load(), 1);
+    EXPECT_LT(calls_after.load(), 200) << "the other worker kept searching";
 }
 
 // Frictionless contacts: the regular tetrahedron's normals span R^3 without

@@ -161,3 +161,29 @@ TEST(RunWorkers, EveryWorkerEndsAndTheLowestThrowerIsRethrown) {
         for (unsigned w = 0; w < 7; ++w) EXPECT_EQ(runs[w].load(), 1) << w;
     }
 }
+
+TEST(RunWorkers, AThrowRaisesTheFailedFlagForTheOthers) {
+    // Worker 0 throws at once; worker 1 waits (up to a minute, so a failure
+    // cannot hang the suite) for the flag that tells it to stop.
+    std::atomic<bool> failed{false};
+    std::atomic<bool> saw_flag{false};
+    try {
+        detail::run_workers(
+            2,
+            [&](unsigned w) {
+                if (w == 0) throw std::runtime_error("worker 0");
+                const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+                while (!failed.load() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+                saw_flag = failed.load();
+            },
+            &failed);
+        ADD_FAILURE() << "nothing rethrown";
+    } catch (const std::runtime_error &e) {
+        EXPECT_STREQ(e.what(), "worker 0");
+    }
+    EXPECT_TRUE(saw_flag.load());
+    // No throw: the flag stays down.
+    std::atomic<bool> quiet{false};
+    detail::run_workers(3, [](unsigned) {}, &quiet);
+    EXPECT_FALSE(quiet.load());
+}
