@@ -45,6 +45,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 constexpr int kMaxPieceCombos = 16;
+// Candidates a worker makes room for at the start (about 2 MB).
+constexpr uint64_t kCandidateReserve = 8192;
 constexpr int kRegulusHalvings = 12;
 // Symmetries are looked for when the search may examine at least this many
 // face sets per F^2 (F: faces that can hold a finger).
@@ -457,6 +459,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     std::atomic<bool> worker_failed{false};
     auto work = [&](unsigned w) {
         Local &L = locals[w];
+        // Room for this worker's share of the sets, up to what a drop keeps
+        // about (growing by doubling copied and page-faulted every candidate
+        // of an icosahedron's search a few times over).
+        L.candidates.reserve(static_cast<size_t>(std::min<uint64_t>(limit / workers + 1, kCandidateReserve)));
         uint64_t order = 0;
         std::vector<detail::SetOrbits::Image> images;
         for (uint32_t a = 0; a < n && !L.stopped; ++a) {
