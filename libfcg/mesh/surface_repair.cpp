@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <unordered_map>
 
 #include "common/error.h"
 #include "common/text.h"
@@ -16,12 +15,6 @@ uint64_t edge_key(uint32_t a, uint32_t b) {
     if (a > b) std::swap(a, b);
     return (static_cast<uint64_t>(a) << 32) | b;
 }
-
-// Each undirected edge with the triangles that use it.
-struct EdgeUse {
-    uint32_t count = 0;
-    uint32_t tri[2] = {0, 0};
-};
 
 struct Body {
     std::vector<uint32_t> triangles;  // indices into the kept-triangle list
@@ -54,19 +47,34 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
     if (tris.empty()) fail(FCG_E_DEGENERATE, "every triangle of the mesh is degenerate (zero area)");
 
     // 2. Edge topology: every edge must be used by exactly two triangles.
-    std::unordered_map<uint64_t, EdgeUse> edges;
-    edges.reserve(tris.size() * 2);
-    std::size_t non_manifold = 0;
-    uint64_t first_bad = 0;
+    //    The uses (edge, 3 t + k for edge k of triangle t), sorted, give each
+    //    edge's triangles in the order they come (a hash map of the edges
+    //    was a fifth of loading a scan).
+    std::vector<std::pair<uint64_t, uint32_t>> uses;
+    uses.reserve(3 * tris.size());
     for (uint32_t t = 0; t < tris.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-            EdgeUse &e = edges[edge_key(tris[t][k], tris[t][(k + 1) % 3])];
-            if (e.count < 2) e.tri[e.count] = t;
-            if (++e.count == 3) {
-                if (!non_manifold) first_bad = edge_key(tris[t][k], tris[t][(k + 1) % 3]);
-                ++non_manifold;
-            }
+        for (uint32_t k = 0; k < 3; ++k) uses.emplace_back(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k);
+    std::sort(uses.begin(), uses.end());
+    // Per use, the other triangle at its edge (when the edge has two).
+    std::vector<uint32_t> across(uses.size(), 0);
+    std::size_t non_manifold = 0, boundary = 0;
+    uint64_t first_bad = 0, first_open = 0;
+    uint32_t first_bad_use = 0xFFFFFFFFu;  // the use that made it the first edge with three
+    for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i + 1;
+        while (j < uses.size() && uses[j].first == uses[i].first) ++j;
+        const std::size_t count = j - i;
+        if (count == 1 && boundary++ == 0) first_open = uses[i].first;  // the smallest key: uses are sorted
+        if (count == 2) {
+            across[uses[i].second] = uses[i + 1].second / 3;
+            across[uses[i + 1].second] = uses[i].second / 3;
         }
+        if (count >= 3) {
+            ++non_manifold;
+            if (uses[i + 2].second < first_bad_use) first_bad_use = uses[i + 2].second, first_bad = uses[i].first;
+        }
+        i = j;
+    }
     auto edge_text = [&](uint64_t key) {
         return point_text(V[key >> 32]) + " to " + point_text(V[key & 0xFFFFFFFFu]);
     };
@@ -75,15 +83,12 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
                                      " edges are shared by more than two triangles (the first from " +
                                      edge_text(first_bad) +
                                      "); a solid's surface meets itself only along edges of two triangles");
-    std::size_t boundary = 0;
-    uint64_t first_open = 0;
-    for (const auto &[key, use] : edges)
-        if (use.count == 1 && (boundary++ == 0 || key < first_open)) first_open = key;
     if (boundary)
         fail(FCG_E_OPEN_MESH, "the mesh is open: " + std::to_string(boundary) +
                                   " boundary edges (edges of one triangle only, e.g. from " +
                                   edge_text(first_open) +
                                   "); the surface must be closed to enclose a volume");
+    uses = {};
 
     // 3. Bodies and winding: walk each edge-connected body, making every
     //    neighbour traverse the shared edge in the opposite direction.
@@ -106,8 +111,8 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
             const Triangle tr = oriented(t);
             for (int k = 0; k < 3; ++k) {
                 const uint32_t a = tr[k], b = tr[(k + 1) % 3];
-                const EdgeUse &e = edges[edge_key(a, b)];
-                const uint32_t u = e.tri[0] == t ? e.tri[1] : e.tri[0];
+                // Edge k of the flipped triangle (v0, v2, v1) is its edge 2 - k.
+                const uint32_t u = across[3 * t + static_cast<uint32_t>(flip[t] == 1 ? 2 - k : k)];
                 // Does u, as it stands, run a->b too (the same way as t)?
                 const Triangle &ut = tris[u];
                 bool same = false;
