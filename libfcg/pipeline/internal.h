@@ -71,7 +71,11 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
 std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron &object,
                                                     const geometry::Tolerance &tol);
 // One convex polygon (CCW about outward) shrunk by `margin` in its plane;
-// nullopt when nothing of area is left.
+// nullopt when nothing of area is left. Its points come merged within eps
+// exactly as geometry::validatePolygon merges them (each more than eps from
+// the last one kept, the last more than eps from the first), which
+// shrink_faces relies on to validate them without merging again
+// (geometry::validateMergedPolygon).
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
                                                            const Eigen::Vector3d &outward, double margin,
                                                            double eps);
@@ -303,10 +307,11 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
 // or memory left: std::system_error, std::bad_alloc) run on this thread
 // after w = 0, in order, and no thread is left unjoined. So work must give
 // the same results whatever thread runs it and in whatever order. When
-// workers throw, every worker still runs to its end, and the exception of
-// the lowest w is rethrown here. `failed`, when given, is set as soon as a
-// worker throws, so that the others can stop early (what they would still
-// compute is thrown away with the rethrow).
+// workers throw, every worker still runs to its end (or stops early, below),
+// and the exception of the lowest w among those that threw is rethrown here.
+// `failed`, when given, is set as soon as a worker throws, so that the
+// others can stop early (what they would still compute is thrown away with
+// the rethrow); which exception comes out may then depend on the timing.
 void run_workers(unsigned workers, const std::function<void(unsigned)> &work, std::atomic<bool> *failed = nullptr);
 
 }  // namespace fcg::pipeline::detail

@@ -462,7 +462,8 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         // Room for this worker's share of the sets, up to what a drop keeps
         // about (growing by doubling copied and page-faulted every candidate
         // of an icosahedron's search a few times over).
-        L.candidates.reserve(static_cast<size_t>(std::min<uint64_t>(limit / workers + 1, kCandidateReserve)));
+        const uint64_t room = drop_at > 0 ? std::min<uint64_t>(drop_at, kCandidateReserve) : kCandidateReserve;
+        L.candidates.reserve(static_cast<size_t>(std::min<uint64_t>(limit / workers + 1, room)));
         uint64_t order = 0;
         std::vector<detail::SetOrbits::Image> images;
         for (uint32_t a = 0; a < n && !L.stopped; ++a) {

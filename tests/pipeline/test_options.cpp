@@ -151,8 +151,10 @@ TEST(PlanOptions, AStoppedSearchSaysHowFarItGot) {
 
 // A progress callback's exception comes out of plan_grasps, and the other
 // worker stops at its next face set rather than running the search to its
-// end (it called the callback before every set, so it would have called it
-// some 2,000 more times; a few calls may slip in while the exception unwinds).
+// end. The callback throws on its 20th call, when both workers are well into
+// the search; the other worker calls it before each of its sets, so without
+// the stop it would call it some 2,000 more times (a few calls may slip in
+// while the exception unwinds).
 TEST(PlanOptions, AThrowingProgressCallbackStopsEveryWorker) {
     const auto sphere = test::to_polyhedron(shapes::uv_sphere(8, 12));
     auto o = test::opts(0.25);
@@ -163,7 +165,7 @@ TEST(PlanOptions, AThrowingProgressCallbackStopsEveryWorker) {
     std::atomic<int> calls{0}, calls_after{0};
     std::atomic<bool> thrown{false};
     o.progress = [&](const pipeline::SearchProgress &) {
-        ++calls;
+        if (++calls < 20) return false;
         if (thrown.exchange(true)) {
             ++calls_after;
             return false;
@@ -176,7 +178,7 @@ TEST(PlanOptions, AThrowingProgressCallbackStopsEveryWorker) {
     } catch (const std::runtime_error &e) {
         EXPECT_STREQ(e.what(), "stop here");
     }
-    EXPECT_GE(calls.load(), 1);
+    EXPECT_GE(calls.load(), 20);
     EXPECT_LT(calls_after.load(), 200) << "the other worker kept searching";
 }
 

@@ -124,28 +124,39 @@ TEST(ShrinkFaces, PiecesAreTheOnesValidatePolygonGives) {
     EXPECT_GT(excluded_seen, 0u);
     EXPECT_GT(pieces_seen, 100u);
 
-    // Loops with points closer than eps, which only the merge removes: a
-    // unit square with a corner cut off by 2e-10 (eps is 1e-9), in several
-    // planes, at margins that keep the cut corner's two points (the cut's
-    // edge is too short to clip) and that clip it away.
+    // Loops with points closer than eps (1e-9 here), which only the merge
+    // removes, in several planes, at margins that keep them (their short
+    // edges are too short to clip): a unit square with a corner cut off by
+    // 2e-10; one whose first corner is cut, so that the close pair wraps
+    // around the loop's start; and one with a chain of points 0.6e-9 apart
+    // along an edge, where each point must be compared with the last one
+    // kept, not with the one before it. The chain lies in the xy plane, where
+    // its points are exactly on their edge's line: rounded into a tilted
+    // plane, its 1.2e-9 edge would point anywhere within 1e-7 rad.
     const fcg::geometry::Tolerance unit(1.0);
-    size_t merged_seen = 0;
+    using XY = std::vector<std::pair<double, double>>;
+    const std::vector<std::pair<XY, size_t>> loops{  // loop, points left after the merge
+        {{{0, 0}, {1, 0}, {1, 1 - 2e-10}, {1 - 2e-10, 1}, {0, 1}}, 4},
+        {{{2e-10, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 2e-10}}, 4},
+        {{{0, 0}, {0.5, 0}, {0.5 + 6e-10, 0}, {0.5 + 12e-10, 0}, {0.5 + 18e-10, 0}, {1, 0}, {1, 1}, {0, 1}}, 6}};
     for (int k = 0; k < 8; ++k) {
-        const Eigen::Vector3d n = Eigen::Vector3d(std::sin(0.7 * k), std::cos(1.3 * k), 0.5 + k).normalized();
-        const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
-        const double c = 2e-10 * (1 + k % 3);
-        std::vector<Eigen::Vector3d> loop;
-        for (auto [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {1, 0}, {1, 1 - c}, {1 - c, 1}, {0, 1}})
-            loop.push_back(x * u + y * w + 0.1 * k * n);
-        for (double margin : {0.0, 1e-12, 0.1}) {
-            auto s = fcg::pipeline::detail::shrink_polygon(loop, n, margin, unit.eps());
-            ASSERT_TRUE(s);
-            merged_seen += s->size() == 4;
-            const Polygon3 v = fcg::geometry::validatePolygon(Polygon3{*s, n}, unit);
-            EXPECT_EQ(v.points, *s) << "validatePolygon merged points shrink_polygon left, k " << k;
+        const Eigen::Vector3d n = k == 0 ? Eigen::Vector3d::UnitZ()
+                                         : Eigen::Vector3d(std::sin(0.7 * k), std::cos(1.3 * k), 0.5 + k).normalized();
+        const Eigen::Vector3d u = k == 0 ? Eigen::Vector3d::UnitX() : n.unitOrthogonal(), w = n.cross(u);
+        for (const auto &[xy, left] : loops) {
+            if (k > 0 && left == 6) continue;  // the chain: the xy plane only
+            std::vector<Eigen::Vector3d> loop;
+            for (auto [x, y] : xy) loop.push_back(x * u + y * w + 0.1 * k * n);
+            for (double margin : {0.0, 1e-12}) {
+                if (margin > 0 && left == 6) continue;  // the chain's edge is clipped away
+                auto s = fcg::pipeline::detail::shrink_polygon(loop, n, margin, unit.eps());
+                ASSERT_TRUE(s);
+                EXPECT_EQ(s->size(), left) << "k " << k << ", margin " << margin;  // merged as validatePolygon merges
+                const Polygon3 v = fcg::geometry::validatePolygon(Polygon3{*s, n}, unit);
+                EXPECT_EQ(v.points, *s) << "validatePolygon merged points shrink_polygon left, k " << k;
+            }
         }
     }
-    EXPECT_GT(merged_seen, 0u);  // the cut corner's two points became one
 }
 
 }  // namespace
