@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <utility>
 #include <vector>
@@ -69,6 +70,7 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
     const double cos_tol = std::cos(angle_tol);
     std::vector<char> assigned(n, 0);
     std::vector<TriangleRegion> regions;
+    std::vector<uint32_t> stack;  // the flood fill's, shared by every region (a scan has one per triangle)
     for (uint32_t seed : order) {
         if (assigned[seed]) continue;
         const Eigen::Vector3d sn = normal[seed];
@@ -85,7 +87,7 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         };
         TriangleRegion r;
         assigned[seed] = 1;
-        std::vector<uint32_t> stack{seed};
+        stack.assign(1, seed);
         while (!stack.empty()) {
             const uint32_t t = stack.back();
             stack.pop_back();
@@ -109,10 +111,16 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         r.point = csum / r.area;
         regions.push_back(std::move(r));
     }
-    // Faces numbered in the order of their first triangle, as the file has them.
-    std::sort(regions.begin(), regions.end(),
-              [](const TriangleRegion &a, const TriangleRegion &b) { return a.triangles[0] < b.triangles[0]; });
-    return regions;
+    // Faces numbered in the order of their first triangle, as the file has
+    // them: placed by it (regions share no triangle), not sorted, which
+    // moved every region of a scan some twenty times.
+    std::vector<uint32_t> region_from(n, UINT32_MAX);
+    for (uint32_t i = 0; i < regions.size(); ++i) region_from[regions[i].triangles[0]] = i;
+    std::vector<TriangleRegion> numbered;
+    numbered.reserve(regions.size());
+    for (uint32_t i : region_from)
+        if (i != UINT32_MAX) numbered.push_back(std::move(regions[i]));
+    return numbered;
 }
 
 }  // namespace fcg::polyhedron
