@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "common/error.h"
@@ -50,24 +51,25 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
     //    The uses (edge, 3 t + k for edge k of triangle t), sorted, give each
     //    edge's triangles in the order they come (a hash map of the edges
     //    was a fifth of loading a scan).
-    std::vector<std::pair<uint64_t, uint32_t>> uses;
+    std::vector<std::pair<uint64_t, uint64_t>> uses;
     uses.reserve(3 * tris.size());
     for (uint32_t t = 0; t < tris.size(); ++t)
-        for (uint32_t k = 0; k < 3; ++k) uses.emplace_back(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k);
+        for (uint32_t k = 0; k < 3; ++k)
+            uses.emplace_back(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * uint64_t{t} + k);
     std::sort(uses.begin(), uses.end());
     // Per use, the other triangle at its edge (when the edge has two).
     std::vector<uint32_t> across(uses.size(), 0);
     std::size_t non_manifold = 0, boundary = 0;
     uint64_t first_bad = 0, first_open = 0;
-    uint32_t first_bad_use = 0xFFFFFFFFu;  // the use that made it the first edge with three
+    uint64_t first_bad_use = UINT64_MAX;  // the use that made it the first edge with three
     for (std::size_t i = 0; i < uses.size();) {
         std::size_t j = i + 1;
         while (j < uses.size() && uses[j].first == uses[i].first) ++j;
         const std::size_t count = j - i;
         if (count == 1 && boundary++ == 0) first_open = uses[i].first;  // the smallest key: uses are sorted
         if (count == 2) {
-            across[uses[i].second] = uses[i + 1].second / 3;
-            across[uses[i + 1].second] = uses[i].second / 3;
+            across[uses[i].second] = static_cast<uint32_t>(uses[i + 1].second / 3);
+            across[uses[i + 1].second] = static_cast<uint32_t>(uses[i].second / 3);
         }
         if (count >= 3) {
             ++non_manifold;
@@ -112,7 +114,7 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
             for (int k = 0; k < 3; ++k) {
                 const uint32_t a = tr[k], b = tr[(k + 1) % 3];
                 // Edge k of the flipped triangle (v0, v2, v1) is its edge 2 - k.
-                const uint32_t u = across[3 * t + static_cast<uint32_t>(flip[t] == 1 ? 2 - k : k)];
+                const uint32_t u = across[3 * uint64_t{t} + static_cast<uint64_t>(flip[t] == 1 ? 2 - k : k)];
                 // Does u, as it stands, run a->b too (the same way as t)?
                 const Triangle &ut = tris[u];
                 bool same = false;

@@ -132,6 +132,22 @@ TEST(SurfaceRepair, ErrorsNameTheFirstBadEdge) {
                       edge_text(large.first, large.second) + ")"),
               std::string::npos)
         << nm;
+
+    // A copy of a triangle gives its three edges their third use at once:
+    // the first is its edge 0 (by use, not the smallest of the three).
+    size_t pick = closed.triangles.size();
+    for (size_t i = 0; i < closed.triangles.size() && pick == closed.triangles.size(); ++i) {
+        const auto &c = closed.triangles[i];
+        if (edge(c[1], c[2]) < edge(c[0], c[1]) || edge(c[2], c[0]) < edge(c[0], c[1])) pick = i;
+    }
+    ASSERT_LT(pick, closed.triangles.size());
+    m = closed;
+    m.triangles.push_back(closed.triangles[pick]);
+    const auto &c = closed.triangles[pick];
+    const std::string copy = message(m, FCG_E_NON_MANIFOLD);
+    EXPECT_NE(copy.find("3 edges are shared by more than two triangles (the first from " + edge_text(c[0], c[1]) + ")"),
+              std::string::npos)
+        << copy;
 }
 
 }  // namespace
