@@ -51,11 +51,8 @@ Eigen::Vector3d loop_moment(const std::vector<Eigen::Vector3d> &loop, const Eige
     return m;
 }
 
-}  // namespace
-
-namespace {
-
-// Working loops of one thread: a scan's 23,000 faces made 100,000 small
+// The working loops of shrink_polygon, one set per worker (or thread),
+// reused from piece to piece: a scan's 23,000 faces made 100,000 small
 // allocations here.
 struct ShrinkScratch {
     std::vector<Eigen::Vector3d> poly, next;
