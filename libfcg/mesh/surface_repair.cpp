@@ -7,15 +7,11 @@
 
 #include "common/error.h"
 #include "common/text.h"
+#include "mesh/edge_uses.h"
 #include "mesh/mass_properties.h"
 
 namespace fcg::mesh {
 namespace {
-
-uint64_t edge_key(uint32_t a, uint32_t b) {
-    if (a > b) std::swap(a, b);
-    return (static_cast<uint64_t>(a) << 32) | b;
-}
 
 struct Body {
     std::vector<uint32_t> triangles;  // indices into the kept-triangle list
@@ -48,15 +44,8 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
     if (tris.empty()) fail(FCG_E_DEGENERATE, "every triangle of the mesh is degenerate (zero area)");
 
     // 2. Edge topology: every edge must be used by exactly two triangles.
-    //    The uses (edge, 3 t + k for edge k of triangle t), sorted, give each
-    //    edge's triangles in the order they come (a hash map of the edges
-    //    was a fifth of loading a scan).
-    std::vector<std::pair<uint64_t, uint64_t>> uses;
-    uses.reserve(3 * tris.size());
-    for (uint32_t t = 0; t < tris.size(); ++t)
-        for (uint32_t k = 0; k < 3; ++k)
-            uses.emplace_back(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * uint64_t{t} + k);
-    std::sort(uses.begin(), uses.end());
+    //    The sorted uses give each edge's triangles in the order they come.
+    std::vector<std::pair<uint64_t, uint64_t>> uses = sorted_edge_uses(tris);
     // Per use, the other triangle at its edge (when the edge has two).
     std::vector<uint32_t> across(uses.size(), 0);
     std::size_t non_manifold = 0, boundary = 0;

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/edge_uses.h"
+
 namespace fcg::polyhedron {
 
 namespace {
@@ -40,17 +42,8 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
     // Each triangle's neighbour across each of its edges, from the edges
     // sorted by their vertex pair (then by triangle and edge): across an edge
     // its first triangle sees its last, the others its first (a boundary
-    // edge's one triangle sees itself). Sorting is a third of the cost of a
-    // hash map of the edges on a scan.
-    auto key = [](uint32_t a, uint32_t b) {
-        if (a > b) std::swap(a, b);
-        return (static_cast<uint64_t>(a) << 32) | b;
-    };
-    std::vector<std::pair<uint64_t, uint64_t>> edges;  // (key, 3 t + k)
-    edges.reserve(3 * n);
-    for (uint32_t t = 0; t < n; ++t)
-        for (int k = 0; k < 3; ++k) edges.emplace_back(key(T[t][k], T[t][(k + 1) % 3]), 3 * uint64_t{t} + k);
-    std::sort(edges.begin(), edges.end());
+    // edge's one triangle sees itself).
+    const std::vector<std::pair<uint64_t, uint64_t>> edges = mesh::sorted_edge_uses(T);
     std::vector<uint32_t> across(3 * n);
     for (size_t i = 0; i < edges.size();) {
         size_t j = i;
