@@ -13,13 +13,15 @@ set(FCG_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/fcg)
 # Installed programs find the installed libfcg.so wherever the prefix is.
 set(FCG_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-set(_fcg_libs fcg)
+install(TARGETS fcg EXPORT fcgTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development)
+# fcg::fcg_static has an export file of its own: fcgConfig.cmake defines it
+# only where its dependencies' targets exist, so that a machine without them
+# has no fcg::fcg_static rather than one that fails at generate time.
 if(TARGET fcg_static)
-  list(APPEND _fcg_libs fcg_static)
+  install(TARGETS fcg_static EXPORT fcgStaticTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT fcgStaticTargets NAMESPACE fcg:: DESTINATION ${FCG_INSTALL_CMAKEDIR})
 endif()
-install(TARGETS ${_fcg_libs} EXPORT fcgTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_COMPONENT Development
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/fcg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 

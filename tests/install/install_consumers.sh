@@ -117,11 +117,17 @@ if [ "$have_static" = 1 ]; then
   cmake_consumer "$tmp/cm_nodeps" "${no_deps[@]}" >"$tmp/nodeps.log" 2>&1 && cmake --build "$tmp/cm_nodeps" >>"$tmp/nodeps.log" 2>&1 \
     || { cat "$tmp/nodeps.log"; fail "fcg::fcg consumer needs assimp's or qhull's CMake package"; }
   "$tmp/cm_nodeps/plan_cube" || fail "fcg::fcg consumer without the static dependencies"
+  # There fcg::fcg_static is not defined (linking it would fail at generate
+  # time, for want of assimp::assimp); where they are, it is, also unasked.
+  grep -q "fcg_consumer: fcg::fcg_static is not defined" "$tmp/nodeps.log" \
+    || { cat "$tmp/nodeps.log"; fail "fcg::fcg_static is defined without its dependencies"; }
+  grep -q "fcg_consumer: fcg::fcg_static is defined" "$tmp/cm.log" \
+    || { cat "$tmp/cm.log"; fail "fcg::fcg_static is not defined where its dependencies are"; }
   if cmake_consumer "$tmp/cm_nodeps_static" -DFCG_CONSUMER_STATIC=ON "${no_deps[@]}" >"$tmp/nds.log" 2>&1; then
     fail "find_package(fcg COMPONENTS static) accepted a machine without assimp's CMake package"
   fi
   grep -q "fcg::fcg_static needs the CMake packages of assimp, Qhull" "$tmp/nds.log" \
     || { cat "$tmp/nds.log"; fail "find_package(fcg COMPONENTS static) failed without naming what is missing"; }
-  ok "fcg::fcg found without assimp's and qhull's CMake packages; COMPONENTS static then names them"
+  ok "fcg::fcg found without assimp's and qhull's CMake packages (fcg::fcg_static then undefined); COMPONENTS static names them"
 fi
 echo "install_consumers: all checks passed"

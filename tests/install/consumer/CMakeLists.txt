@@ -8,6 +8,13 @@ if(FCG_CONSUMER_STATIC)
 else()
   find_package(fcg ${FCG_WANT_VERSION} REQUIRED)
 endif()
+# What a user may test before linking the static library (install_consumers.sh
+# reads this line).
+if(TARGET fcg::fcg_static)
+  message(STATUS "fcg_consumer: fcg::fcg_static is defined")
+else()
+  message(STATUS "fcg_consumer: fcg::fcg_static is not defined")
+endif()
 add_executable(plan_cube plan_cube.c)
 set_target_properties(plan_cube PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
 target_compile_options(plan_cube PRIVATE -pedantic -Werror -Wall -Wextra)
