@@ -21,7 +21,9 @@ typedef enum fcg_bodies_policy {
 
 /* Options for building an object. Fill with fcg_load_options_init(). Lengths
  * marked "relative" are fractions of the diagonal of the mesh's bounding box,
- * so the defaults work in any unit. */
+ * so the defaults work in any unit; once other bodies are dropped
+ * (FCG_BODIES_LARGEST), of the kept body's own box, so that they do not
+ * change its faces (welding comes first, on the whole mesh's). */
 typedef struct fcg_load_options {
     uint32_t struct_size;       /* sizeof(fcg_load_options), set by _init() */
     uint32_t bodies;            /* fcg_bodies_policy; default FCG_BODIES_LARGEST */

@@ -18,19 +18,70 @@ struct Body {
     double volume = 0;
 };
 
+// The bounding-box diagonal of the vertices `tris` use.
+template <typename Ids>
+double diagonal_of(const std::vector<Eigen::Vector3d> &V, const std::vector<Triangle> &tris, const Ids &ids) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (uint32_t t : ids)
+        for (uint32_t v : tris[t]) {
+            lo = lo.cwiseMin(V[v]);
+            hi = hi.cwiseMax(V[v]);
+        }
+    return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
+}
+
+// Per triangle, the size its area is judged against: `length_scale` when the
+// triangles form one vertex-connected piece (as a single body's do), else
+// the bounding-box diagonal of its own piece, so that a speck far from the
+// part does not make the part's small triangles "degenerate".
+std::vector<double> piece_scales(const TriangleMesh &m, double length_scale) {
+    const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
+    std::vector<uint32_t> parent(nv);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto root = [&](uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    std::size_t pieces = nv;
+    std::vector<char> used(nv, 0);
+    for (const Triangle &t : m.triangles)
+        for (int k = 0; k < 3; ++k) {
+            used[t[k]] = 1;
+            const uint32_t a = root(t[k]), b = root(t[(k + 1) % 3]);
+            if (a != b) parent[std::max(a, b)] = std::min(a, b), --pieces;
+        }
+    for (std::size_t v = 0; v < nv; ++v) pieces -= !used[v];
+    if (pieces <= 1) return std::vector<double>(nt, length_scale);
+    std::vector<Eigen::Vector3d> lo(nv, Eigen::Vector3d::Constant(INFINITY)), hi(nv, -lo[0]);
+    for (uint32_t v = 0; v < nv; ++v)
+        if (used[v]) {
+            const uint32_t r = root(v);
+            lo[r] = lo[r].cwiseMin(m.vertices[v]);
+            hi[r] = hi[r].cwiseMax(m.vertices[v]);
+        }
+    std::vector<double> scale(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const uint32_t r = root(m.triangles[t][0]);
+        scale[t] = (hi[r] - lo[r]).norm();
+    }
+    return scale;
+}
+
 }  // namespace
 
 Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPolicy policy,
                        RepairReport &report) {
     const auto &V = welded.vertices;
 
-    // 1. Degenerate triangles: repeated corners or (relative) zero area.
-    const double area_floor = 1e-12 * length_scale * length_scale;
+    // 1. Degenerate triangles: repeated corners or zero area relative to
+    //    the size of their piece of the mesh.
+    const std::vector<double> scale = piece_scales(welded, length_scale);
     std::vector<Triangle> tris;
     std::vector<uint32_t> ids;
     for (std::size_t t = 0; t < welded.triangles.size(); ++t) {
         const Triangle &tr = welded.triangles[t];
         const bool repeated = tr[0] == tr[1] || tr[1] == tr[2] || tr[0] == tr[2];
+        const double area_floor = 1e-12 * scale[t] * scale[t];
         if (repeated || (V[tr[1]] - V[tr[0]]).cross(V[tr[2]] - V[tr[0]]).norm() <= 2 * area_floor) {
             ++report.degenerate_triangles;
             continue;
@@ -160,7 +211,10 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
                                   std::to_string(report.dropped_triangles) + " triangles");
     }
     const Body &body = bodies[keep];
-    if (!(body.volume > 1e-12 * length_scale * length_scale * length_scale))
+    // The kept body's own size, when others were dropped: they do not set
+    // its tolerances (a part's faces do not depend on a speck far away).
+    const double body_scale = bodies.size() > 1 ? diagonal_of(V, tris, body.triangles) : length_scale;
+    if (!(body.volume > 1e-12 * body_scale * body_scale * body_scale))
         fail(FCG_E_DEGENERATE, "the mesh encloses no volume (it is flat or folded onto itself)");
 
     // 5. Report the repairs made on the kept body.
@@ -193,6 +247,7 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
     const MassProperties mp = mass_properties(s.mesh.vertices, s.mesh.triangles);
     s.volume = mp.volume;
     s.centroid = mp.centroid;
+    s.length_scale = body_scale;
     return s;
 }
 

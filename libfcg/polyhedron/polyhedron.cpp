@@ -116,8 +116,7 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     P.report.input_vertices = input.vertices.size();
     P.report.input_triangles = input.triangles.size();
     const CoordinateSummary coords = summarize_coordinates(input);
-    const double diag = coords.diagonal;
-    P.length_scale = diag;
+    double diag = coords.diagonal;
     check_coordinate_range(coords.largest, diag);
     P.coordinate_rounding = coords.floats ? kFloatRounding : kDoubleRounding;
 
@@ -147,15 +146,6 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     }
     P.warnings = input.warnings;
     P.warnings.insert(P.warnings.end(), P.report.repair.warnings.begin(), P.report.repair.warnings.end());
-    // Floats far from their origin are rounded by much of the part's size:
-    // the grasps are then those of a distorted part, and nothing else says so.
-    if (coords.floats && coords.largest > kFarFromOrigin * diag)
-        P.warnings.push_back("the part lies about " + number_text(coords.largest / diag, 2) +
-                             " times its size from its file's origin, where its float coordinates are rounded "
-                             "by up to " + number_text(kFloatRounding * coords.largest, 3) + " (" +
-                             number_text(kFloatRounding * coords.largest / diag, 2) +
-                             " of its size): faces, Q and epsilon may differ from those of the same part near "
-                             "the origin (by several percent at 10,000 sizes); move it nearer its file's origin");
     P.volume = surface.volume;
     P.center_of_mass = surface.centroid;
     P.bounds_min = P.bounds_max = surface.mesh.vertices[0];
@@ -163,6 +153,21 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
         P.bounds_min = P.bounds_min.cwiseMin(v);
         P.bounds_max = P.bounds_max.cwiseMax(v);
     }
+    // From here on sizes are the kept body's: bodies dropped do not set its
+    // tolerances, so a part gets the faces it has alone in its file (and in
+    // fcgd, which rebuilds it from the kept body).
+    diag = surface.length_scale;
+    P.length_scale = diag;
+    const double largest = P.report.repair.bodies_dropped > 0 ? largest_coordinate(P) : coords.largest;
+    // Floats far from their origin are rounded by much of the part's size:
+    // the grasps are then those of a distorted part, and nothing else says so.
+    if (coords.floats && largest > kFarFromOrigin * diag)
+        P.warnings.push_back("the part lies about " + number_text(largest / diag, 2) +
+                             " times its size from its file's origin, where its float coordinates are rounded "
+                             "by up to " + number_text(kFloatRounding * largest, 3) + " (" +
+                             number_text(kFloatRounding * largest / diag, 2) +
+                             " of its size): faces, Q and epsilon may differ from those of the same part near "
+                             "the origin (by several percent at 10,000 sizes); move it nearer its file's origin");
 
     // Mesh files hold floats (assimp reads every format into floats), whose
     // rounding is relative to each coordinate, not to the object: a part far

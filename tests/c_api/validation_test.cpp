@@ -306,6 +306,75 @@ TEST(Validation, SeveralBodiesKeepLargestByDefault) {
     fcg_object_destroy(r.obj);
 }
 
+// A part whose triangles range widely in size (some of 1e-4 of its box, as
+// a scan's or a fine hull's), and the same part with a small body far away.
+Mesh fine_hull() {
+    std::vector<fcg::shapes::Point> points;
+    uint64_t x = 20261224;
+    auto next = [&x] {  // splitmix64, so that the part is the same everywhere
+        uint64_t z = (x += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1p-53;
+    };
+    while (points.size() < 400) {
+        const fcg::shapes::Point p{2 * next() - 1, 2 * next() - 1, 2 * next() - 1};
+        const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        if (r > 0.1 && r <= 1) points.push_back({p[0] / r, p[1] / r, p[2] / r});
+    }
+    return fcg::shapes::convex_hull(points);
+}
+Mesh with_speck(Mesh m, double distance) {
+    const Mesh speck = fcg::shapes::transformed(fcg::shapes::tetrahedron(0.03), 1.0, {distance, 0, 0});
+    const uint32_t off = static_cast<uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), speck.vertices.begin(), speck.vertices.end());
+    for (auto t : speck.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+    return m;
+}
+
+// The kept body's tolerances are its own: a speck far away used to set them
+// through the whole mesh's size, so that at 100 sizes two pairs of the
+// part's faces merged, and at 100,000 half its triangles were dropped as
+// "degenerate" and the part was refused as open.
+TEST(Validation, ABodyDroppedFarAwayChangesNothingOfTheKeptOne) {
+    const Mesh part = fine_hull();
+    const auto alone = create(part);
+    ASSERT_EQ(alone.status, FCG_OK) << alone.message;
+    size_t faces = 0;
+    fcg_object_face_count(&faces, alone.obj);
+    fcg_plan_options po;
+    ASSERT_EQ(fcg_plan_options_init(&po, sizeof po), FCG_OK);
+    po.mu = 0.5;
+    po.max_face_sets = 3000;
+    po.max_face_sets_returned = 3;
+    fcg_plan_result *plan_alone = nullptr;
+    ASSERT_EQ(fcg_plan_grasps(&plan_alone, alone.obj, &po), FCG_OK);
+    const std::vector<fcg_grasp> want = fcg::test::grasps_of(plan_alone);
+    ASSERT_FALSE(want.empty());
+    for (double distance : {1e5, 100.0}) {
+        SCOPED_TRACE("speck at " + std::to_string(distance));
+        const auto r = create(with_speck(part, distance));
+        ASSERT_EQ(r.status, FCG_OK) << r.message;
+        EXPECT_EQ(report(r.obj).bodies_dropped, 1u);
+        EXPECT_EQ(report(r.obj).degenerate_triangles, 0u);
+        size_t n = 0;
+        fcg_object_face_count(&n, r.obj);
+        ASSERT_EQ(n, faces);
+        for (size_t f = 0; f < n; ++f) {
+            const auto a = fcg::test::face_data(alone.obj, f), b = fcg::test::face_data(r.obj, f);
+            ASSERT_EQ(a.area, b.area) << "face " << f;
+            ASSERT_EQ(a.loops, b.loops) << "face " << f;
+        }
+        fcg_plan_result *plan = nullptr;
+        ASSERT_EQ(fcg_plan_grasps(&plan, r.obj, &po), FCG_OK);
+        fcg::test::expect_same_grasps(fcg::test::grasps_of(plan), want);
+        fcg_plan_result_destroy(plan);
+        fcg_object_destroy(r.obj);
+    }
+    fcg_plan_result_destroy(plan_alone);
+    fcg_object_destroy(alone.obj);
+}
+
 TEST(Validation, SeveralBodiesRejectedOnRequest) {
     fcg_load_options o;
     ASSERT_EQ(fcg_load_options_init(&o, sizeof o), FCG_OK);

@@ -13,7 +13,7 @@ import time
 
 import lcm
 from conftest import URL, WAIT_S, Daemon
-from fcgd_client import CUBE, TETRA, write_obj
+from fcgd_client import CUBE, TETRA, box, write_obj
 from fcgmsg import daemon_status_t, grasp_request_t, grasp_response_t, grasp_t
 
 
@@ -41,14 +41,27 @@ def request(daemon, *args):
     return run("request", *args, "--lcm-url", URL, "--channel-suffix", daemon.suffix, "--timeout", "60")
 
 
+def box_and_speck():
+    """A box and a small tetrahedron 50 sizes away: fcgd plans on the box
+    alone, rebuilt from the kept body."""
+    v, t = box(1, 0.7, 0.4)
+    n = len(v)
+    return (list(v) + [(x * 0.01 + 50, y * 0.01, z * 0.01) for x, y, z in TETRA[0]],
+            list(t) + [(a + n, b + n, c + n) for a, b, c in TETRA[1]])
+
+
 def test_request_prints_what_grasp_prints(daemon, tmp_path):
     cube = write_obj(str(tmp_path / "cube.obj"), CUBE)
-    local = run("grasp", cube, "--mu", "0.4", "--json")
-    assert local.returncode == 0, local.stderr
-    for extra in ([], ["--inline"]):
-        remote = request(daemon, cube, "--mu", "0.4", "--json", *extra)
-        assert remote.returncode == 0, remote.stderr
-        assert without_times(json.loads(remote.stdout)) == without_times(json.loads(local.stdout)), extra
+    # Two bodies: the box's tolerances were the whole file's size in the tool
+    # and the box's own in fcgd, and contacts differed by 1e-8.
+    two = write_obj(str(tmp_path / "box_and_speck.obj"), box_and_speck())
+    for mesh in (cube, two):
+        local = run("grasp", mesh, "--mu", "0.4", "--json")
+        assert local.returncode == 0, local.stderr
+        for extra in ([], ["--inline"]):
+            remote = request(daemon, mesh, "--mu", "0.4", "--json", *extra)
+            assert remote.returncode == 0, remote.stderr
+            assert without_times(json.loads(remote.stdout)) == without_times(json.loads(local.stdout)), (mesh, extra)
     # A centre of mass of the request's own reaches fcgd's plan.
     com = ["--center-of-mass", "0.6,0.45,0.5"]
     local_com = run("grasp", cube, "--mu", "0.4", "--json", *com)

@@ -151,3 +151,53 @@ TEST(SurfaceRepair, ErrorsNameTheFirstBadEdge) {
 }
 
 }  // namespace
+
+// Sizes with several bodies: each vertex-connected piece's triangles are
+// judged degenerate against the piece's own diagonal, and the kept body's
+// size is its own. The part: a unit box with one corner cut off 0.001 from
+// it, a triangle of area 8.7e-7. With a speck 1,000 away the whole mesh is
+// ~1,000 across, whose floor (1e-12 of its square, 1e-6) the corner's
+// triangle is below: it was dropped, and the part refused as open.
+TEST(SurfaceRepair, EachPieceIsJudgedAgainstItsOwnSize) {
+    std::vector<fcg::shapes::Point> corners;
+    const double s = 1e-3;
+    for (double x : {0.0, 1.0})
+        for (double y : {0.0, 1.0})
+            for (double z : {0.0, 1.0})
+                if (x + y + z < 3) corners.push_back({x, y, z});
+    corners.push_back({1 - s, 1, 1});
+    corners.push_back({1, 1 - s, 1});
+    corners.push_back({1, 1, 1 - s});
+    const fcg::shapes::Mesh part = fcg::shapes::convex_hull(corners);
+    const fcg::shapes::Mesh speck = fcg::shapes::box({0.01, 0.01, 0.01}, {1000, 0, 0});
+    const TriangleMesh alone = to_mesh({part}), both = to_mesh({part, speck});
+    auto diagonal = [](const TriangleMesh &m) {
+        Eigen::Vector3d lo = m.vertices[0], hi = lo;
+        for (const auto &v : m.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+        return (hi - lo).norm();
+    };
+    fcg::mesh::RepairReport alone_report, report;
+    const auto a = fcg::mesh::repair_surface(alone, diagonal(alone), fcg::mesh::BodiesPolicy::kReject, alone_report);
+    EXPECT_EQ(a.length_scale, diagonal(alone));  // one body: the size given
+    EXPECT_EQ(alone_report.degenerate_triangles, 0u);
+    const auto b = fcg::mesh::repair_surface(both, diagonal(both), fcg::mesh::BodiesPolicy::kKeepLargest, report);
+    EXPECT_EQ(report.degenerate_triangles, 0u);
+    EXPECT_EQ(report.bodies_dropped, 1u);
+    EXPECT_EQ(b.length_scale, diagonal(alone));  // the part's own diagonal
+    EXPECT_EQ(b.mesh.triangles.size(), a.mesh.triangles.size());
+    EXPECT_EQ(b.volume, a.volume);
+
+    // Zero-area triangles are still dropped beside the speck: two of them,
+    // back to back on an edge of the part (through its midpoint), which
+    // leave the surface closed once dropped.
+    TriangleMesh flat = both;
+    const fcg::mesh::Triangle t0 = flat.triangles[0];
+    const uint32_t mid = static_cast<uint32_t>(flat.vertices.size());
+    flat.vertices.push_back(0.5 * (flat.vertices[t0[0]] + flat.vertices[t0[1]]));
+    flat.triangles.push_back({t0[0], mid, t0[1]});
+    flat.triangles.push_back({t0[1], mid, t0[0]});
+    fcg::mesh::RepairReport flat_report;
+    const auto c = fcg::mesh::repair_surface(flat, diagonal(flat), fcg::mesh::BodiesPolicy::kKeepLargest, flat_report);
+    EXPECT_EQ(c.mesh.triangles.size(), a.mesh.triangles.size());
+    EXPECT_EQ(flat_report.degenerate_triangles, 2u);
+}
