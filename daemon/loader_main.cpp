@@ -86,11 +86,37 @@ int main(int argc, char **argv) {
     if (fcg_object_mesh_vertices(v.data(), &nv, obj, nv) != FCG_OK ||
         fcg_object_mesh_triangles(t.data(), &nt, obj, nt) != FCG_OK)
         return fail(FCG_E_INTERNAL, fcg_object_last_error(obj));
+    // The load's warnings, as many and as long as the protocol allows (a
+    // longer one is cut, a cut list ends with one saying so).
+    std::vector<std::string> warnings;
+    size_t nw = 0;
+    fcg_object_warning_count(&nw, obj);
+    for (size_t i = 0; i < nw; ++i) {
+        if (warnings.size() + 1 == fcgd::kLoaderMaxWarnings && nw > fcgd::kLoaderMaxWarnings) {
+            warnings.push_back("... and " + std::to_string(nw - i) + " more warnings");
+            break;
+        }
+        const char *w = "";
+        fcg_object_warning(&w, obj, i);
+        std::string text = w;
+        if (text.size() > fcgd::kLoaderMaxWarningBytes) {
+            size_t cut = fcgd::kLoaderMaxWarningBytes - 3;  // on a UTF-8 character's first byte
+            while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+            text = text.substr(0, cut) + "...";
+        }
+        warnings.push_back(std::move(text));
+    }
     fcg_object_destroy(obj);
     const uint32_t ok = FCG_OK;
     const uint64_t counts[2] = {nv, nt};
-    const bool written = write_all(fcgd::kLoaderMagic, 8) && write_all(&ok, 4) && write_all(counts, 16) &&
-                         write_all(v.data(), v.size() * sizeof(double)) &&
-                         write_all(t.data(), t.size() * sizeof(uint32_t));
+    bool written = write_all(fcgd::kLoaderMagic, 8) && write_all(&ok, 4) && write_all(counts, 16) &&
+                   write_all(v.data(), v.size() * sizeof(double)) &&
+                   write_all(t.data(), t.size() * sizeof(uint32_t));
+    const uint32_t count = static_cast<uint32_t>(warnings.size());
+    written = written && write_all(&count, 4);
+    for (const std::string &w : warnings) {
+        const uint32_t len = static_cast<uint32_t>(w.size());
+        written = written && write_all(&len, 4) && write_all(w.data(), len);
+    }
     return written ? 0 : 1;
 }

@@ -9,7 +9,7 @@
 
 namespace fcgd {
 
-ObjectPtr MeshCache::get(const std::string &path, bool *loaded, LoadFailure *why) {
+std::shared_ptr<const LoadedMesh> MeshCache::get(const std::string &path, bool *loaded, LoadFailure *why) {
     *loaded = false;
     struct stat st;
     if (stat(path.c_str(), &st) != 0) {
@@ -30,19 +30,19 @@ ObjectPtr MeshCache::get(const std::string &path, bool *loaded, LoadFailure *why
                   static_cast<int64_t>(st.st_mtim.tv_nsec)};
     {
         std::lock_guard<std::mutex> lock(mu_);
-        if (ObjectPtr *hit = lru_.find(key)) return *hit;
+        if (const auto *hit = lru_.find(key)) return *hit;
     }
     // Loaded outside the lock: a slow file does not hold up cached ones. Two
     // workers asking for the same new file may both load it.
-    ObjectPtr obj = load_mesh_isolated(limits_, path, why);
-    if (!obj) {
+    std::shared_ptr<const LoadedMesh> mesh = load_mesh_isolated(limits_, path, why);
+    if (!mesh) {
         why->message = "mesh_path '" + path + "': " + why->message;
         return nullptr;
     }
     *loaded = true;
     std::lock_guard<std::mutex> lock(mu_);
-    lru_.put(key, obj);
-    return obj;
+    lru_.put(key, mesh);
+    return mesh;
 }
 
 std::size_t MeshCache::size() const {

@@ -17,9 +17,9 @@ class MeshCache {
 public:
     MeshCache(std::size_t capacity, LoaderLimits limits) : lru_(capacity), limits_(std::move(limits)) {}
 
-    // The object for path, loaded in the loader process when not cached.
+    // The mesh for path, loaded in the loader process when not cached.
     // *loaded says whether this call loaded it.
-    ObjectPtr get(const std::string &path, bool *loaded, LoadFailure *why);
+    std::shared_ptr<const LoadedMesh> get(const std::string &path, bool *loaded, LoadFailure *why);
 
     std::size_t size() const;
     std::size_t capacity() const { return lru_.capacity(); }
@@ -27,7 +27,7 @@ public:
 private:
     using Key = std::tuple<std::string, uint64_t, uint64_t, int64_t, int64_t, int64_t>;
     mutable std::mutex mu_;
-    Lru<Key, ObjectPtr> lru_;
+    Lru<Key, std::shared_ptr<const LoadedMesh>> lru_;
     LoaderLimits limits_;
 };
 

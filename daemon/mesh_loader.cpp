@@ -69,7 +69,8 @@ T take(const std::vector<uint8_t> &b, std::size_t at) {
 
 }  // namespace
 
-ObjectPtr load_mesh_isolated(const LoaderLimits &limits, const std::string &path, LoadFailure *why) {
+std::shared_ptr<const LoadedMesh> load_mesh_isolated(const LoaderLimits &limits, const std::string &path,
+                                                     LoadFailure *why) {
     why->status = FCGMSG_GRASP_RESPONSE_T_MESH_ERROR;
     int pipefd[2];
     if (pipe2(pipefd, O_CLOEXEC) != 0) {
@@ -95,8 +96,9 @@ ObjectPtr load_mesh_isolated(const LoaderLimits &limits, const std::string &path
         return nullptr;
     }
     // Largest answer a mesh within the limit can give: its vertices are at most
-    // three per triangle.
-    const std::size_t cap = 64 + 4096 + static_cast<std::size_t>(limits.max_triangles) * (9 * 8 + 3 * 4);
+    // three per triangle; then the warnings.
+    const std::size_t cap = 64 + 4096 + static_cast<std::size_t>(limits.max_triangles) * (9 * 8 + 3 * 4) +
+                            kLoaderMaxWarnings * (4 + kLoaderMaxWarningBytes);
     std::vector<uint8_t> out;
     const auto deadline =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.timeout_s));
@@ -143,11 +145,27 @@ ObjectPtr load_mesh_isolated(const LoaderLimits &limits, const std::string &path
                        std::to_string(limits.max_triangles) + " (--max-request-triangles)";
         return nullptr;
     }
-    if (nv > 3 * nt || out.size() != 28 + nv * 24 + nt * 12) {
+    auto inconsistent = [&] {
         why->status = FCGMSG_GRASP_RESPONSE_T_INTERNAL;
         why->message = "the mesh loader's answer is inconsistent (" + std::to_string(out.size()) + " bytes)";
         return nullptr;
+    };
+    // The arrays, then the warnings: a count and that many (length, bytes).
+    if (nv > 3 * nt || out.size() < 28 + nv * 24 + nt * 12 + 4) return inconsistent();
+    auto mesh = std::make_shared<LoadedMesh>();
+    std::size_t at = 28 + nv * 24 + nt * 12;
+    const uint32_t nw = take<uint32_t>(out, at);
+    at += 4;
+    if (nw > kLoaderMaxWarnings) return inconsistent();
+    for (uint32_t i = 0; i < nw; ++i) {
+        if (out.size() - at < 4) return inconsistent();
+        const uint32_t len = take<uint32_t>(out, at);
+        at += 4;
+        if (len > kLoaderMaxWarningBytes || out.size() - at < len) return inconsistent();
+        mesh->warnings.emplace_back(reinterpret_cast<const char *>(out.data() + at), len);
+        at += len;
     }
+    if (at != out.size()) return inconsistent();
     std::vector<double> v(3 * nv);
     std::vector<uint32_t> t(3 * nt);
     std::memcpy(v.data(), out.data() + 28, v.size() * sizeof(double));
@@ -158,7 +176,8 @@ ObjectPtr load_mesh_isolated(const LoaderLimits &limits, const std::string &path
         why->message = std::string("rebuilding the loaded mesh failed: ") + fcg_last_error();
         return nullptr;
     }
-    return adopt_object(obj);
+    mesh->object = adopt_object(obj);
+    return mesh;
 }
 
 }  // namespace fcgd

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <fcg/fcg.h>
 
@@ -26,7 +27,17 @@ struct LoadFailure {
     std::string message;
 };
 
-// On success returns the object; otherwise nullptr and *why.
-ObjectPtr load_mesh_isolated(const LoaderLimits &limits, const std::string &path, LoadFailure *why);
+// A mesh file's object, rebuilt here from the body the loader kept, and
+// what loading the file warned about (the rebuilt object's own warnings are
+// about that body, not the file: a unit the file declares, the bodies
+// dropped and the repairs made are known only to the loader).
+struct LoadedMesh {
+    ObjectPtr object;
+    std::vector<std::string> warnings;
+};
+
+// On success returns the mesh; otherwise nullptr and *why.
+std::shared_ptr<const LoadedMesh> load_mesh_isolated(const LoaderLimits &limits, const std::string &path,
+                                                     LoadFailure *why);
 
 }  // namespace fcgd

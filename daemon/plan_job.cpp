@@ -135,14 +135,24 @@ Response plan_checked(const Request &q, const PlanContext &ctx) {
     if (!check_fields(q, c, &f)) return Response::error(q.request_id, q.client_id, ctx.daemon_id, f.status, f.message);
     const auto t0 = Clock::now();
     ObjectPtr obj;
+    std::vector<std::string> warnings;
     bool loaded = true;
     if (!q.mesh_path.empty()) {
         LoadFailure lf;
-        obj = ctx.meshes->get(q.mesh_path, &loaded, &lf);
-        if (!obj) return Response::error(q.request_id, q.client_id, ctx.daemon_id, lf.status, lf.message);
+        const std::shared_ptr<const LoadedMesh> mesh = ctx.meshes->get(q.mesh_path, &loaded, &lf);
+        if (!mesh) return Response::error(q.request_id, q.client_id, ctx.daemon_id, lf.status, lf.message);
+        obj = mesh->object;
+        warnings = mesh->warnings;
     } else {
         obj = inline_object(q, &f);
         if (!obj) return Response::error(q.request_id, q.client_id, ctx.daemon_id, f.status, f.message);
+        size_t nw = 0;
+        fcg_object_warning_count(&nw, obj.get());
+        for (size_t i = 0; i < nw; ++i) {
+            const char *w = "";
+            fcg_object_warning(&w, obj.get(), i);
+            warnings.emplace_back(w);
+        }
     }
     const double mesh_time = loaded ? std::chrono::duration<double>(Clock::now() - t0).count() : 0.0;
 
@@ -180,6 +190,7 @@ Response plan_checked(const Request &q, const PlanContext &ctx) {
     fcg_object_face_count(&nf, obj.get());
     r.msg.num_faces = static_cast<int32_t>(nf);
     r.msg.mesh_time_s = mesh_time;
+    r.warnings = std::move(warnings);
     fill_result(r, res, q.max_grasps);
     fcg_plan_result_destroy(res);
     return r;

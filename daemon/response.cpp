@@ -29,6 +29,10 @@ std::vector<uint8_t> Response::encode() {
     msg.no_grasp_reason = const_cast<char *>(no_grasp_reason.c_str());
     msg.num_grasps = static_cast<int32_t>(grasps.size());
     msg.grasps = grasps.data();
+    warning_ptrs_.clear();
+    for (std::string &w : warnings) warning_ptrs_.push_back(const_cast<char *>(w.c_str()));
+    msg.num_warnings = static_cast<int32_t>(warnings.size());
+    msg.warnings = warning_ptrs_.data();
     std::vector<uint8_t> out(static_cast<std::size_t>(fcgmsg_grasp_response_t_encoded_size(&msg)));
     const int n = fcgmsg_grasp_response_t_encode(out.data(), 0, static_cast<int>(out.size()), &msg);
     out.resize(n < 0 ? 0 : static_cast<std::size_t>(n));

@@ -74,6 +74,16 @@ GraspResponseDecode decode_grasp_response(const void *data, std::size_t size, Gr
     if (!in.f64(&out->mesh_time_s)) return fail("mesh_time_s");
     if (!in.i64(&out->face_sets_evaluated)) return fail("face_sets_evaluated");
     if (!in.i32(&out->symmetry_order)) return fail("symmetry_order");
+    int32_t nw = 0;
+    if (!in.i32(&nw)) return fail("num_warnings");
+    // A string takes at least 5 bytes (its length and a NUL).
+    if (nw < 0 || static_cast<uint64_t>(nw) * 5 > in.left()) {
+        why = "num_warnings " + std::to_string(nw) + " does not fit the message";
+        return fail("num_warnings");
+    }
+    out->warnings.resize(static_cast<std::size_t>(nw));
+    for (std::string &w : out->warnings)
+        if (!in.str(&w, &why)) return fail("warnings");
     if (in.left() != 0) {
         why = std::to_string(in.left()) + " bytes left over";
         return fail("the end");

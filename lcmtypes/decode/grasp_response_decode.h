@@ -5,7 +5,8 @@
 // reply channel could otherwise crash or confuse the client.
 //
 // What it refuses: a wrong fingerprint, a message shorter than its fields, a
-// negative num_grasps or one whose grasps do not fit the bytes left, a string
+// negative num_grasps or one whose grasps do not fit the bytes left (the
+// same for num_warnings, at 5 bytes for the shortest string), a string
 // length below 1 or past the end, a string whose only NUL is not its last
 // byte, and bytes left over after the last field (LCM appends nothing; a type
 // with more fields has another fingerprint). It does not judge the values
@@ -48,6 +49,7 @@ struct GraspResponse {
     double mesh_time_s = 0;
     int64_t face_sets_evaluated = 0;
     int32_t symmetry_order = 0;
+    std::vector<std::string> warnings;  // num_warnings of them
 };
 
 struct GraspResponseDecode {

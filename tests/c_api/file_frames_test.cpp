@@ -125,14 +125,8 @@ TEST(FileFrames, FbxUnitIsNamed) {
     fcg_object *obj = nullptr;
     ASSERT_EQ(fcg_object_load_file(&obj, "/usr/share/assimp/models/FBX/box.fbx", nullptr), FCG_OK)
         << fcg_last_error() << " (assimp-testmodels installed? tools/setup.sh installs it)";
-    size_t n = 0;
-    fcg_object_warning_count(&n, obj);
     std::string all;
-    for (size_t i = 0; i < n; ++i) {
-        const char *w = "";
-        fcg_object_warning(&w, obj, i);
-        all += std::string(w) + "\n";
-    }
+    for (const std::string &w : fcg::test::warnings_of(obj)) all += w + "\n";
     EXPECT_NE(all.find("the FBX file declares a unit of 100 cm; coordinates are kept in the file's units "
                        "(multiply by 1 for metres)"),
               std::string::npos)
@@ -152,13 +146,7 @@ TEST(FileFrames, AFloatPartFarFromItsOriginIsWarnedAbout) {
         fcg_object *o = nullptr;
         EXPECT_EQ(fcg_object_load_memory(&o, obj.data(), obj.size(), "obj", nullptr), FCG_OK) << fcg_last_error();
         std::string all;
-        size_t n = 0;
-        fcg_object_warning_count(&n, o);
-        for (size_t i = 0; i < n; ++i) {
-            const char *w = "";
-            fcg_object_warning(&w, o, i);
-            all += std::string(w) + "\n";
-        }
+        for (const std::string &w : fcg::test::warnings_of(o)) all += w + "\n";
         fcg_object_destroy(o);
         return all;
     };

@@ -183,6 +183,18 @@ std::string in_child_with_few_threads(unsigned extra_threads, ThreadCap &cap, co
     return out.substr(line + 1);
 }
 
+std::vector<std::string> warnings_of(const fcg_object *obj) {
+    size_t n = 0;
+    fcg_object_warning_count(&n, obj);
+    std::vector<std::string> out;
+    for (size_t i = 0; i < n; ++i) {
+        const char *w = "";
+        fcg_object_warning(&w, obj, i);
+        out.emplace_back(w);
+    }
+    return out;
+}
+
 FaceData face_data(const fcg_object *obj, size_t f) {
     FaceData d{};
     fcg_object_face_normal(d.normal, obj, f);

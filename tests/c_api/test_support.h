@@ -70,6 +70,9 @@ std::vector<fcg_grasp> grasps_of(const fcg_plan_result *r);
 // The same grasps, byte for byte.
 void expect_same_grasps(const std::vector<fcg_grasp> &got, const std::vector<fcg_grasp> &want);
 
+// The object's load warnings, in order.
+std::vector<std::string> warnings_of(const fcg_object *obj);
+
 struct FaceData {
     double normal[3];
     double area;

@@ -106,6 +106,7 @@ void MemqDaemon::on_reply(const lcm_recv_buf_t *rbuf, const char *channel, void 
         r.face_sets_examined = m.face_sets_examined;
         r.search_complete = m.search_complete;
         r.grasps = std::move(m.grasps);
+        r.warnings = std::move(m.warnings);
     } else {
         r.decode_error = dec.error;
     }

@@ -36,6 +36,7 @@ struct Reply {
     int64_t face_sets_examined = 0;
     bool search_complete = false;
     std::vector<fcgmsg_grasp_t> grasps;
+    std::vector<std::string> warnings;
 };
 
 // An inline mesh request (the arrays of shape m), or a path request when

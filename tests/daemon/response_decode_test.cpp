@@ -73,7 +73,7 @@ struct Values {
 };
 
 GraspResponse sample(int grasps, const std::string &a, const std::string &b, const std::string &c,
-                     const std::string &e, int seed) {
+                     const std::string &e, int seed, const std::vector<std::string> &warnings = {}) {
     Values v;
     v.k = seed;
     GraspResponse r;
@@ -119,6 +119,7 @@ GraspResponse sample(int grasps, const std::string &a, const std::string &b, con
     r.mesh_time_s = v.d();
     r.face_sets_evaluated = v.i64();
     r.symmetry_order = v.i32();
+    r.warnings = warnings;
     return r;
 }
 
@@ -152,6 +153,10 @@ std::vector<uint8_t> lcm_gen_encode(const GraspResponse &r) {
     m.mesh_time_s = r.mesh_time_s;
     m.face_sets_evaluated = r.face_sets_evaluated;
     m.symmetry_order = r.symmetry_order;
+    std::vector<char *> warnings;
+    for (const std::string &w : r.warnings) warnings.push_back(const_cast<char *>(w.c_str()));
+    m.num_warnings = static_cast<int32_t>(warnings.size());
+    m.warnings = warnings.data();
     std::vector<uint8_t> out(static_cast<std::size_t>(fcgmsg_grasp_response_t_encoded_size(&m)));
     const int n = fcgmsg_grasp_response_t_encode(out.data(), 0, static_cast<int>(out.size()), &m);
     EXPECT_EQ(n, static_cast<int>(out.size()));
@@ -204,6 +209,7 @@ void expect_same(const GraspResponse &got, const GraspResponse &want) {
     EXPECT_EQ(bits(got.mesh_time_s), bits(want.mesh_time_s));
     EXPECT_EQ(got.face_sets_evaluated, want.face_sets_evaluated);
     EXPECT_EQ(got.symmetry_order, want.symmetry_order);
+    EXPECT_EQ(got.warnings, want.warnings);
 }
 
 // One decode of exactly these bytes (a heap copy of their size, so that
@@ -229,6 +235,7 @@ Decoded decode(const std::vector<uint8_t> &bytes) {
 // Where the variable parts of r's encoding are (the tests patch them).
 struct Layout {
     std::size_t client_id, daemon_id, status_message, num_grasps, search_complete, no_grasp_reason;
+    std::size_t num_warnings, first_warning;  // first_warning: where the first would be
 };
 
 Layout layout(const GraspResponse &r, std::size_t size) {
@@ -237,8 +244,13 @@ Layout layout(const GraspResponse &r, std::size_t size) {
     l.daemon_id = l.client_id + 4 + r.client_id.size() + 1;
     l.status_message = l.daemon_id + 4 + r.daemon_id.size() + 1 + 4;
     l.num_grasps = l.status_message + 4 + r.status_message.size() + 1 + 4 + 24 + 8 + 8;
-    // After it: 7 doubles (stage times, compute and mesh time), face_sets_evaluated, symmetry_order.
-    l.no_grasp_reason = size - (7 * 8 + 8 + 4) - (4 + r.no_grasp_reason.size() + 1);
+    // At the end: num_warnings and the warnings.
+    std::size_t warnings = 4;
+    for (const std::string &w : r.warnings) warnings += 4 + w.size() + 1;
+    l.num_warnings = size - warnings;
+    l.first_warning = l.num_warnings + 4;
+    // Before them: 7 doubles (stage times, compute and mesh time), face_sets_evaluated, symmetry_order.
+    l.no_grasp_reason = l.num_warnings - (7 * 8 + 8 + 4) - (4 + r.no_grasp_reason.size() + 1);
     l.search_complete = l.no_grasp_reason - 1;
     return l;
 }
@@ -262,9 +274,10 @@ std::vector<GraspResponse> samples() {
     for (int i = 0; i < 700; ++i) long_b += "d\xc3\xa9j\xc3\xa0 ";  // UTF-8, passed through as bytes
     return {
         sample(0, "", "", "", "", 0),
-        sample(1, "fcg-tool:host:42", "fcgd_T1", "", "", 1),
-        sample(5, "client \xc3\xa9", "d", "mesh_path names a directory", "no face set is valid", 2),
-        sample(3, long_a, long_b, long_b + long_a, long_a, 3),
+        sample(1, "fcg-tool:host:42", "fcgd_T1", "", "", 1, {"the mesh holds 2 disconnected bodies", ""}),
+        sample(5, "client \xc3\xa9", "d", "mesh_path names a directory", "no face set is valid", 2,
+               {"repaired the winding of 3 triangles"}),
+        sample(3, long_a, long_b, long_b + long_a, long_a, 3, {long_b, "x", long_a}),
     };
 }
 
@@ -284,6 +297,7 @@ TEST(ResponseDecode, EveryFieldAsLcmGenEncodedIt) {
         const Layout l = layout(want, bytes.size());
         ASSERT_EQ(get_i32(bytes, l.num_grasps), static_cast<int32_t>(want.grasps.size()));  // the test's own map
         ASSERT_EQ(get_i32(bytes, l.no_grasp_reason), static_cast<int32_t>(want.no_grasp_reason.size() + 1));
+        ASSERT_EQ(get_i32(bytes, l.num_warnings), static_cast<int32_t>(want.warnings.size()));
         const Decoded got = decode(bytes);
         ASSERT_TRUE(got.d.ok) << got.d.error;
         EXPECT_TRUE(got.d.have_request_id);
@@ -389,8 +403,42 @@ TEST(ResponseDecode, AbsurdGraspCountsAreRefusedBeforeAllocating) {
     }
 }
 
+TEST(ResponseDecode, AbsurdWarningCountsAreRefusedBeforeAllocating) {
+    for (const GraspResponse &want : samples()) {
+        const auto bytes = lcm_gen_encode(want);
+        const Layout l = layout(want, bytes.size());
+        const int32_t n = static_cast<int32_t>(want.warnings.size());
+        ASSERT_EQ(get_i32(bytes, l.num_warnings), n);  // the test's own map
+        // Negative, or beyond what the bytes left could hold at 5 bytes a
+        // string: refused as such; a count that could fit is refused when
+        // the strings run out.
+        const uint64_t left = bytes.size() - (l.num_warnings + 4);
+        for (int32_t count : {INT32_MAX, INT32_MIN, -1, n + 1000, 1 << 24, INT32_MAX / 5}) {
+            auto b = bytes;
+            put_i32(b, l.num_warnings, count);
+            const Decoded got = decode(b);
+            EXPECT_FALSE(got.d.ok) << count;
+            const bool cannot_fit = count < 0 || uint64_t(count) * 5 > left;
+            EXPECT_NE(got.d.error.find(cannot_fit ? "num_warnings " + std::to_string(count) + " does not fit"
+                                                  : std::string("at warnings")),
+                      std::string::npos)
+                << got.d.error;
+            EXPECT_LE(got.allocated, 3 * b.size() + 1024) << count;
+        }
+        // One more (the message ends first) and one fewer (bytes left over).
+        for (int32_t count : {n + 1, n - 1}) {
+            if (count < 0) continue;
+            auto b = bytes;
+            put_i32(b, l.num_warnings, count);
+            const Decoded got = decode(b);
+            EXPECT_FALSE(got.d.ok) << count;
+            EXPECT_NE(got.d.error.find(count > n ? "warnings" : "left over"), std::string::npos) << got.d.error;
+        }
+    }
+}
+
 TEST(ResponseDecode, BadStringsAreRefused) {
-    const GraspResponse want = sample(2, "client", "daemon", "message", "reason", 5);
+    const GraspResponse want = sample(2, "client", "daemon", "message", "reason", 5, {"warned", "again"});
     const auto bytes = lcm_gen_encode(want);
     const Layout l = layout(want, bytes.size());
     struct Field {
@@ -398,7 +446,8 @@ TEST(ResponseDecode, BadStringsAreRefused) {
         std::size_t at;
     };
     for (const Field f : {Field{"client_id", l.client_id}, Field{"daemon_id", l.daemon_id},
-                          Field{"status_message", l.status_message}, Field{"no_grasp_reason", l.no_grasp_reason}}) {
+                          Field{"status_message", l.status_message}, Field{"no_grasp_reason", l.no_grasp_reason},
+                          Field{"warnings", l.first_warning}}) {
         SCOPED_TRACE(f.name);
         const int32_t len = get_i32(bytes, f.at);
         ASSERT_GE(len, 2);  // the test's own map: a non-empty string there
@@ -446,10 +495,13 @@ TEST(ResponseDecode, RandomMutations) {
                     m[8 + rng() % (m.size() - 8)] = static_cast<uint8_t>(rng());
                 break;
             case 2: {  // a length or count set to something odd
-                const std::size_t at[] = {l.client_id, l.daemon_id, l.status_message, l.num_grasps, l.no_grasp_reason};
+                const std::size_t at[] = {l.client_id,       l.daemon_id,    l.status_message,
+                                          l.num_grasps,      l.no_grasp_reason, l.num_warnings,
+                                          l.first_warning};
+                const std::size_t where = at[rng() % 7];
                 const int32_t odd[] = {0, 1, -1, 2, INT32_MAX, INT32_MIN, static_cast<int32_t>(rng() % 4096),
-                                       get_i32(m, at[rng() % 5]) + static_cast<int32_t>(rng() % 5) - 2};
-                put_i32(m, at[rng() % 5], odd[rng() % 8]);
+                                       get_i32(m, where) + static_cast<int32_t>(rng() % 5) - 2};
+                put_i32(m, where, odd[rng() % 8]);
                 break;
             }
             case 3:  // cut short

@@ -83,6 +83,58 @@ TEST(FcgdMemq, InlineMeshRoundTripMatchesTheCApi) {
     fcg_object_destroy(obj);
 }
 
+// An inside-out cube beside a small box: two warnings on loading.
+shapes::Mesh inside_out_cube_and_box() {
+    shapes::Mesh m = shapes::cube(1.0);
+    for (auto &t : m.triangles) std::swap(t[1], t[2]);
+    const shapes::Mesh b = shapes::box({0.1, 0.1, 0.1}, {5, 0, 0});
+    const uint32_t off = static_cast<uint32_t>(m.vertices.size());
+    m.vertices.insert(m.vertices.end(), b.vertices.begin(), b.vertices.end());
+    for (auto t : b.triangles) m.triangles.push_back({t[0] + off, t[1] + off, t[2] + off});
+    return m;
+}
+
+// What loading the mesh warned about reaches the client: for a file, the
+// loader's warnings (fcgd's object, rebuilt from the kept body, has none of
+// its own), also from the cache; for an inline mesh, its object's.
+TEST(FcgdMemq, TheLoadsWarningsReachTheAnswer) {
+    TempDir dir;
+    const shapes::Mesh two = inside_out_cube_and_box();
+    ASSERT_TRUE(shapes::write_obj(two, dir.path("two.obj")));
+    ASSERT_TRUE(shapes::write_obj(shapes::cube(1.0), dir.path("cube.obj")));
+    fcg_object *file_obj = nullptr;
+    ASSERT_EQ(fcg_object_load_file(&file_obj, dir.path("two.obj").c_str(), nullptr), FCG_OK);
+    const std::vector<std::string> want = fcg::test::warnings_of(file_obj);
+    fcg_object_destroy(file_obj);
+    ASSERT_EQ(want.size(), 2u);
+    EXPECT_CONTAINS(want[0], "2 disconnected bodies");
+    EXPECT_CONTAINS(want[1], "inside out");
+    MemqDaemon d;
+    for (int64_t id : {1, 2}) {  // loaded, then from the cache
+        RequestBuilder r(id);
+        r.path(dir.path("two.obj"));
+        const Reply got = d.request(r);
+        ASSERT_EQ(got.status, FCGMSG_GRASP_RESPONSE_T_OK) << got.status_message;
+        EXPECT_EQ(got.warnings, want) << id;
+        EXPECT_EQ(got.mesh_time_s > 0, id == 1);
+    }
+    RequestBuilder clean(3);
+    clean.path(dir.path("cube.obj"));
+    const Reply none = d.request(clean);
+    ASSERT_EQ(none.status, FCGMSG_GRASP_RESPONSE_T_OK) << none.status_message;
+    EXPECT_TRUE(none.warnings.empty());
+
+    fcg_object *inline_obj = fcg::test::from_mesh(two);
+    ASSERT_NE(inline_obj, nullptr);
+    RequestBuilder in(4);
+    in.mesh(two);
+    const Reply got = d.request(in);
+    ASSERT_EQ(got.status, FCGMSG_GRASP_RESPONSE_T_OK) << got.status_message;
+    EXPECT_EQ(got.warnings, fcg::test::warnings_of(inline_obj));
+    EXPECT_EQ(got.warnings.size(), 2u);
+    fcg_object_destroy(inline_obj);
+}
+
 TEST(FcgdMemq, PathMeshIsLoadedInTheChildOnceThenCached) {
     TempDir dir;
     const auto cube = shapes::cube(2.0);
@@ -550,7 +602,7 @@ TEST(FcgdMemq, ALoaderThatCrashesHangsOrLiesCostsOneAnswer) {
     const Case cases[] = {
         {"#!/bin/sh\nkill -SEGV $$\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "killed by signal 11"},
         {"#!/bin/sh\nexec sleep 60\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "took longer than 0.5 s"},
-        {"#!/bin/sh\nprintf 'FCGLOAD1\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\377\\377\\377\\377\\377\\377\\377\\377'\n",
+        {"#!/bin/sh\nprintf 'FCGLOAD2\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\000\\377\\377\\377\\377\\377\\377\\377\\377'\n",
          FCGMSG_GRASP_RESPONSE_T_TOO_LARGE, "--max-request-triangles"},
         {"#!/bin/sh\necho nonsense\nexit 3\n", FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "exited with status 3"},
     };
@@ -571,6 +623,76 @@ TEST(FcgdMemq, ALoaderThatCrashesHangsOrLiesCostsOneAnswer) {
         RequestBuilder inline_ok(2);
         inline_ok.mesh(shapes::tetrahedron(1.0));
         EXPECT_EQ(d.request(inline_ok).status, FCGMSG_GRASP_RESPONSE_T_OK);
+    }
+}
+
+
+// A loader's answer as daemon/loader_protocol.h lays it out: a tetrahedron,
+// then `count` and the warnings given, then `extra` bytes.
+std::string loader_answer(const char *magic, uint32_t count, const std::vector<std::string> &warnings,
+                          bool with_count = true, const std::string &extra = "") {
+    const shapes::Mesh t = shapes::tetrahedron(1.0);
+    std::string b(magic, 8);
+    auto put = [&b](const void *p, size_t n) { b.append(static_cast<const char *>(p), n); };
+    const uint32_t ok = FCG_OK;
+    const uint64_t counts[2] = {t.vertices.size(), t.triangles.size()};
+    put(&ok, 4);
+    put(counts, 16);
+    for (const auto &v : t.vertices) put(v.data(), 24);
+    for (const auto &tr : t.triangles) put(tr.data(), 12);
+    if (with_count) put(&count, 4);
+    for (const std::string &w : warnings) {
+        const uint32_t len = static_cast<uint32_t>(w.size());
+        put(&len, 4);
+        b += w;
+    }
+    return b + extra;
+}
+
+// The loader's warnings are read as the protocol says, and an answer that
+// does not add up, or one of the older protocol (no warnings), is refused.
+TEST(FcgdMemq, ALoadersWarningsAreReadAsTheProtocolSays) {
+    TempDir dir;
+    ASSERT_TRUE(shapes::write_obj(shapes::cube(1.0), dir.path("cube.obj")));
+    struct Case {
+        std::string answer;
+        int32_t status;
+        const char *part;
+    };
+    const std::string long_warning(3000, 'w');
+    const Case cases[] = {
+        {loader_answer("FCGLOAD2", 2, {"hello", "\xc3\xa9t\xc3\xa9"}), FCGMSG_GRASP_RESPONSE_T_OK, ""},
+        {loader_answer("FCGLOAD2", 0, {}), FCGMSG_GRASP_RESPONSE_T_OK, ""},
+        {loader_answer("FCGLOAD2", 33, {}), FCGMSG_GRASP_RESPONSE_T_INTERNAL, "inconsistent"},
+        {loader_answer("FCGLOAD2", 1, {long_warning}), FCGMSG_GRASP_RESPONSE_T_INTERNAL, "inconsistent"},
+        {loader_answer("FCGLOAD2", 2, {"one"}), FCGMSG_GRASP_RESPONSE_T_INTERNAL, "inconsistent"},
+        {loader_answer("FCGLOAD2", 1, {"one"}, true, "x"), FCGMSG_GRASP_RESPONSE_T_INTERNAL, "inconsistent"},
+        {loader_answer("FCGLOAD2", 0, {}, false), FCGMSG_GRASP_RESPONSE_T_INTERNAL, "inconsistent"},
+        {loader_answer("FCGLOAD1", 0, {}, false), FCGMSG_GRASP_RESPONSE_T_MESH_ERROR, "without an answer"},
+    };
+    int n = 0;
+    for (const auto &c : cases) {
+        SCOPED_TRACE("case " + std::to_string(n));
+        const std::string answer = dir.write("answer" + std::to_string(n) + ".bin", c.answer);
+        const std::string loader = dir.write("loader" + std::to_string(n) + ".sh", "#!/bin/sh\nexec cat " + answer + "\n");
+        ++n;
+        chmod(loader.c_str(), 0755);
+        auto config = MemqDaemon::default_config();
+        config.loader = loader;
+        MemqDaemon d(config);
+        RequestBuilder r(1);
+        r.path(dir.path("cube.obj"));
+        const Reply got = d.request(r);
+        EXPECT_EQ(got.status, c.status) << got.status_message;
+        EXPECT_CONTAINS(got.status_message, c.part);
+        if (c.status == FCGMSG_GRASP_RESPONSE_T_OK) {
+            EXPECT_EQ(got.num_faces, 4);  // the loader's tetrahedron, not the file's cube
+            EXPECT_EQ(got.warnings.size(), n == 1 ? 2u : 0u);
+            if (n == 1) {
+                EXPECT_EQ(got.warnings[0], "hello");
+                EXPECT_EQ(got.warnings[1], "\xc3\xa9t\xc3\xa9");
+            }
+        }
     }
 }
 

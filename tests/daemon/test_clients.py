@@ -30,9 +30,10 @@ def run(*args, timeout=120):
 def without_times(doc):
     """The document without its times, and without what only a plan made in
     the tool's own process knows (fcgd's answer has no such fields): the
-    load warnings, the load options and the cone edge count."""
+    load options and the cone edge count. The load's warnings stay: fcgd
+    sends them."""
     doc["search"].pop("time_s")
-    for key in ("warnings", "load", "cone_edges"):
+    for key in ("load", "cone_edges"):
         doc.pop(key, None)
     return doc
 
@@ -62,6 +63,12 @@ def test_request_prints_what_grasp_prints(daemon, tmp_path):
             remote = request(daemon, mesh, "--mu", "0.4", "--json", *extra)
             assert remote.returncode == 0, remote.stderr
             assert without_times(json.loads(remote.stdout)) == without_times(json.loads(local.stdout)), (mesh, extra)
+    # The file's warning reached the answer: by path from fcgd's loader, inline
+    # from this side's load; the human output shows it too.
+    assert "2 disconnected bodies" in " ".join(json.loads(local.stdout)["warnings"])
+    for extra in ([], ["--inline"]):
+        human = request(daemon, two, "--mu", "0.4", *extra)
+        assert human.returncode == 0 and "warning:     the mesh holds 2 disconnected bodies" in human.stdout, extra
     # A centre of mass of the request's own reaches fcgd's plan.
     com = ["--center-of-mass", "0.6,0.45,0.5"]
     local_com = run("grasp", cube, "--mu", "0.4", "--json", *com)

@@ -123,7 +123,9 @@ void print_report_human(const GraspReport &rep) {
     const fcg_plan_stats &s = rep.stats;
     const size_t nf = rep.faces, ng = rep.grasps.size();
     std::printf("mesh:        %s (%zu faces)\n", terminal_text(rep.mesh).c_str(), nf);
-    for (const std::string &w : rep.warnings) std::printf("warning:     %s\n", w.c_str());
+    // Warnings and reasons may come from fcgd, over the network: no control
+    // characters reach the terminal.
+    for (const std::string &w : rep.warnings) std::printf("warning:     %s\n", terminal_text(w).c_str());
     std::printf("mu:          %g\n", rep.mu);
     std::printf("search:      %llu of %llu face sets%s; %llu pass orientation, %llu valid by position (%llu concurrent)\n",
                 static_cast<unsigned long long>(s.face_sets_examined),
@@ -137,7 +139,7 @@ void print_report_human(const GraspReport &rep) {
                 s.time_total_s, s.time_orientation_s, s.time_position_s, s.time_quality_s, s.time_contacts_s,
                 s.time_verification_s);
     if (ng == 0) {
-        std::printf("no force-closure grasp: %s\n", rep.reason.c_str());
+        std::printf("no force-closure grasp: %s\n", terminal_text(rep.reason).c_str());
         return;
     }
     std::printf("\n%-12s %-18s %9s %9s   contacts (point on face)\n", "type", "faces", "Q", "epsilon");

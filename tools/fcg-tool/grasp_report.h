@@ -19,8 +19,7 @@ struct GraspReport {
     std::string reason;      // why no grasp ("" when there are grasps)
     std::vector<fcg_grasp> grasps;
     // The library's warnings on loading the mesh (a body dropped, a unit the
-    // file declared...); known only when the mesh was loaded here, not for
-    // an answer of fcgd, whose message has no such field.
+    // file declared...), here or in fcgd (its answer's warnings).
     bool warnings_known = false;
     std::vector<std::string> warnings;
     // How the mesh was loaded and the grasps verified, for a plan made here

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -21,6 +22,7 @@
 #include "output_file.h"
 #include "plan_args.h"
 #include "svg_writer.h"
+#include "utf8.h"
 
 namespace fcg::tool {
 namespace {
@@ -74,11 +76,18 @@ void on_response(const lcm_recv_buf_t *rbuf, const char *channel, void *user) {
     w->answered = true;
 }
 
-GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg::GraspResponse &m) {
+// local_warnings: those of loading the mesh here, for an inline request
+// (fcgd sees only the kept body's arrays); they come first, then fcgd's own.
+GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg::GraspResponse &m,
+                               const std::vector<std::string> &local_warnings) {
     GraspReport rep;
     rep.mesh = mesh;
     rep.mu = mu;
     rep.faces = static_cast<uint64_t>(m.num_faces);
+    rep.warnings_known = true;
+    rep.warnings = local_warnings;
+    for (const std::string &w : m.warnings)
+        if (std::find(rep.warnings.begin(), rep.warnings.end(), w) == rep.warnings.end()) rep.warnings.push_back(w);
     fcg_plan_stats &s = rep.stats;
     s.complete = m.search_complete ? 1 : 0;
     s.face_sets_total = static_cast<uint64_t>(m.face_sets_total);
@@ -126,9 +135,10 @@ GraspReport report_of_response(const std::string &mesh, double mu, const fcgmsg:
 }
 
 // The mesh to send: a path the daemon reads (made absolute: fcgd has a cwd of
-// its own), or with --inline (and for the built-in example) the arrays.
+// its own), or with --inline (and for the built-in example) the arrays of the
+// body loaded here, and what loading it warned about.
 bool fill_mesh(const std::string &mesh, bool send_inline, std::string &path, std::vector<double> &v,
-               std::vector<int32_t> &t) {
+               std::vector<int32_t> &t, std::vector<std::string> &warnings) {
     if (!mesh.empty() && !send_inline) {
         char abs[PATH_MAX];
         path = realpath(mesh.c_str(), abs) ? abs : mesh;
@@ -144,6 +154,7 @@ bool fill_mesh(const std::string &mesh, bool send_inline, std::string &path, std
     fcg_object_mesh_vertices(v.data(), &nv, src.object, nv);
     fcg_object_mesh_triangles(tu.data(), &nt, src.object, nt);
     t.assign(tu.begin(), tu.end());
+    warnings = object_warnings(src.object);
     fcg_object_destroy(src.object);
     return true;
 }
@@ -241,7 +252,8 @@ int request_command(const std::vector<std::string> &args) {
     std::string path;
     std::vector<double> v;
     std::vector<int32_t> t;
-    if (!fill_mesh(p.mesh, send_inline, path, v, t)) return kExitBadInput;
+    std::vector<std::string> local_warnings;
+    if (!fill_mesh(p.mesh, send_inline, path, v, t, local_warnings)) return kExitBadInput;
 
     lcm_t *lcm = lcm_create(url.empty() ? nullptr : url.c_str());
     if (!lcm) {
@@ -316,7 +328,7 @@ int request_command(const std::vector<std::string> &args) {
         const auto &m = w.response;
         const std::string name = p.mesh.empty() ? std::string(kExampleName) : p.mesh;
         if (m.status == FCGMSG_GRASP_RESPONSE_T_OK || m.status == FCGMSG_GRASP_RESPONSE_T_NO_GRASP) {
-            const GraspReport rep = report_of_response(name, p.mu, m);
+            const GraspReport rep = report_of_response(name, p.mu, m, local_warnings);
             // The picture draws the mesh as loaded here: the faces (and ids)
             // fcgd found, since both load it with the library's defaults.
             // The report first, as in grasp: a picture that cannot be
@@ -324,12 +336,13 @@ int request_command(const std::vector<std::string> &args) {
             if (p.json) print_report_json(rep);
             else print_report_human(rep);
             if (rep.grasps.empty() && p.json)
-                std::fprintf(stderr, "fcg-tool request: no force-closure grasp: %s\n", rep.reason.c_str());
+                std::fprintf(stderr, "fcg-tool request: no force-closure grasp: %s\n",
+                             terminal_text(rep.reason).c_str());
             exit_code = rep.grasps.empty() ? kExitNoGrasp : kExitOk;
             if (want_svg && !write_request_svg(p.mesh, rep, svg)) exit_code = kExitBadInput;
         } else {
             std::fprintf(stderr, "fcg-tool request: fcgd answered %s: %s\n", status_name(m.status),
-                         m.status_message.c_str());
+                         terminal_text(m.status_message).c_str());
             exit_code = kExitBadInput;
         }
     }
