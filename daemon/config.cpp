@@ -58,6 +58,7 @@ void print_usage() {
         "  --workers N                planning threads, 1..256 (default 2)\n"
         "  --queue N                  requests waiting for a worker before answering BUSY, 0..100000 (default 64)\n"
         "  --cache N                  meshes by path kept loaded, 0..10000 (default 16)\n"
+        "  --cache-mb N               ... in at most about N MiB, 0..1048576 (default 512; 512 bytes a triangle)\n"
         "  --reply-cache N            answers kept for retries, 0..1000000 (default 4096)\n"
         "  --reply-cache-mb N         ... in at most N MiB, 0 (none)..1048576 (default 64); a larger answer is not kept\n"
         "  --max-request-triangles N  larger meshes are answered TOO_LARGE, 4..100000000 (default 100000)\n"
@@ -93,7 +94,7 @@ ParseResult parse_args(int argc, const char *const *argv, Config *out, std::stri
         // even when it comes last.
         static const char *const kOptions[] = {
             "--lcm-url",   "--channel-suffix",        "--daemon-id",       "--workers",        "--queue",
-            "--cache",     "--reply-cache",           "--reply-cache-mb",  "--max-request-triangles", "--max-time-budget",
+            "--cache",     "--cache-mb",              "--reply-cache",           "--reply-cache-mb",  "--max-request-triangles", "--max-time-budget",
             "--shutdown-grace", "--heartbeat",        "--loader",          "--load-timeout",   "--load-memory-mb",
             "--load-cpu-s", "--log-level"};
         if (std::find(std::begin(kOptions), std::end(kOptions), a) == std::end(kOptions)) {
@@ -118,6 +119,7 @@ ParseResult parse_args(int argc, const char *const *argv, Config *out, std::stri
         else if (a == "--workers") ok = parse_int(a, v, 1, 256, &c.workers, error);
         else if (a == "--queue") ok = parse_int(a, v, 0, 100000, &c.queue, error);
         else if (a == "--cache") ok = parse_int(a, v, 0, 10000, &c.cache, error);
+        else if (a == "--cache-mb") ok = parse_int(a, v, 0, 1048576, &c.cache_mb, error);
         else if (a == "--reply-cache") ok = parse_int(a, v, 0, 1000000, &c.reply_cache, error);
         else if (a == "--reply-cache-mb") ok = parse_int(a, v, 0, 1048576, &c.reply_cache_mb, error);
         else if (a == "--max-request-triangles") ok = parse_int(a, v, 4, 1e8, &c.max_request_triangles, error);

@@ -15,6 +15,7 @@ struct Config {
     int workers = 2;                 // planning threads
     int queue = 64;                  // requests waiting for a worker before "busy"
     int cache = 16;                  // meshes by path kept loaded (LRU)
+    int cache_mb = 512;              // ... and at most about this many MiB of them (mesh_cache.h)
     int reply_cache = 4096;          // answers kept for retries (LRU)
     int reply_cache_mb = 64;         // ... and at most this many MiB of them
     int64_t max_request_triangles = 100000;

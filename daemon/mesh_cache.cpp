@@ -40,9 +40,19 @@ std::shared_ptr<const LoadedMesh> MeshCache::get(const std::string &path, bool *
         return nullptr;
     }
     *loaded = true;
+    size_t triangles = 0;
+    fcg_object_mesh_triangles(nullptr, &triangles, mesh->object.get(), 0);
+    std::size_t cost = kBytesPerMesh + triangles * kBytesPerTriangle;
+    for (const std::string &w : mesh->warnings) cost += w.size() + sizeof w;
+    // A mesh larger than the whole budget is not kept: each request loads it.
     std::lock_guard<std::mutex> lock(mu_);
-    lru_.put(key, mesh);
+    lru_.put(key, mesh, cost);
     return mesh;
+}
+
+std::size_t MeshCache::bytes() const {
+    std::lock_guard<std::mutex> lock(mu_);
+    return lru_.cost();
 }
 
 std::size_t MeshCache::size() const {

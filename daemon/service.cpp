@@ -53,7 +53,7 @@ Service::Service(const Config &config, lcm_t *lcm, std::string loader_program)
       lcm_(lcm),
       daemon_id_(config.daemon_id.empty() ? default_daemon_id() : config.daemon_id),
       started_(Clock::now()),
-      meshes_(static_cast<std::size_t>(config.cache),
+      meshes_(static_cast<std::size_t>(config.cache), static_cast<std::size_t>(config.cache_mb) << 20,
               LoaderLimits{std::move(loader_program), config.load_timeout_s, config.load_memory_mb, config.load_cpu_s,
                            config.max_request_triangles}),
       replies_(static_cast<std::size_t>(config.reply_cache), static_cast<std::size_t>(config.reply_cache_mb) << 20) {

@@ -422,6 +422,42 @@ TEST(FcgdMemq, TheReplyCacheIsBoundedInBytes) {
     }
 }
 
+// The mesh cache holds at most --cache-mb MiB by its estimate (512 bytes a
+// triangle): with 1 MiB, one 1,280-triangle sphere (0.63 MiB) fits, a second
+// pushes it out, a 5,120-triangle one (2.5 MiB) is never kept; with the
+// default all three are. mesh_time_s > 0 says a request loaded its mesh.
+TEST(FcgdMemq, TheMeshCacheIsBoundedByItsSize) {
+    TempDir dir;
+    ASSERT_TRUE(shapes::write_stl_binary(shapes::geodesic_sphere(3, 0.2, 1), dir.path("a.stl")));
+    ASSERT_TRUE(shapes::write_stl_binary(shapes::geodesic_sphere(3, 0.2, 2), dir.path("b.stl")));
+    ASSERT_TRUE(shapes::write_stl_binary(shapes::geodesic_sphere(4, 0.2, 3), dir.path("c.stl")));
+    for (const int mb : {1, 512}) {
+        SCOPED_TRACE(std::to_string(mb) + " MiB");
+        auto config = MemqDaemon::default_config();
+        config.cache_mb = mb;
+        MemqDaemon d(config);
+        int64_t id = 0;
+        auto loads = [&](const char *name) {
+            RequestBuilder r(++id);
+            r.path(dir.path(name));
+            r.msg.max_face_sets = 20;
+            const Reply got = d.request(r);
+            EXPECT_TRUE(got.status == FCGMSG_GRASP_RESPONSE_T_OK || got.status == FCGMSG_GRASP_RESPONSE_T_NO_GRASP)
+                << got.status_message;
+            return got.mesh_time_s > 0;
+        };
+        const bool small = mb == 1;
+        EXPECT_TRUE(loads("a.stl"));
+        EXPECT_FALSE(loads("a.stl"));
+        EXPECT_TRUE(loads("b.stl"));
+        EXPECT_EQ(loads("a.stl"), small);  // pushed out by b
+        EXPECT_TRUE(loads("c.stl"));
+        EXPECT_EQ(loads("c.stl"), small);  // larger than the whole cache
+        const auto s = d.wait_status([&](const fcgmsg_daemon_status_t &s) { return s.requests_received == id; });
+        EXPECT_EQ(s.mesh_cache_entries, small ? 1 : 3);  // a (again), or a, b and c
+    }
+}
+
 TEST(FcgdLru, CountAndCostBoundsBothHold) {
     fcgd::Lru<int, int> lru(3, 10);
     lru.put(1, 1, 4);

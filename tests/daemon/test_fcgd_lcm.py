@@ -199,6 +199,7 @@ def test_command_line():
     assert r.returncode == 0 and r.stdout.startswith("fcgd ")
     for args, part in ((["--workers", "0"], "--workers"), (["--queue", "x"], "--queue"),
                        (["--frobnicate", "1"], "unknown option"), (["--cache"], "needs a value"),
+                       (["--cache-mb", "-1"], "--cache-mb"), (["--cache-mb", "1048577"], "--cache-mb"),
                        (["--verbose"], "unknown option '--verbose'"),  # last, and still named unknown
                        (["--log-level", "loud"], "--log-level"), (["--channel-suffix", "x" * 60], "63"),
                        # FCG_GRASP_RESPONSE + 46 characters is 64, one over LCM's limit.
