@@ -29,6 +29,7 @@
 #include "geometry/types.h"
 #include "orientation/orientation.h"
 #include "pipeline/planner.h"
+#include "pipeline/search_order.h"
 #include "pipeline/spread_order.h"
 #include "polyhedron/polyhedron.h"
 
@@ -163,11 +164,15 @@ struct Candidate {
 // passes the rounding of the mesh's coordinates, at least the geometry's eps.
 void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max, double v_max);
 
+// ---- search_order.cpp
+// The search order of the faces (indices into `shrunk`): those whose
+// polygon holds the foot of `com` on their plane (to within eps), then the
+// others, each group in farthest-point order of its normals from its
+// largest shrunk face, computed as far as it is read (search_order.h).
+std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
+                                          const Eigen::Vector3d &com, double eps);
+
 // ---- spread_order.cpp
-// The search order of the faces (indices into `shrunk`): farthest-point
-// order of their normals from the largest shrunk face, computed as far as
-// it is read (spread_order.h).
-std::unique_ptr<SpreadOrder> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk);
 // The whole farthest-point order of unit vectors from `first` by 1 - cos,
 // ties to the lower index.
 std::vector<uint32_t> farthest_point_order(const std::vector<Eigen::Vector3d> &normals, size_t first);

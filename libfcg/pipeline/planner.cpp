@@ -1,5 +1,5 @@
 // The search: every 4-subset of the faces that can hold a finger, in
-// lexicographic order of the faces' spread order (spread_order), through
+// lexicographic order of the faces' search order (search_order.cpp), through
 // orientation and position; the valid sets ranked by Q; contacts for the
 // best K sets; verification; stats.
 //
@@ -347,9 +347,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     const std::vector<detail::ShrunkFace> shrunk =
         detail::shrink_faces(object, opt.margin, tol, st.faces_excluded, threads);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
-    // Computed as far as the search reads it (a capped search reads a few faces).
-    const std::unique_ptr<detail::SpreadOrder> order_of = detail::spread_order(object, shrunk);
-    const detail::SpreadOrder &search_order = *order_of;
+    // Computed as far as the search reads it (a capped search reads a few
+    // faces): the faces facing c_m first (search_order.cpp).
+    const std::unique_ptr<detail::SearchOrder> order_of = detail::search_order(object, shrunk, opt.com, tol.eps());
+    const detail::SearchOrder &face_order = *order_of;
     // Also computed as the search reads them: the faces' axes and how far
     // their normals may be off by the mesh's rounding.
     const detail::LazyPerFace<Eigen::Vector3d> face_axes(n, [&](size_t i) { return detail::face_axis(shrunk[i]); });
@@ -410,8 +411,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // an order of their own geometry, orientation, then the position stage
     // over the placements; `oriented` says whether it passed orientation.
     auto evaluate_set = [&](const std::array<uint32_t, 4> &at, Local &L, bool &oriented) -> std::optional<SetChoice> {
-        std::array<uint32_t, 4> slots{search_order[at[0]], search_order[at[1]], search_order[at[2]],
-                                      search_order[at[3]]};
+        std::array<uint32_t, 4> slots{face_order[at[0]], face_order[at[1]], face_order[at[2]], face_order[at[3]]};
         std::sort(slots.begin(), slots.end());  // face order on ties of the canonical order
         orientation::Quad normals, positions, axes;
         for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
@@ -452,7 +452,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         options.use_symmetry ? search_rotations(object, shrunk, opt, limit, polyhedron::largest_coordinate(original))
                              : std::vector<detail::Rotation>{};
     std::optional<detail::SetOrbits> orbits;
-    if (rotations.size() > 1) orbits.emplace(rotations, search_order.all());
+    if (rotations.size() > 1) orbits.emplace(rotations, face_order.all());
     st.symmetry_order = orbits ? static_cast<uint32_t>(orbits->order()) : 1;
     // Set when a worker throws (bad_alloc, a progress callback's exception):
     // the others stop at their next set, since the search's result is lost.

@@ -1,11 +1,10 @@
-// The order in which faces enter the search: farthest-point order of their
-// normals (start: the largest shrunk face; next: the face whose normal is
-// farthest from every normal taken so far, by 1 - cos; ties: the lower
-// index). Sets are enumerated lexicographically in this order, so the first
-// sets have well-spread normals and a capped or time-budgeted search meets
-// valid sets at once instead of after every set of neighbouring faces. A
-// complete search examines the same sets whatever the order; the order only
-// breaks ties between equal Q.
+// The farthest-point order of the faces' normals in which each group of
+// search_order.cpp enters the search (start: the group's largest shrunk
+// face; next: the face whose normal is farthest from every normal taken so
+// far, by 1 - cos; ties: the lower index). Sets are enumerated
+// lexicographically, so the first sets have well-spread normals and a capped
+// or time-budgeted search meets valid sets at once instead of after every
+// set of neighbouring faces.
 //
 // It is computed as far as the search asks (SpreadOrder), since the first
 // grasp of a 23,000-face scan needs a handful of faces, and ordering all of
@@ -205,21 +204,6 @@ uint32_t SpreadOrder::extend_to(size_t p) const {
 const std::vector<uint32_t> &SpreadOrder::all() const {
     if (n_ > 0) (void)(*this)[n_ - 1];
     return s_->order;
-}
-
-std::unique_ptr<SpreadOrder> spread_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk) {
-    const size_t n = shrunk.size();
-    size_t first = 0;
-    double area = -1;
-    for (size_t i = 0; i < n; ++i) {
-        double a = 0;
-        for (double x : shrunk[i].areas) a += x;
-        if (a > area) area = a, first = i;
-    }
-    std::vector<Eigen::Vector3d> normals;
-    normals.reserve(n);
-    for (const ShrunkFace &f : shrunk) normals.push_back(object.faces[f.face].normal);
-    return std::make_unique<SpreadOrder>(normals, first);
 }
 
 std::vector<uint32_t> farthest_point_order(const std::vector<Eigen::Vector3d> &normals, size_t first) {

@@ -1,7 +1,7 @@
-// The order in which faces enter the search (spread_order.cpp): the
-// farthest-point order of their normals, computed only as far as the search
-// asks for it, so that a search stopped after a few sets does not pay for
-// ordering every face of a large scan.
+// The farthest-point order of the faces' normals (spread_order.cpp), in
+// which each group of the search order enters the search (search_order.h),
+// computed only as far as the search asks for it, so that a search stopped
+// after a few sets does not pay for ordering every face of a large scan.
 #pragma once
 
 #include <atomic>
