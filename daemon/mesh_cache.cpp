@@ -50,11 +50,6 @@ std::shared_ptr<const LoadedMesh> MeshCache::get(const std::string &path, bool *
     return mesh;
 }
 
-std::size_t MeshCache::bytes() const {
-    std::lock_guard<std::mutex> lock(mu_);
-    return lru_.cost();
-}
-
 std::size_t MeshCache::size() const {
     std::lock_guard<std::mutex> lock(mu_);
     return lru_.size();

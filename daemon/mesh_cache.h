@@ -28,7 +28,6 @@ public:
 
     std::size_t size() const;
     std::size_t capacity() const { return lru_.capacity(); }
-    std::size_t bytes() const;  // the estimate of what is kept
 
 private:
     using Key = std::tuple<std::string, uint64_t, uint64_t, int64_t, int64_t, int64_t>;

@@ -35,8 +35,9 @@ struct Surface {
 
 // `length_scale` (the bounding-box diagonal) sets the degenerate-area
 // threshold; a mesh in several vertex-connected pieces has each piece's
-// triangles judged against that piece's own diagonal instead. Throws fcg::Error (FCG_E_OPEN_MESH, FCG_E_NON_MANIFOLD,
-// FCG_E_NON_ORIENTABLE, FCG_E_MULTIPLE_BODIES, FCG_E_DEGENERATE).
+// triangles judged against that piece's own diagonal instead. Throws
+// fcg::Error (FCG_E_OPEN_MESH, FCG_E_NON_MANIFOLD, FCG_E_NON_ORIENTABLE,
+// FCG_E_MULTIPLE_BODIES, FCG_E_DEGENERATE).
 Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPolicy policy,
                        RepairReport &report);
 
