@@ -30,28 +30,30 @@ double diagonal_of(const std::vector<Eigen::Vector3d> &V, const std::vector<Tria
     return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
 }
 
-// Per triangle, the size its area is judged against: `length_scale` when the
-// triangles form one vertex-connected piece (as a single body's do), else
-// the bounding-box diagonal of its own piece, so that a speck far from the
-// part does not make the part's small triangles "degenerate".
-std::vector<double> piece_scales(const TriangleMesh &m, double length_scale) {
-    const std::size_t nv = m.vertices.size(), nt = m.triangles.size();
+// The size every triangle's area is judged against: `length_scale` when
+// the triangles form one vertex-connected piece (as a single body's do),
+// else the diagonal of the largest piece. So a speck far from the part does
+// not make the part's small triangles "degenerate", while a stray sliver or
+// a speck far smaller than the part is still judged against the part.
+// *pieces: how many pieces there are.
+double area_scale(const TriangleMesh &m, double length_scale, std::size_t *pieces) {
+    const std::size_t nv = m.vertices.size();
     std::vector<uint32_t> parent(nv);
     std::iota(parent.begin(), parent.end(), 0u);
     auto root = [&](uint32_t v) {
         while (parent[v] != v) v = parent[v] = parent[parent[v]];
         return v;
     };
-    std::size_t pieces = nv;
+    *pieces = nv;
     std::vector<char> used(nv, 0);
     for (const Triangle &t : m.triangles)
         for (int k = 0; k < 3; ++k) {
             used[t[k]] = 1;
             const uint32_t a = root(t[k]), b = root(t[(k + 1) % 3]);
-            if (a != b) parent[std::max(a, b)] = std::min(a, b), --pieces;
+            if (a != b) parent[std::max(a, b)] = std::min(a, b), --*pieces;
         }
-    for (std::size_t v = 0; v < nv; ++v) pieces -= !used[v];
-    if (pieces <= 1) return std::vector<double>(nt, length_scale);
+    for (std::size_t v = 0; v < nv; ++v) *pieces -= !used[v];
+    if (*pieces <= 1) return length_scale;
     std::vector<Eigen::Vector3d> lo(nv, Eigen::Vector3d::Constant(INFINITY)), hi(nv, -lo[0]);
     for (uint32_t v = 0; v < nv; ++v)
         if (used[v]) {
@@ -59,12 +61,10 @@ std::vector<double> piece_scales(const TriangleMesh &m, double length_scale) {
             lo[r] = lo[r].cwiseMin(m.vertices[v]);
             hi[r] = hi[r].cwiseMax(m.vertices[v]);
         }
-    std::vector<double> scale(nt);
-    for (std::size_t t = 0; t < nt; ++t) {
-        const uint32_t r = root(m.triangles[t][0]);
-        scale[t] = (hi[r] - lo[r]).norm();
-    }
-    return scale;
+    double largest = 0;
+    for (uint32_t v = 0; v < nv; ++v)
+        if (used[v] && root(v) == v) largest = std::max(largest, (hi[v] - lo[v]).norm());
+    return largest;
 }
 
 }  // namespace
@@ -74,14 +74,15 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
     const auto &V = welded.vertices;
 
     // 1. Degenerate triangles: repeated corners or zero area relative to
-    //    the size of their piece of the mesh.
-    const std::vector<double> scale = piece_scales(welded, length_scale);
+    //    the size of the mesh's largest piece.
+    std::size_t pieces = 0;
+    const double scale = area_scale(welded, length_scale, &pieces);
+    const double area_floor = 1e-12 * scale * scale;
     std::vector<Triangle> tris;
     std::vector<uint32_t> ids;
     for (std::size_t t = 0; t < welded.triangles.size(); ++t) {
         const Triangle &tr = welded.triangles[t];
         const bool repeated = tr[0] == tr[1] || tr[1] == tr[2] || tr[0] == tr[2];
-        const double area_floor = 1e-12 * scale[t] * scale[t];
         if (repeated || (V[tr[1]] - V[tr[0]]).cross(V[tr[2]] - V[tr[0]]).norm() <= 2 * area_floor) {
             ++report.degenerate_triangles;
             continue;
@@ -211,9 +212,11 @@ Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPo
                                   std::to_string(report.dropped_triangles) + " triangles");
     }
     const Body &body = bodies[keep];
-    // The kept body's own size, when others were dropped: they do not set
-    // its tolerances (a part's faces do not depend on a speck far away).
-    const double body_scale = bodies.size() > 1 ? diagonal_of(V, tris, body.triangles) : length_scale;
+    // The kept body's own size, when the mesh held more than it (other
+    // bodies, or pieces dropped as degenerate): they do not set its
+    // tolerances (a part's faces do not depend on a speck far away).
+    const double body_scale =
+        bodies.size() > 1 || pieces > 1 ? diagonal_of(V, tris, body.triangles) : length_scale;
     if (!(body.volume > 1e-12 * body_scale * body_scale * body_scale))
         fail(FCG_E_DEGENERATE, "the mesh encloses no volume (it is flat or folded onto itself)");
 

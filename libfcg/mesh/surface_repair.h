@@ -28,14 +28,14 @@ struct Surface {
     std::vector<uint32_t> triangle_ids; // input id of each kept triangle
     double volume = 0;
     Eigen::Vector3d centroid{0, 0, 0};
-    // The kept body's size: length_scale when it was the only body, else the
-    // diagonal of its own bounding box.
+    // The kept body's size: length_scale when the mesh was one piece, else
+    // the diagonal of the body's own bounding box.
     double length_scale = 0;
 };
 
 // `length_scale` (the bounding-box diagonal) sets the degenerate-area
-// threshold; a mesh in several vertex-connected pieces has each piece's
-// triangles judged against that piece's own diagonal instead. Throws
+// threshold; a mesh in several vertex-connected pieces has its triangles
+// judged against the largest piece's diagonal instead. Throws
 // fcg::Error (FCG_E_OPEN_MESH, FCG_E_NON_MANIFOLD, FCG_E_NON_ORIENTABLE,
 // FCG_E_MULTIPLE_BODIES, FCG_E_DEGENERATE).
 Surface repair_surface(const TriangleMesh &welded, double length_scale, BodiesPolicy policy,

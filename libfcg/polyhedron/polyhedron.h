@@ -47,7 +47,7 @@ struct Polyhedron {
     double volume = 0;
     Eigen::Vector3d center_of_mass{0, 0, 0};
     Eigen::Vector3d bounds_min{0, 0, 0}, bounds_max{0, 0, 0};
-    double length_scale = 0;  // bounding-box diagonal of the input
+    double length_scale = 0;  // bounding-box diagonal of the kept body (of the input when it is one piece)
     // Relative rounding of the input's coordinates, what the tie and
     // distance windows that must cover it grow with: 2^-24 when they look
     // rounded to floats (all floats, some using all 24 bits: every mesh

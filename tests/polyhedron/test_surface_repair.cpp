@@ -152,13 +152,14 @@ TEST(SurfaceRepair, ErrorsNameTheFirstBadEdge) {
 
 }  // namespace
 
-// Sizes with several bodies: each vertex-connected piece's triangles are
-// judged degenerate against the piece's own diagonal, and the kept body's
-// size is its own. The part: a unit box with one corner cut off 0.001 from
-// it, a triangle of area 8.7e-7. With a speck 1,000 away the whole mesh is
-// ~1,000 across, whose floor (1e-12 of its square, 1e-6) the corner's
-// triangle is below: it was dropped, and the part refused as open.
-TEST(SurfaceRepair, EachPieceIsJudgedAgainstItsOwnSize) {
+// Sizes with several bodies: triangles are judged degenerate against the
+// largest vertex-connected piece's diagonal, and the kept body's size is
+// its own. The part: a unit box with one corner cut off 0.001 from it, a
+// triangle of area 8.7e-7. With a speck 1,000 away the whole mesh is ~1,000
+// across, whose floor (1e-12 of its square, 1e-6) the corner's triangle is
+// below: it was dropped, and the part refused as open. What is far smaller
+// than the part is still judged against the part (below).
+TEST(SurfaceRepair, ThePiecesAreJudgedAgainstTheLargestOnesSize) {
     std::vector<fcg::shapes::Point> corners;
     const double s = 1e-3;
     for (double x : {0.0, 1.0})
@@ -199,5 +200,26 @@ TEST(SurfaceRepair, EachPieceIsJudgedAgainstItsOwnSize) {
     fcg::mesh::RepairReport flat_report;
     const auto c = fcg::mesh::repair_surface(flat, diagonal(flat), fcg::mesh::BodiesPolicy::kKeepLargest, flat_report);
     EXPECT_EQ(c.mesh.triangles.size(), a.mesh.triangles.size());
+
+    // A stray sliver beside the part (1e-11 thick, 0.02 long: its own size
+    // would call it a triangle, and leave it open) and a speck of 1e-7 (whose
+    // triangles would make it a second body, refused under kReject) are
+    // dropped as degenerate against the part's size, as they always were.
+    TriangleMesh stray = alone;
+    const uint32_t s0 = static_cast<uint32_t>(stray.vertices.size());
+    stray.vertices.emplace_back(3.0, 0.0, 0.0);
+    stray.vertices.emplace_back(3.01, 0.0, 0.0);
+    stray.vertices.emplace_back(3.02, 1e-11, 0.0);
+    stray.triangles.push_back({s0, s0 + 1, s0 + 2});
+    fcg::mesh::RepairReport stray_report;
+    const auto d = fcg::mesh::repair_surface(stray, diagonal(stray), fcg::mesh::BodiesPolicy::kReject, stray_report);
+    EXPECT_EQ(stray_report.degenerate_triangles, 1u);
+    EXPECT_EQ(d.mesh.triangles.size(), a.mesh.triangles.size());
+    const TriangleMesh tiny = to_mesh({part, fcg::shapes::transformed(fcg::shapes::cube(1.0), 1e-7, {3, 0, 0})});
+    fcg::mesh::RepairReport tiny_report;
+    const auto e = fcg::mesh::repair_surface(tiny, diagonal(tiny), fcg::mesh::BodiesPolicy::kReject, tiny_report);
+    EXPECT_EQ(tiny_report.degenerate_triangles, 12u);
+    EXPECT_EQ(tiny_report.bodies_found, 1u);
+    EXPECT_EQ(e.length_scale, diagonal(alone));  // pieces were dropped: the part's own size
     EXPECT_EQ(flat_report.degenerate_triangles, 2u);
 }
