@@ -168,9 +168,10 @@ void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max
 // The search order of the faces (indices into `shrunk`): those whose
 // polygon holds the foot of `com` on their plane (to within eps), then the
 // others, each group in farthest-point order of its normals from its
-// largest shrunk face, computed as far as it is read (search_order.h).
+// largest shrunk face (area: each one's, as summed from its pieces),
+// computed as far as it is read (search_order.h).
 std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com, double eps);
+                                          const std::vector<double> &area, const Eigen::Vector3d &com, double eps);
 
 // ---- spread_order.cpp
 // The whole farthest-point order of unit vectors from `first` by 1 - cos,

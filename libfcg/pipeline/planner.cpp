@@ -347,9 +347,15 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     const std::vector<detail::ShrunkFace> shrunk =
         detail::shrink_faces(object, opt.margin, tol, st.faces_excluded, threads);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
+    // Per face, its shrunk area: it picks the search order's first faces and
+    // orders each set's faces.
+    std::vector<double> face_area(n, 0.0);
+    for (uint32_t i = 0; i < n; ++i)
+        for (double x : shrunk[i].areas) face_area[i] += x;
     // Computed as far as the search reads it (a capped search reads a few
     // faces): the faces facing c_m first (search_order.cpp).
-    const std::unique_ptr<detail::SearchOrder> order_of = detail::search_order(object, shrunk, opt.com, tol.eps());
+    const std::unique_ptr<detail::SearchOrder> order_of =
+        detail::search_order(object, shrunk, face_area, opt.com, tol.eps());
     const detail::SearchOrder &face_order = *order_of;
     // Also computed as the search reads them: the faces' axes and how far
     // their normals may be off by the mesh's rounding.
@@ -357,14 +363,13 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     const detail::LazyPerFace<double> face_rounding(n, [&](size_t i) {
         return normal_rounding(original.faces[shrunk[i].face], original.coordinate_rounding);
     });
-    // Per face, for the order of each set's faces: shrunk area, plane offset
-    // from c_m, and where the face lies (its centroid from c_m, over the
-    // object's size), which also turns the frame of a set whose normals lie
-    // on one line.
-    std::vector<double> face_area(n, 0.0), face_offset(n);
+    // Per face, for the order of each set's faces beside the area: plane
+    // offset from c_m, and where the face lies (its centroid from c_m, over
+    // the object's size), which also turns the frame of a set whose normals
+    // lie on one line.
+    std::vector<double> face_offset(n);
     std::vector<Eigen::Vector3d> face_position(n);
     for (uint32_t i = 0; i < n; ++i) {
-        for (double x : shrunk[i].areas) face_area[i] += x;
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
         face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;

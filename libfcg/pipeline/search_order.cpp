@@ -66,16 +66,14 @@ const std::vector<uint32_t> &SearchOrder::all() const {
 }
 
 std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const Eigen::Vector3d &com, double eps) {
+                                          const std::vector<double> &area, const Eigen::Vector3d &com, double eps) {
     const size_t n = shrunk.size();
     std::vector<Eigen::Vector3d> normals(n);
     std::vector<char> facing(n);
-    std::vector<double> area(n, 0.0);
     for (size_t i = 0; i < n; ++i) {
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         normals[i] = f.normal;
         facing[i] = faces_point(f, com, eps) ? 1 : 0;
-        for (double a : shrunk[i].areas) area[i] += a;
     }
     return std::make_unique<SearchOrder>(normals, facing, area);
 }

@@ -145,7 +145,10 @@ TEST(SearchOrder, AScannedBoxGetsAGraspInItsFirstSets) {
     const fcg::geometry::Tolerance tol(object.length_scale);
     uint64_t excluded = 0;
     const auto shrunk = fcg::pipeline::detail::shrink_faces(object, 0.001, tol, excluded);
-    const auto order = fcg::pipeline::detail::search_order(object, shrunk, object.center_of_mass, tol.eps());
+    std::vector<double> area(shrunk.size(), 0.0);
+    for (size_t i = 0; i < shrunk.size(); ++i)
+        for (double a : shrunk[i].areas) area[i] += a;
+    const auto order = fcg::pipeline::detail::search_order(object, shrunk, area, object.center_of_mass, tol.eps());
     size_t facing = 0;
     for (size_t p = 0; p < order->size(); ++p) {
         const auto &f = object.faces[shrunk[(*order)[p]].face];
