@@ -55,6 +55,16 @@ std::vector<Item> corpus(bool quick) {
     // of the size users bring; the margin leaves their faces room.
     c.push_back({"geosphere-5120", fcg::shapes::geodesic_sphere(4, 0.3, 20240604), 0.001});
     c.push_back({"geosphere-20480", fcg::shapes::geodesic_sphere(5, 0.3, 20240605), 0.001});
+    // Scans of flat-sided solids: a box and a cylinder whose sides come as
+    // grids of small triangles, their vertices off the surface by up to 1%
+    // so that none merge, and the normals lie in a few tight bundles (the
+    // box's six, the caps' two) or along one circle (the cylinder's side).
+    c.push_back({"scanned-box-1200", fcg::shapes::scanned_box(10, 0.01, 20240606), 0.001});
+    c.push_back({"scanned-box-4800", fcg::shapes::scanned_box(20, 0.01, 20240607), 0.001});
+    c.push_back({"scanned-box-19200", fcg::shapes::scanned_box(40, 0.01, 20240608), 0.001});
+    c.push_back({"scanned-cylinder-1104", fcg::shapes::scanned_cylinder(24, 8, 8, 0.01, 20240609), 0.001});
+    c.push_back({"scanned-cylinder-4512", fcg::shapes::scanned_cylinder(48, 16, 16, 0.01, 20240610), 0.001});
+    c.push_back({"scanned-cylinder-18240", fcg::shapes::scanned_cylinder(96, 32, 32, 0.01, 20240611), 0.001});
     return c;
 }
 

@@ -416,7 +416,7 @@ void print_table(const std::vector<Row> &rows, const Options &o) {
     }
     std::printf("\nstop: complete = every face set examined; cap = stopped at --max-face-sets;"
                 " time = stopped by --time-budget.\n"
-                "uv-sphere-*: planned with edge_margin 0.005 (the default, 2%% of the object's size, excludes 100 of uv-sphere-500's faces and 320 of uv-sphere-1000's); geosphere-* with 0.001.\n"
+                "uv-sphere-*: planned with edge_margin 0.005 (the default, 2%% of the object's size, excludes 100 of uv-sphere-500's faces and 320 of uv-sphere-1000's); geosphere-* and scanned-* with 0.001.\n"
                 "excl = faces too small to hold a finger inside the edge margin (plan stats"
                 " faces_excluded); the search runs over C(F - excl, 4) sets, so complete may"
                 " come with examined < C(F,4).\n"

@@ -166,10 +166,11 @@ void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max
 
 // ---- search_order.cpp
 // The search order of the faces (indices into `shrunk`): those whose
-// polygon holds the foot of `com` on their plane (to within eps), then the
-// others, each group in farthest-point order of its normals from its
-// largest shrunk face (area: each one's, as summed from its pieces),
-// computed as far as it is read (search_order.h).
+// polygon holds the foot of `com` on their plane (to within eps) first,
+// then in tiers by how far the foot falls off them, each tier in
+// farthest-point order of its normals from its largest shrunk face (area:
+// each one's, as summed from its pieces), computed as far as it is read
+// (search_order.h).
 std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
                                           const std::vector<double> &area, const Eigen::Vector3d &com, double eps);
 
@@ -227,16 +228,16 @@ inline uint64_t choose(uint64_t n, int k) {
 }
 
 // Face sets as sorted positions in the search order, and the group's action
-// on them. A set's rank is its number in the lexicographic enumeration; the
+// on them. A set's rank is its number in the search's enumeration: by its
+// last position, then the one before, and so on (colexicographic, so the
+// sets of the first k positions come before any set with a later one); the
 // leader of an orbit is its set of lowest rank.
 class SetOrbits {
 public:
     SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order);
     size_t order() const { return maps_.size(); }  // of the group
-    uint64_t rank(const std::array<uint32_t, 4> &sorted_positions) const;
-    // A leader's first position is the lowest of its face's orbit.
-    bool may_lead_from(uint32_t a) const { return orbit_min_[a] == a; }
-    uint64_t sets_from(uint32_t a) const;  // sets whose first position is a
+    // C(p0, 1) + C(p1, 2) + C(p2, 3) + C(p3, 4): the combinatorial number system.
+    static uint64_t rank(const std::array<uint32_t, 4> &sorted_positions);
     bool leads(const std::array<uint32_t, 4> &sorted_positions, uint64_t rank) const;
     struct Image {
         uint64_t rank;
@@ -247,10 +248,7 @@ public:
 
 private:
     std::array<uint32_t, 4> image(size_t g, const std::array<uint32_t, 4> &p) const;
-    uint32_t n_;
     std::vector<std::vector<uint32_t>> maps_;  // per rotation: position -> position
-    std::vector<uint32_t> orbit_min_;
-    std::vector<uint64_t> before_a_, before_b_, before_c_;
 };
 // The candidate of the image of c's set under r, of rank `rank`.
 Candidate rotated(const Candidate &c, const Rotation &r, uint64_t rank);

@@ -1,7 +1,9 @@
-// The search: every 4-subset of the faces that can hold a finger, in
-// lexicographic order of the faces' search order (search_order.cpp), through
-// orientation and position; the valid sets ranked by Q; contacts for the
-// best K sets; verification; stats.
+// The search: every 4-subset of the faces that can hold a finger, by its
+// last face in the faces' search order (search_order.cpp), then the one
+// before, and so on (colexicographic: the sets of the first k faces come
+// before any set with a later face, so that a capped search has tried every
+// set of the faces it reached), through orientation and position; the
+// valid sets ranked by Q; contacts for the best K sets; verification; stats.
 //
 // Faces with several shrunk convex pieces: D_i is not convex, so instead of
 // the union of prisms each combination of one piece per face is tried when
@@ -20,7 +22,7 @@
 // set of lowest number in each orbit is evaluated; the other sets of the
 // orbit below the cap count as examined and get its candidate, rotated.
 //
-// Threads: the face sets are shared out by their lexicographic number and
+// Threads: the face sets are shared out by their number in that order and
 // the candidates merged back in that order, so any thread count gives the
 // same grasps (a time budget or a progress callback that stops it aside).
 #include <algorithm>
@@ -383,7 +385,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     const size_t drop_at = options.candidate_drop_at;
 
     // ---- search, on `threads` workers: worker w takes the face sets whose
-    // lexicographic number is w modulo the worker count; candidates are
+    // number (SetOrbits::rank) is w modulo the worker count; candidates are
     // merged back in that order, so the result does not depend on the count
     // (only a time budget, by its nature, can make it differ).
     const uint64_t limit = opt.max_face_sets ? std::min(opt.max_face_sets, st.face_sets_total) : st.face_sets_total;
@@ -471,20 +473,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         L.candidates.reserve(static_cast<size_t>(std::min<uint64_t>(limit / workers + 1, room)));
         uint64_t order = 0;
         std::vector<detail::SetOrbits::Image> images;
-        for (uint32_t a = 0; a < n && !L.stopped; ++a) {
-            if (orbits && !orbits->may_lead_from(a)) {
-                // No set from here leads its orbit; the leaders of those
-                // below the limit come earlier.
-                order += orbits->sets_from(a);
-                if (order >= limit) {
-                    L.stopped = limit < st.face_sets_total;
-                    break;
-                }
-                continue;
-            }
-            for (uint32_t b = a + 1; b < n && !L.stopped; ++b)
-                for (uint32_t c = b + 1; c < n && !L.stopped; ++c)
-                    for (uint32_t d = c + 1; d < n; ++d, ++order) {
+        for (uint32_t d = 3; d < n && !L.stopped; ++d)
+            for (uint32_t c = 2; c < d && !L.stopped; ++c)
+                for (uint32_t b = 1; b < c && !L.stopped; ++b)
+                    for (uint32_t a = 0; a < b; ++a, ++order) {
                         if (order >= limit) {
                             L.stopped = limit < st.face_sets_total;
                             goto done;
@@ -522,7 +514,6 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                                 keep_candidate(L, detail::rotated(best->cand, rotations[im.rotation], im.rank));
                         }
                     }
-        }
     done:;
     };
     // Worker w's sets, counts and candidates are its own (locals[w]), and

@@ -1,25 +1,42 @@
-// The faces' order for the search. Sets are enumerated lexicographically in
-// it, so what comes first decides how soon a capped or time-budgeted search
-// meets valid sets; a complete search examines the same sets in any order,
+// The faces' order for the search. Sets are enumerated by their last
+// position in it, then the one before, and so on (the planner's loop), so
+// that the sets of the first k faces all come before any set with a later
+// one: what comes first decides how soon a capped or time-budgeted search
+// meets valid sets. A complete search examines the same sets in any order,
 // which then only breaks ties between equal Q.
 //
-// First come the faces that face the centre of mass c_m: those whose
-// polygon holds c_m's foot on their plane, so that a line through c_m along
-// the face's normal meets it. Four such faces with spread normals have
-// lines of action that can meet near c_m: a concurrent grasp, with d_c near
-// 0, which q1 favours. On a convex solid whose every face faces c_m (the
-// Platonic solids, prisms, spheres, the example) the order is the spread
-// order of every face, as it always was. On a scan of a box, whose sides
-// come as hundreds of small faces with normals in six bundles, the spread
-// order alone met the first valid set after 131,072 sets of a 1,200-face
-// box (5.5 s); sets of the faces facing c_m come first now (1 ms).
+// The faces come in tiers by how nearly they face the centre of mass c_m,
+// each tier in its own farthest-point order of normals (SpreadOrder):
+//   tier 0, the faces whose polygon holds c_m's foot on their plane, so
+//   that a line through c_m along the face's normal meets it;
+//   then those whose polygon comes within r h of that foot, h being c_m's
+//   height over the plane, for r = 1/32, 1/16, 1/8, 1/4, 1/2 in turn
+//   (a line through c_m tilted from the normal by atan r meets them);
+//   last, the others and the faces with c_m on their outer side.
+// Four faces of the first tiers with spread normals have lines of action
+// that can meet near c_m: a concurrent grasp, with d_c near 0, which q1
+// favours. On a convex solid whose every face faces c_m (the Platonic
+// solids, prisms, spheres, the example) the order is the spread order of
+// every face. On a scan of a box, whose sides come as hundreds of small
+// faces with normals in six bundles, the spread order alone met the first
+// valid set after 131,072 sets of a 1,200-face box (5.5 s); the noise tilts
+// the small faces so that often only a few of one side hold the foot, and
+// the tiers bring those nearly facing it from every side into the first
+// few dozen positions.
 #include "pipeline/search_order.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "pipeline/internal.h"
 
 namespace fcg::pipeline::detail {
 
 namespace {
+
+// The tiers' bounds on (distance from c_m's foot to the face) / (c_m's height).
+constexpr double kTierRatio[] = {1.0 / 32, 1.0 / 16, 1.0 / 8, 1.0 / 4, 1.0 / 2};
 
 // Whether the foot of c on the face's plane lies in one of its convex
 // pieces, to within eps of an edge (so that the faces of a symmetric
@@ -39,21 +56,56 @@ bool faces_point(const polyhedron::Face &f, const Eigen::Vector3d &c, double eps
     return false;
 }
 
+// The distance from c's foot on the face's plane to the nearest of its
+// pieces (their outlines: the foot is outside them all), over c's height
+// above the plane on its inner side; infinity when c is not above it.
+double off_foot_ratio(const polyhedron::Face &f, const Eigen::Vector3d &c) {
+    const double h = f.normal.dot(c) - f.offset;  // the normal points inward
+    if (!(h > 0)) return std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d foot = c - h * f.normal;
+    double d2 = std::numeric_limits<double>::infinity();
+    for (const polyhedron::Polygon3 &q : f.pieces)
+        for (size_t k = 0, m = q.size(); k < m; ++k) {
+            const Eigen::Vector3d e = q[(k + 1) % m] - q[k];
+            const double len2 = e.squaredNorm();
+            const double t = len2 > 0 ? std::clamp(e.dot(foot - q[k]) / len2, 0.0, 1.0) : 0.0;
+            d2 = std::min(d2, (q[k] + t * e - foot).squaredNorm());
+        }
+    return std::sqrt(d2) / h;
+}
+
+unsigned char tier_of(const polyhedron::Face &f, const Eigen::Vector3d &c, double eps) {
+    if (faces_point(f, c, eps)) return 0;
+    const double r = off_foot_ratio(f, c);
+    unsigned char t = 1;
+    for (double bound : kTierRatio) {
+        if (r <= bound) return t;
+        ++t;
+    }
+    return t;
+}
+
 }  // namespace
 
-SearchOrder::SearchOrder(const std::vector<Eigen::Vector3d> &normals, const std::vector<char> &facing,
+SearchOrder::SearchOrder(const std::vector<Eigen::Vector3d> &normals, const std::vector<unsigned char> &tier,
                          const std::vector<double> &area)
     : size_(normals.size()) {
-    for (uint32_t i = 0; i < size_; ++i) group_[facing[i] ? 0 : 1].push_back(i);
-    for (int g = 0; g < 2; ++g) {
+    unsigned char top = 0;
+    for (unsigned char t : tier) top = std::max(top, t);
+    group_.resize(size_t{top} + 1);
+    for (uint32_t i = 0; i < size_; ++i) group_[tier[i]].push_back(i);
+    start_.push_back(0);
+    for (const std::vector<uint32_t> &members : group_) {
         std::vector<Eigen::Vector3d> n;
+        n.reserve(members.size());
         size_t first = 0;
         double largest = -1;
-        for (size_t k = 0; k < group_[g].size(); ++k) {
-            n.push_back(normals[group_[g][k]]);
-            if (area[group_[g][k]] > largest) largest = area[group_[g][k]], first = k;
+        for (size_t k = 0; k < members.size(); ++k) {
+            n.push_back(normals[members[k]]);
+            if (area[members[k]] > largest) largest = area[members[k]], first = k;
         }
-        order_[g] = std::make_unique<SpreadOrder>(n, first);
+        order_.push_back(std::make_unique<SpreadOrder>(n, first));
+        start_.push_back(start_.back() + members.size());
     }
 }
 
@@ -69,13 +121,13 @@ std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, 
                                           const std::vector<double> &area, const Eigen::Vector3d &com, double eps) {
     const size_t n = shrunk.size();
     std::vector<Eigen::Vector3d> normals(n);
-    std::vector<char> facing(n);
+    std::vector<unsigned char> tier(n);
     for (size_t i = 0; i < n; ++i) {
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         normals[i] = f.normal;
-        facing[i] = faces_point(f, com, eps) ? 1 : 0;
+        tier[i] = tier_of(f, com, eps);
     }
-    return std::make_unique<SearchOrder>(normals, facing, area);
+    return std::make_unique<SearchOrder>(normals, tier, area);
 }
 
 }  // namespace fcg::pipeline::detail

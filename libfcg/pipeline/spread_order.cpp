@@ -1,10 +1,10 @@
-// The farthest-point order of the faces' normals in which each group of
-// search_order.cpp enters the search (start: the group's largest shrunk
+// The farthest-point order of the faces' normals in which each tier of
+// search_order.cpp enters the search (start: the tier's largest shrunk
 // face; next: the face whose normal is farthest from every normal taken so
-// far, by 1 - cos; ties: the lower index). Sets are enumerated
-// lexicographically, so the first sets have well-spread normals and a capped
-// or time-budgeted search meets valid sets at once instead of after every
-// set of neighbouring faces.
+// far, by 1 - cos; ties: the lower index). The first sets are those of the
+// first faces (the planner's enumeration), so they have well-spread normals
+// and a capped or time-budgeted search meets valid sets at once instead of
+// after every set of neighbouring faces.
 //
 // It is computed as far as the search asks (SpreadOrder), since the first
 // grasp of a 23,000-face scan needs a handful of faces, and ordering all of

@@ -1,5 +1,5 @@
 // The farthest-point order of the faces' normals (spread_order.cpp), in
-// which each group of the search order enters the search (search_order.h),
+// which each tier of the search order enters the search (search_order.h),
 // computed only as far as the search asks for it, so that a search stopped
 // after a few sets does not pay for ordering every face of a large scan.
 #pragma once

@@ -292,38 +292,20 @@ std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, 
     return Finder(object, shrunk, com, tol, max_work).find();
 }
 
-SetOrbits::SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order)
-    : n_(static_cast<uint32_t>(search_order.size())) {
-    std::vector<uint32_t> position(n_);
-    for (uint32_t p = 0; p < n_; ++p) position[search_order[p]] = p;
+SetOrbits::SetOrbits(const std::vector<Rotation> &rotations, const std::vector<uint32_t> &search_order) {
+    const size_t n = search_order.size();
+    std::vector<uint32_t> position(n);
+    for (uint32_t p = 0; p < n; ++p) position[search_order[p]] = p;
     for (const Rotation &r : rotations) {
-        std::vector<uint32_t> m(n_);
-        for (uint32_t p = 0; p < n_; ++p) m[p] = position[r.face[search_order[p]]];
+        std::vector<uint32_t> m(n);
+        for (uint32_t p = 0; p < n; ++p) m[p] = position[r.face[search_order[p]]];
         maps_.push_back(std::move(m));
     }
-    orbit_min_.resize(n_);
-    for (uint32_t p = 0; p < n_; ++p) {
-        orbit_min_[p] = p;
-        for (const auto &m : maps_) orbit_min_[p] = std::min(orbit_min_[p], m[p]);
-    }
-    // Sets before (a, b, c, d): those with a smaller first position, then
-    // with the same first and a smaller second, and so on.
-    before_a_.assign(n_ + 1, 0);
-    before_b_.assign(n_ + 1, 0);
-    before_c_.assign(n_ + 1, 0);
-    for (uint32_t x = 0; x < n_; ++x) {
-        before_a_[x + 1] = before_a_[x] + choose(n_ - 1 - x, 3);
-        before_b_[x + 1] = before_b_[x] + choose(n_ - 1 - x, 2);
-        before_c_[x + 1] = before_c_[x] + choose(n_ - 1 - x, 1);
-    }
 }
 
-uint64_t SetOrbits::rank(const std::array<uint32_t, 4> &p) const {
-    return before_a_[p[0]] + (before_b_[p[1]] - before_b_[p[0] + 1]) + (before_c_[p[2]] - before_c_[p[1] + 1]) +
-           (p[3] - p[2] - 1);
+uint64_t SetOrbits::rank(const std::array<uint32_t, 4> &p) {
+    return choose(p[0], 1) + choose(p[1], 2) + choose(p[2], 3) + choose(p[3], 4);
 }
-
-uint64_t SetOrbits::sets_from(uint32_t a) const { return choose(n_ - 1 - a, 3); }
 
 std::array<uint32_t, 4> SetOrbits::image(size_t g, const std::array<uint32_t, 4> &p) const {
     std::array<uint32_t, 4> q{maps_[g][p[0]], maps_[g][p[1]], maps_[g][p[2]], maps_[g][p[3]]};

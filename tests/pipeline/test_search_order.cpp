@@ -1,14 +1,15 @@
-// The search order (pipeline/search_order.h): the faces facing the centre of
-// mass first, each group in its own farthest-point order; on a solid whose
-// every face faces it, the farthest-point order of all faces, as before;
-// and on a scanned box, whose sides are hundreds of small faces, a grasp
-// within the first few sets (the farthest-point order alone needed 131,072).
+// The search order (pipeline/search_order.h): the faces in tiers by how
+// nearly they face the centre of mass, each tier in its own farthest-point
+// order; on a solid whose every face faces it, the farthest-point order of
+// all faces; and on scanned boxes, whose sides are hundreds of small faces,
+// a grasp within the first few sets (the farthest-point order alone needed
+// 131,072).
 #include <gtest/gtest.h>
 
-#include <map>
+#include <cmath>
+#include <limits>
 #include <random>
 #include <thread>
-#include <tuple>
 #include <vector>
 
 #include "helpers.h"
@@ -30,17 +31,17 @@ std::vector<Eigen::Vector3d> random_normals(size_t n, uint32_t seed) {
     return v;
 }
 
-// What the order must be: the facing faces in the farthest-point order of
-// their own normals from the largest of them, then the others alike.
-std::vector<uint32_t> expected(const std::vector<Eigen::Vector3d> &normals, const std::vector<char> &facing,
+// What the order must be: the faces of each tier in the farthest-point
+// order of their own normals from the largest of them, tier by tier.
+std::vector<uint32_t> expected(const std::vector<Eigen::Vector3d> &normals, const std::vector<unsigned char> &tier,
                                const std::vector<double> &area) {
     std::vector<uint32_t> out;
-    for (char want : {1, 0}) {
+    for (unsigned want = 0; want < 256; ++want) {
         std::vector<uint32_t> ids;
         std::vector<Eigen::Vector3d> n;
         size_t first = 0;
         for (uint32_t i = 0; i < normals.size(); ++i)
-            if ((facing[i] != 0) == (want != 0)) {
+            if (tier[i] == want) {
                 if (ids.empty() || area[i] > area[ids[first]]) first = ids.size();
                 ids.push_back(i);
                 n.push_back(normals[i]);
@@ -58,27 +59,28 @@ TEST(SearchOrder, EveryFaceFacingGivesTheFarthestPointOrderOfAll) {
         size_t first = 0;
         for (size_t i = 1; i < n; ++i)
             if (area[i] > area[first]) first = i;
-        const SearchOrder order(normals, std::vector<char>(n, 1), area);
+        const SearchOrder order(normals, std::vector<unsigned char>(n, 0), area);
         EXPECT_EQ(order.facing(), n);
         EXPECT_EQ(order.all(), farthest_point_order(normals, first)) << n;
     }
 }
 
-TEST(SearchOrder, FacingFacesComeFirstEachGroupInItsOwnOrder) {
+TEST(SearchOrder, TiersComeInTurnEachInItsOwnOrder) {
     std::mt19937 rng(11);
     for (size_t n : {1u, 6u, 300u, 3000u}) {
         const auto normals = random_normals(n, 3 + static_cast<uint32_t>(n));
-        std::vector<char> facing(n);
+        std::vector<unsigned char> tier(n);
         std::vector<double> area(n);
         size_t count = 0;
         for (size_t i = 0; i < n; ++i) {
-            facing[i] = rng() % 3 == 0;
-            count += facing[i];
+            tier[i] = static_cast<unsigned char>(rng() % 3 == 0 ? 0 : 1 + 2 * (rng() % 4));  // tiers 2, 4, 6 empty
+            count += tier[i] == 0;
             area[i] = static_cast<double>(rng() % 50);  // ties: the lower index
         }
-        const SearchOrder order(normals, facing, area);
+        const SearchOrder order(normals, tier, area);
         EXPECT_EQ(order.facing(), count);
-        const std::vector<uint32_t> want = expected(normals, facing, area);
+        const std::vector<uint32_t> want = expected(normals, tier, area);
+        ASSERT_EQ(want.size(), n);
         // Read position by position from two threads, as the workers do.
         std::vector<uint32_t> a(n), b(n);
         std::thread t([&] {
@@ -92,79 +94,97 @@ TEST(SearchOrder, FacingFacesComeFirstEachGroupInItsOwnOrder) {
     }
 }
 
-// A box [-1, 1]^3 as a scanner gives it: each side an n x n grid of
-// triangle pairs, its inner vertices moved off the side's plane by up to
-// 1% of the half-width, so that no two triangles merge into one face.
-fcg::shapes::Mesh scanned_box(int n, double amp, uint32_t seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<double> u(-1, 1);
-    fcg::shapes::Mesh m;
-    std::map<std::tuple<int, int, int>, uint32_t> ids;
-    auto vertex = [&](int i, int j, int k) {
-        const auto key = std::make_tuple(i, j, k);
-        if (auto it = ids.find(key); it != ids.end()) return it->second;
-        fcg::shapes::Point p{-1 + 2.0 * i / n, -1 + 2.0 * j / n, -1 + 2.0 * k / n};
-        const bool on[3] = {i == 0 || i == n, j == 0 || j == n, k == 0 || k == n};
-        if (on[0] + on[1] + on[2] == 1) p[on[0] ? 0 : on[1] ? 1 : 2] *= 1 + amp * u(rng);
-        m.vertices.push_back(p);
-        return ids[key] = static_cast<uint32_t>(m.vertices.size() - 1);
-    };
-    for (int axis = 0; axis < 3; ++axis)
-        for (int side = 0; side < 2; ++side)
-            for (int a = 0; a < n; ++a)
-                for (int b = 0; b < n; ++b) {
-                    auto at = [&](int s, int t) {
-                        int c[3];
-                        c[axis] = side ? n : 0;
-                        c[(axis + 1) % 3] = s;
-                        c[(axis + 2) % 3] = t;
-                        return vertex(c[0], c[1], c[2]);
-                    };
-                    uint32_t q[4] = {at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
-                    if (side == 0) std::swap(q[1], q[3]);
-                    m.triangles.push_back({q[0], q[1], q[2]});
-                    m.triangles.push_back({q[0], q[2], q[3]});
-                }
-    return m;
+// The distance from c's foot on the triangle's plane to the triangle, over
+// c's height above it on its inner side (-1: the foot is inside; infinity: c
+// is not above it), by the triangle's own closest point (Ericson, Real-Time
+// Collision Detection 5.1.5), not the library's edge loop.
+double off_foot(const std::vector<Eigen::Vector3d> &q, const Eigen::Vector3d &inward, const Eigen::Vector3d &c) {
+    const Eigen::Vector3d &a = q[0], &b = q[1], &d = q[2];
+    const double h = inward.dot(c - a);
+    if (!(h > 0)) return std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d p = c - h * inward;
+    const Eigen::Vector3d ab = b - a, ac = d - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0 && d2 <= 0) return (p - a).norm() / h;
+    const Eigen::Vector3d bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0 && d4 <= d3) return (p - b).norm() / h;
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm() / h;
+    const Eigen::Vector3d cp = p - d;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0 && d5 <= d6) return (p - d).norm() / h;
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm() / h;
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+        return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (d - b))).norm() / h;
+    return -1;  // inside
 }
 
-TEST(SearchOrder, AScannedBoxGetsAGraspInItsFirstSets) {
-    const auto object = fcg::test::to_polyhedron(scanned_box(10, 0.01, 5));
-    ASSERT_EQ(object.faces.size(), 1200u);  // no two triangles merged
-    auto o = fcg::test::opts(0.25);
-    o.edge_margin = 0.001;
-    o.max_face_sets = 16;
-    o.threads = 1;
-    const auto r = fcg::pipeline::plan_grasps(object, o);
-    EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
-    EXPECT_FALSE(r.stats.complete);
-
-    // The faces that lead the order are the ones whose polygon holds the foot
-    // of the centre of mass (checked here by the triangle's barycentric
-    // coordinates), about one per side.
-    const fcg::geometry::Tolerance tol(object.length_scale);
-    uint64_t excluded = 0;
-    const auto shrunk = fcg::pipeline::detail::shrink_faces(object, 0.001, tol, excluded);
-    std::vector<double> area(shrunk.size(), 0.0);
-    for (size_t i = 0; i < shrunk.size(); ++i)
-        for (double a : shrunk[i].areas) area[i] += a;
-    const auto order = fcg::pipeline::detail::search_order(object, shrunk, area, object.center_of_mass, tol.eps());
-    size_t facing = 0;
-    for (size_t p = 0; p < order->size(); ++p) {
-        const auto &f = object.faces[shrunk[(*order)[p]].face];
-        ASSERT_EQ(f.pieces.size(), 1u);
-        const auto &q = f.pieces[0];
-        const Eigen::Vector3d c = object.center_of_mass;
-        const Eigen::Vector3d foot = c - (f.normal.dot(c) - f.offset) * f.normal;
-        const Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
-        const double w0 = (q[2] - q[1]).cross(foot - q[1]).dot(n), w1 = (q[0] - q[2]).cross(foot - q[2]).dot(n),
-                     w2 = (q[1] - q[0]).cross(foot - q[0]).dot(n);
-        const bool inside = w0 >= -1e-12 && w1 >= -1e-12 && w2 >= -1e-12;
-        EXPECT_EQ(inside, p < order->facing()) << "position " << p;
-        facing += inside;
+// The tiers search_order.cpp documents: 0 inside, then r <= 1/32, 1/16,
+// 1/8, 1/4, 1/2, then the rest; -1 when r is within 1e-9 of a bound, where
+// rounding may decide.
+int tier_of(double r) {
+    if (r < 0) return 0;
+    const double bounds[] = {1.0 / 32, 1.0 / 16, 1.0 / 8, 1.0 / 4, 1.0 / 2};
+    for (int t = 0; t < 5; ++t) {
+        if (std::abs(r - bounds[t]) < 1e-9) return -1;
+        if (r <= bounds[t]) return t + 1;
     }
-    EXPECT_GE(facing, 6u);
-    EXPECT_LE(facing, 24u);
+    return 6;
+}
+
+TEST(SearchOrder, ScannedBoxesGetAGraspInTheirFirstSets) {
+    // Scans of a box: sides of 10 x 10, 11 x 11 and 20 x 20 cells, inner
+    // vertices off the plane by up to 1% or 0.1% of the half-width, 8 seeds
+    // each. With the faces holding c_m's foot first and then the spread
+    // order of all the others, enumerated by the first position, 6 of these
+    // 48 needed more than 64 sets (up to 1,024; and 40 x 40 boxes at 0.1%
+    // none within 2^23), the spread order alone 131,072 on one of them.
+    for (int cells : {10, 11, 20})
+        for (double jitter : {0.01, 0.001})
+            for (uint32_t seed = 1; seed <= 8; ++seed) {
+                SCOPED_TRACE(::testing::Message() << cells << " cells, jitter " << jitter << ", seed " << seed);
+                const auto object = fcg::test::to_polyhedron(fcg::shapes::scanned_box(cells, jitter, seed));
+                ASSERT_GE(object.faces.size(), 0.99 * 12 * cells * cells);  // (almost) no two triangles merged
+                auto o = fcg::test::opts(0.25);
+                o.edge_margin = 0.001;
+                o.max_face_sets = 64;
+                o.threads = 1;
+                const auto r = fcg::pipeline::plan_grasps(object, o);
+                EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
+                EXPECT_FALSE(r.stats.complete);
+            }
+}
+
+TEST(SearchOrder, AScannedBoxsFacesComeInTiersOfHowNearlyTheyFaceTheCentre) {
+    for (uint32_t seed : {1u, 5u}) {
+        const auto object = fcg::test::to_polyhedron(fcg::shapes::scanned_box(10, 0.01, seed));
+        const fcg::geometry::Tolerance tol(object.length_scale);
+        uint64_t excluded = 0;
+        const auto shrunk = fcg::pipeline::detail::shrink_faces(object, 0.001, tol, excluded);
+        std::vector<double> area(shrunk.size(), 0.0);
+        for (size_t i = 0; i < shrunk.size(); ++i)
+            for (double a : shrunk[i].areas) area[i] += a;
+        const auto order = fcg::pipeline::detail::search_order(object, shrunk, area, object.center_of_mass, tol.eps());
+        ASSERT_EQ(order->size(), shrunk.size());
+        int last = 0;
+        std::vector<size_t> count(7, 0);
+        for (size_t p = 0; p < order->size(); ++p) {
+            const auto &f = object.faces[shrunk[(*order)[p]].face];
+            ASSERT_EQ(f.pieces.size(), 1u);
+            const int t = tier_of(off_foot(f.pieces[0], f.normal, object.center_of_mass));
+            if (t < 0) continue;  // on a bound
+            EXPECT_GE(t, last) << "position " << p;
+            EXPECT_EQ(t == 0, p < order->facing()) << "position " << p;
+            last = std::max(last, t);
+            ++count[t];
+        }
+        // Every side has faces within 1/8 of facing the centre.
+        EXPECT_GE(count[0] + count[1] + count[2] + count[3], 6u);
+        EXPECT_GT(count[6], shrunk.size() / 2);
+    }
 }
 
 }  // namespace

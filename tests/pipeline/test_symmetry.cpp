@@ -130,15 +130,14 @@ TEST(Symmetry, RanksAreTheEnumerationsNumbersAndImagesCoverEverySetOnce) {
     uint64_t r = 0, covered = 0, leaders = 0;
     std::vector<pipeline::detail::SetOrbits::Image> images;
     std::set<uint64_t> seen;
-    for (uint32_t a = 0; a < n; ++a) {
-        uint64_t from_a = 0;
-        for (uint32_t b = a + 1; b < n; ++b)
-            for (uint32_t c = b + 1; c < n; ++c)
-                for (uint32_t d = c + 1; d < n; ++d, ++r, ++from_a) {
+    // The search's enumeration: by the last position, then the one before, ...
+    for (uint32_t d = 3; d < n; ++d)
+        for (uint32_t c = 2; c < d; ++c)
+            for (uint32_t b = 1; b < c; ++b)
+                for (uint32_t a = 0; a < b; ++a, ++r) {
                     const std::array<uint32_t, 4> at{a, b, c, d};
-                    ASSERT_EQ(orbits.rank(at), r);
+                    ASSERT_EQ(pipeline::detail::SetOrbits::rank(at), r);
                     if (!orbits.leads(at, r)) continue;
-                    EXPECT_TRUE(orbits.may_lead_from(a));
                     ++leaders;
                     orbits.images(at, 1000, images);
                     EXPECT_EQ(images.front().rank, r);  // the leader is its orbit's first
@@ -153,8 +152,6 @@ TEST(Symmetry, RanksAreTheEnumerationsNumbersAndImagesCoverEverySetOnce) {
                     for (const auto &im : below) got.push_back(im.rank);
                     EXPECT_EQ(got, want);
                 }
-        EXPECT_EQ(orbits.sets_from(a), from_a);
-    }
     EXPECT_EQ(covered, r);  // every set in exactly one orbit
     EXPECT_LT(leaders, r / 5);
 }

@@ -172,6 +172,100 @@ Mesh geodesic_sphere(int levels, double jitter, uint32_t seed) {
     return m;
 }
 
+namespace {
+// A draw in [-1, 1) from std::mt19937, whose output the standard fixes.
+double unit_draw(std::mt19937 &rng) { return 2.0 * (rng() / 4294967296.0) - 1.0; }
+}  // namespace
+
+Mesh scanned_box(int cells, double jitter, uint32_t seed) {
+    std::mt19937 rng(seed);
+    Mesh m;
+    const int n = cells;
+    std::map<std::array<int, 3>, uint32_t> ids;  // grid point -> vertex, shared by the sides that meet there
+    auto vertex = [&](const std::array<int, 3> &c) {
+        if (auto it = ids.find(c); it != ids.end()) return it->second;
+        Point p;
+        int boundary = 0, axis = 0;
+        for (int k = 0; k < 3; ++k) {
+            p[k] = -1 + 2.0 * c[k] / n;
+            if (c[k] == 0 || c[k] == n) ++boundary, axis = k;
+        }
+        if (boundary == 1) p[axis] *= 1 + jitter * unit_draw(rng);  // inside a side: off its plane
+        m.vertices.push_back(p);
+        return ids[c] = static_cast<uint32_t>(m.vertices.size() - 1);
+    };
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side)
+            for (int a = 0; a < n; ++a)
+                for (int b = 0; b < n; ++b) {
+                    auto at = [&](int s, int t) {
+                        std::array<int, 3> c;
+                        c[axis] = side ? n : 0;
+                        c[(axis + 1) % 3] = s;
+                        c[(axis + 2) % 3] = t;
+                        return vertex(c);
+                    };
+                    uint32_t q[4] = {at(a, b), at(a + 1, b), at(a + 1, b + 1), at(a, b + 1)};
+                    if (side == 0) std::swap(q[1], q[3]);  // counter-clockwise seen from outside
+                    m.triangles.push_back({q[0], q[1], q[2]});
+                    m.triangles.push_back({q[0], q[2], q[3]});
+                }
+    return m;
+}
+
+Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t seed) {
+    std::mt19937 rng(seed);
+    const double pi = std::acos(-1.0);
+    Mesh m;
+    auto add = [&](double r, double angle, double z) {
+        m.vertices.push_back({r * std::cos(angle), r * std::sin(angle), z});
+        return static_cast<uint32_t>(m.vertices.size() - 1);
+    };
+    const uint32_t s = static_cast<uint32_t>(slices);
+    // side[k][j]: ring k (z = -1 + 2 k / stacks) at angle j; the rims k = 0
+    // and k = stacks are the caps' outer rings too.
+    std::vector<std::vector<uint32_t>> side(stacks + 1, std::vector<uint32_t>(s));
+    for (int k = 0; k <= stacks; ++k)
+        for (uint32_t j = 0; j < s; ++j) {
+            const bool rim = k == 0 || k == stacks;
+            side[k][j] = add(rim ? 1.0 : 1.0 + jitter * unit_draw(rng), 2 * pi * j / s, -1 + 2.0 * k / stacks);
+        }
+    auto quad = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {  // counter-clockwise seen from outside
+        m.triangles.push_back({a, b, c});
+        m.triangles.push_back({a, c, d});
+    };
+    for (int k = 0; k < stacks; ++k)
+        for (uint32_t j = 0; j < s; ++j) {
+            const uint32_t j1 = (j + 1) % s;
+            quad(side[k][j], side[k][j1], side[k + 1][j1], side[k + 1][j]);
+        }
+    for (int top = 0; top < 2; ++top) {
+        const double z = top ? 1.0 : -1.0;
+        // ring i at radius i / rings; ring `rings` is the rim.
+        std::vector<std::vector<uint32_t>> ring(rings + 1);
+        ring[rings] = side[top ? stacks : 0];
+        for (int i = 1; i < rings; ++i)
+            for (uint32_t j = 0; j < s; ++j)
+                ring[i].push_back(add(static_cast<double>(i) / rings, 2 * pi * j / s, z * (1 + jitter * unit_draw(rng))));
+        const uint32_t centre = add(0, 0, z * (1 + jitter * unit_draw(rng)));
+        for (uint32_t j = 0; j < s; ++j) {
+            const uint32_t j1 = (j + 1) % s;
+            // Seen from outside, the top runs counter-clockwise about +z, the bottom about -z.
+            if (top)
+                m.triangles.push_back({centre, ring[1][j], ring[1][j1]});
+            else
+                m.triangles.push_back({centre, ring[1][j1], ring[1][j]});
+            for (int i = 1; i < rings; ++i) {
+                if (top)
+                    quad(ring[i][j], ring[i + 1][j], ring[i + 1][j1], ring[i][j1]);
+                else
+                    quad(ring[i][j], ring[i][j1], ring[i + 1][j1], ring[i + 1][j]);
+            }
+        }
+    }
+    return m;
+}
+
 Mesh box(Point size, Point center) {
     std::vector<Point> p;
     for (int i = 0; i < 8; ++i)

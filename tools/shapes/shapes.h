@@ -36,6 +36,19 @@ Mesh uv_sphere(int stacks, int slices);
 // that the normals scatter as a scan's do. Closed; with jitter, slightly
 // concave at a few edges.
 Mesh geodesic_sphere(int levels, double jitter, uint32_t seed);
+// The box [-1, 1]^3 as a scanner gives it: each side a cells x cells grid of
+// triangle pairs (12 cells^2 triangles), each vertex inside a side moved off
+// the side's plane by up to `jitter` of the half-width (deterministic in
+// `seed`), so that no two triangles merge into one face and the normals lie
+// in six tight bundles. The edges and corners stay exact.
+Mesh scanned_box(int cells, double jitter, uint32_t seed);
+// A cylinder of radius 1 about z from z = -1 to 1 as a scanner gives it: the
+// side `slices` x `stacks` quads, each cap `rings` rings of `slices` quads
+// (a fan at the centre), each split in two: 2 slices (stacks + 2 rings - 1)
+// triangles. Vertices off the rims are moved off the surface (the side's
+// radially, the caps' along z) by up to `jitter` of the radius
+// (deterministic in `seed`); the rims stay exact.
+Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t seed);
 
 // A right prism over a simple counter-clockwise polygon (x, y) from z0 to z1.
 Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double z1);
