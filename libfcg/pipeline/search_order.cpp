@@ -13,6 +13,9 @@
 //   height over the plane, for r = 1/32, 1/16, 1/8, 1/4, 1/2 in turn
 //   (a line through c_m tilted from the normal by atan r meets them);
 //   last, the others and the faces with c_m on their outer side.
+// The first tiers are taken together, in one spread order, until the
+// normals of their first dozen faces span R^3 (a cone's side faces that
+// face c_m all point downwards: no four of them pass orientation).
 // Four faces of the first tiers with spread normals have lines of action
 // that can meet near c_m: a concurrent grasp, with d_c near 0, which q1
 // favours. On a convex solid whose every face faces c_m (the Platonic
@@ -85,6 +88,36 @@ unsigned char tier_of(const polyhedron::Face &f, const Eigen::Vector3d &c, doubl
     return t;
 }
 
+// Whether the unit vectors positively span R^3: the origin strictly inside
+// their convex hull (by 1e-9), every facet found by brute force over the
+// triples (for the dozen vectors it is asked about).
+bool spans(const std::vector<Eigen::Vector3d> &v) {
+    const size_t n = v.size();
+    bool facet = false;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t j = i + 1; j < n; ++j)
+            for (size_t k = j + 1; k < n; ++k) {
+                Eigen::Vector3d w = (v[j] - v[i]).cross(v[k] - v[i]);
+                const double len = w.norm();
+                if (!(len > 1e-12)) continue;
+                w /= len;
+                double lo = 0, hi = 0;
+                for (size_t l = 0; l < n; ++l) {
+                    const double s = w.dot(v[l] - v[i]);
+                    lo = std::min(lo, s), hi = std::max(hi, s);
+                }
+                if (hi > 1e-12 && lo < -1e-12) continue;  // not a facet
+                if (hi > 1e-12) w = -w;                   // outward
+                facet = true;
+                if (!(w.dot(v[i]) > 1e-9)) return false;  // the origin is not strictly inside this facet
+            }
+    return facet;
+}
+
+// How many of a group's first faces in spread order are asked whether they
+// span (the spread order's first dozen cover the directions it has).
+constexpr size_t kSpanProbe = 12;
+
 }  // namespace
 
 SearchOrder::SearchOrder(const std::vector<Eigen::Vector3d> &normals, const std::vector<unsigned char> &tier,
@@ -122,10 +155,32 @@ std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, 
     const size_t n = shrunk.size();
     std::vector<Eigen::Vector3d> normals(n);
     std::vector<unsigned char> tier(n);
+    unsigned char top = 0;
     for (size_t i = 0; i < n; ++i) {
         const polyhedron::Face &f = object.faces[shrunk[i].face];
         normals[i] = f.normal;
         tier[i] = tier_of(f, com, eps);
+        top = std::max(top, tier[i]);
+    }
+    // The first tiers are taken together, in one spread order, until their
+    // first faces' normals span R^3: the faces of a cone's side that face
+    // its centre of mass all point downwards, and every set of them failed
+    // orientation (C(70, 4) sets of a 4,700-face cone).
+    for (unsigned char t = 0; t < top; ++t) {
+        std::vector<Eigen::Vector3d> members;
+        std::vector<double> member_area;
+        for (size_t i = 0; i < n; ++i)
+            if (tier[i] <= t) members.push_back(normals[i]), member_area.push_back(area[i]);
+        if (members.empty()) continue;
+        const size_t first = static_cast<size_t>(std::max_element(member_area.begin(), member_area.end()) -
+                                                 member_area.begin());
+        const SpreadOrder spread(members, first);
+        std::vector<Eigen::Vector3d> probe;
+        for (size_t p = 0; p < std::min(members.size(), kSpanProbe); ++p) probe.push_back(members[spread[p]]);
+        if (spans(probe)) {
+            for (unsigned char &x : tier) x = x <= t ? 0 : x;
+            break;
+        }
     }
     return std::make_unique<SearchOrder>(normals, tier, area);
 }

@@ -158,6 +158,27 @@ TEST(SearchOrder, ScannedBoxesGetAGraspInTheirFirstSets) {
             }
 }
 
+TEST(SearchOrder, AScannedConesFirstTiersAreTakenTogetherUntilTheySpan) {
+    // Truncated cones (top radius 0.05 and 0.2) as scans give them: the
+    // faces that face the centre of mass are a ring of the side and perhaps
+    // some of the top, all pointing downwards, so that no four of them pass
+    // orientation. With the first tier alone in the first positions, 21 of
+    // these 24 needed more than 64 sets (up to 524,288).
+    for (double top : {0.05, 0.2})
+        for (double jitter : {0.003, 0.01})
+            for (uint32_t seed = 1; seed <= 6; ++seed) {
+                SCOPED_TRACE(::testing::Message() << "top " << top << ", jitter " << jitter << ", seed " << seed);
+                const auto object =
+                    fcg::test::to_polyhedron(fcg::shapes::scanned_cylinder(48, 16, 16, jitter, seed, top));
+                auto o = fcg::test::opts(0.25);
+                o.edge_margin = 0.001;
+                o.max_face_sets = 64;
+                o.threads = 1;
+                const auto r = fcg::pipeline::plan_grasps(object, o);
+                EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
+            }
+}
+
 TEST(SearchOrder, AScannedBoxsFacesComeInTiersOfHowNearlyTheyFaceTheCentre) {
     for (uint32_t seed : {1u, 5u}) {
         const auto object = fcg::test::to_polyhedron(fcg::shapes::scanned_box(10, 0.01, seed));
@@ -169,18 +190,29 @@ TEST(SearchOrder, AScannedBoxsFacesComeInTiersOfHowNearlyTheyFaceTheCentre) {
             for (double a : shrunk[i].areas) area[i] += a;
         const auto order = fcg::pipeline::detail::search_order(object, shrunk, area, object.center_of_mass, tol.eps());
         ASSERT_EQ(order->size(), shrunk.size());
-        int last = 0;
-        std::vector<size_t> count(7, 0);
+        // The first group is tiers 0 to some T, taken together until their
+        // normals span; the other tiers follow in turn.
+        std::vector<int> tiers;
         for (size_t p = 0; p < order->size(); ++p) {
             const auto &f = object.faces[shrunk[(*order)[p]].face];
             ASSERT_EQ(f.pieces.size(), 1u);
-            const int t = tier_of(off_foot(f.pieces[0], f.normal, object.center_of_mass));
-            if (t < 0) continue;  // on a bound
-            EXPECT_GE(t, last) << "position " << p;
-            EXPECT_EQ(t == 0, p < order->facing()) << "position " << p;
-            last = std::max(last, t);
-            ++count[t];
+            tiers.push_back(tier_of(off_foot(f.pieces[0], f.normal, object.center_of_mass)));
         }
+        ASSERT_GT(order->facing(), 0u);
+        int merged = 0;
+        for (size_t p = 0; p < order->facing(); ++p) merged = std::max(merged, tiers[p]);
+        int last = merged;
+        std::vector<size_t> count(7, 0);
+        for (size_t p = 0; p < order->size(); ++p) {
+            const int t = tiers[p];
+            if (t < 0) continue;  // on a bound
+            ++count[t];
+            if (p < order->facing()) continue;
+            EXPECT_GT(t, merged) << "position " << p;
+            EXPECT_GE(t, last) << "position " << p;
+            last = std::max(last, t);
+        }
+        EXPECT_LT(merged, 6);
         // Every side has faces within 1/8 of facing the centre.
         EXPECT_GE(count[0] + count[1] + count[2] + count[3], 6u);
         EXPECT_GT(count[6], shrunk.size() / 2);

@@ -213,7 +213,7 @@ Mesh scanned_box(int cells, double jitter, uint32_t seed) {
     return m;
 }
 
-Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t seed) {
+Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t seed, double top_radius) {
     std::mt19937 rng(seed);
     const double pi = std::acos(-1.0);
     Mesh m;
@@ -228,7 +228,8 @@ Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t
     for (int k = 0; k <= stacks; ++k)
         for (uint32_t j = 0; j < s; ++j) {
             const bool rim = k == 0 || k == stacks;
-            side[k][j] = add(rim ? 1.0 : 1.0 + jitter * unit_draw(rng), 2 * pi * j / s, -1 + 2.0 * k / stacks);
+            const double r = 1 + (top_radius - 1) * k / stacks;
+            side[k][j] = add(rim ? r : r + jitter * unit_draw(rng), 2 * pi * j / s, -1 + 2.0 * k / stacks);
         }
     auto quad = [&](uint32_t a, uint32_t b, uint32_t c, uint32_t d) {  // counter-clockwise seen from outside
         m.triangles.push_back({a, b, c});
@@ -246,7 +247,7 @@ Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t
         ring[rings] = side[top ? stacks : 0];
         for (int i = 1; i < rings; ++i)
             for (uint32_t j = 0; j < s; ++j)
-                ring[i].push_back(add(static_cast<double>(i) / rings, 2 * pi * j / s, z * (1 + jitter * unit_draw(rng))));
+                ring[i].push_back(add((top ? top_radius : 1.0) * i / rings, 2 * pi * j / s, z * (1 + jitter * unit_draw(rng))));
         const uint32_t centre = add(0, 0, z * (1 + jitter * unit_draw(rng)));
         for (uint32_t j = 0; j < s; ++j) {
             const uint32_t j1 = (j + 1) % s;

@@ -46,9 +46,10 @@ Mesh scanned_box(int cells, double jitter, uint32_t seed);
 // side `slices` x `stacks` quads, each cap `rings` rings of `slices` quads
 // (a fan at the centre), each split in two: 2 slices (stacks + 2 rings - 1)
 // triangles. Vertices off the rims are moved off the surface (the side's
-// radially, the caps' along z) by up to `jitter` of the radius
-// (deterministic in `seed`); the rims stay exact.
-Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t seed);
+// radially, the caps' along z) by up to `jitter` (of the base's radius, 1)
+// (deterministic in `seed`); the rims stay exact. top_radius (> 0): the top
+// cap's, for a truncated cone.
+Mesh scanned_cylinder(int slices, int stacks, int rings, double jitter, uint32_t seed, double top_radius = 1.0);
 
 // A right prism over a simple counter-clockwise polygon (x, y) from z0 to z1.
 Mesh prism(const std::vector<std::array<double, 2>> &polygon, double z0, double z1);
