@@ -135,6 +135,15 @@ int tier_of(double r) {
     return 6;
 }
 
+// The search over a scan's first 64 face sets (mu 0.25, edge margin 0.001, one thread).
+fcg::pipeline::PlanResult plan_first_sets(const fcg::polyhedron::Polyhedron &object) {
+    auto o = fcg::test::opts(0.25);
+    o.edge_margin = 0.001;
+    o.max_face_sets = 64;
+    o.threads = 1;
+    return fcg::pipeline::plan_grasps(object, o);
+}
+
 TEST(SearchOrder, ScannedBoxesGetAGraspInTheirFirstSets) {
     // Scans of a box: sides of 10 x 10, 11 x 11 and 20 x 20 cells, inner
     // vertices off the plane by up to 1% or 0.1% of the half-width, 8 seeds
@@ -148,11 +157,7 @@ TEST(SearchOrder, ScannedBoxesGetAGraspInTheirFirstSets) {
                 SCOPED_TRACE(::testing::Message() << cells << " cells, jitter " << jitter << ", seed " << seed);
                 const auto object = fcg::test::to_polyhedron(fcg::shapes::scanned_box(cells, jitter, seed));
                 ASSERT_GE(object.faces.size(), 0.99 * 12 * cells * cells);  // (almost) no two triangles merged
-                auto o = fcg::test::opts(0.25);
-                o.edge_margin = 0.001;
-                o.max_face_sets = 64;
-                o.threads = 1;
-                const auto r = fcg::pipeline::plan_grasps(object, o);
+                const auto r = plan_first_sets(object);
                 EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
                 EXPECT_FALSE(r.stats.complete);
             }
@@ -170,11 +175,7 @@ TEST(SearchOrder, AScannedConesFirstTiersAreTakenTogetherUntilTheySpan) {
                 SCOPED_TRACE(::testing::Message() << "top " << top << ", jitter " << jitter << ", seed " << seed);
                 const auto object =
                     fcg::test::to_polyhedron(fcg::shapes::scanned_cylinder(48, 16, 16, jitter, seed, top));
-                auto o = fcg::test::opts(0.25);
-                o.edge_margin = 0.001;
-                o.max_face_sets = 64;
-                o.threads = 1;
-                const auto r = fcg::pipeline::plan_grasps(object, o);
+                const auto r = plan_first_sets(object);
                 EXPECT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
             }
 }
