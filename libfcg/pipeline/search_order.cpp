@@ -90,7 +90,8 @@ unsigned char tier_of(const polyhedron::Face &f, const Eigen::Vector3d &c, doubl
 
 // Whether the unit vectors positively span R^3: the origin strictly inside
 // their convex hull (by 1e-9), every facet found by brute force over the
-// triples (for the dozen vectors it is asked about).
+// triples (for the dozen vectors it is asked about); a flat set (fewer than
+// four vectors, or all in one plane) has no facet and does not span.
 bool spans(const std::vector<Eigen::Vector3d> &v) {
     const size_t n = v.size();
     bool facet = false;
@@ -106,8 +107,9 @@ bool spans(const std::vector<Eigen::Vector3d> &v) {
                     const double s = w.dot(v[l] - v[i]);
                     lo = std::min(lo, s), hi = std::max(hi, s);
                 }
-                if (hi > 1e-12 && lo < -1e-12) continue;  // not a facet
-                if (hi > 1e-12) w = -w;                   // outward
+                if (hi > 1e-12 && lo < -1e-12) continue;   // not a facet
+                if (hi <= 1e-12 && lo >= -1e-12) continue;  // every vector in its plane: no volume here
+                if (hi > 1e-12) w = -w;                    // outward
                 facet = true;
                 if (!(w.dot(v[i]) > 1e-9)) return false;  // the origin is not strictly inside this facet
             }
