@@ -167,7 +167,7 @@ TEST(SearchOrder, AScannedConesFirstTiersAreTakenTogetherUntilTheySpan) {
     // Truncated cones (top radius 0.05 and 0.2) as scans give them: the
     // faces that face the centre of mass are a ring of the side and perhaps
     // some of the top, all pointing downwards, so that no four of them pass
-    // orientation. With the first tier alone in the first positions, 21 of
+    // orientation. With the first tier alone in the first positions, 20 of
     // these 24 needed more than 64 sets (up to 524,288).
     for (double top : {0.05, 0.2})
         for (double jitter : {0.003, 0.01})
