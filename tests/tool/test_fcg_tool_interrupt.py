@@ -27,9 +27,16 @@ def prism(tmp_path):
     return str(path)
 
 
+# Face sets a capped search examines: the first 4,000 take over a second
+# (about 0.3 ms a set: the sets of the first faces, of which about a quarter
+# hold the 60-gon cap that leads the order; 600 took 0.3 s, too few for a
+# report after half a second on an idle machine).
+CAP = 4000
+
+
 def test_progress_reports_on_request_and_silence_otherwise(tool, tmp_path):
     mesh = prism(tmp_path)
-    args = ["grasp", mesh, "--edge-margin", "0.002", "--threads", "1", "--max-face-sets", "600", "--no-symmetry"]
+    args = ["grasp", mesh, "--edge-margin", "0.002", "--threads", "1", "--max-face-sets", str(CAP), "--no-symmetry"]
     quiet = run(tool, *args)
     assert quiet.returncode == 0, quiet.stderr
     assert quiet.stderr == ""  # stderr is not a terminal: no reports unless asked
@@ -43,8 +50,8 @@ def test_progress_reports_on_request_and_silence_otherwise(tool, tmp_path):
         assert m, line  # no hint either: the search has a cap
         examined, end, valid = int(m.group(1)), int(m.group(2)), int(m.group(5))
         # Counted against the cap (the percentage was of all sets, the time left of the cap).
-        assert end == 600 and int(m.group(4)) == SETS and valid <= examined < 600
-        assert abs(float(m.group(3)) - 100 * examined / 600) <= 0.05
+        assert end == CAP and int(m.group(4)) == SETS and valid <= examined < CAP
+        assert abs(float(m.group(3)) - 100 * examined / CAP) <= 0.05 + 1e-9  # one decimal, rounded
         assert examined >= seen[0] and valid >= seen[1]
         seen = [examined, valid]
     drop_time = lambda text: [l for l in text.splitlines() if not l.startswith("time:")]  # noqa: E731
