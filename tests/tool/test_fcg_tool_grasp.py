@@ -445,8 +445,17 @@ def test_a_long_search_keeps_memory_to_the_best_sets(tool, tmp_path):
     # search now keeps those that can still be among the best.
     mesh = tmp_path / "sphere320.stl"
     assert icosphere_stl(mesh, 2) == 320
+    # Under ASan the freed blocks of the candidate drops wait in its
+    # quarantine (256 MB by default), which is not memory the search keeps:
+    # 16 MB of it, so that the peak is the search's (ignored by other builds).
+    # With the sets of the first faces first the sanitizer build now meets
+    # 80,000-170,000 valid sets in the budget, and its default quarantine
+    # took the peak to 265-451 MB, against 101 MB with 16 MB of it; the
+    # release build peaks at 20 MB over 2.3 million.
+    env = dict(os.environ)
+    env["ASAN_OPTIONS"] = (env.get("ASAN_OPTIONS", "") + ":quarantine_size_mb=16").lstrip(":")
     p = subprocess.Popen([tool, "grasp", str(mesh), "--mu", "0.5", "--edge-margin", "0.01", "--time-budget", "4",
-                          "--threads", "2", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                          "--threads", "2", "--json"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
     out = p.stdout.read()
     err = p.stderr.read()
     _, status, usage = os.wait4(p.pid, 0)  # this child's own peak RSS (KiB)
