@@ -58,11 +58,51 @@ struct ShrinkScratch {
     std::vector<Eigen::Vector3d> poly, next;
 };
 
+// A triangle's inward offset by `margin` in closed form: every edge moved in
+// by the margin gives the copy of the triangle scaled about its incentre I
+// by (r - margin) / r (r: the inradius), nothing when margin >= r. What the
+// three clips below compute, without them: a scan is nearly all triangles,
+// and the clips were a third of the time to its first grasp. Applies only
+// when no corner comes within 4 eps of another (none would merge) and the
+// triangle's plane is the one normal to `outward` to 1e-12 (1 - cos; the
+// clips' half-planes are normal to `outward`, so a tilted piece of a merged
+// face is offset by slightly more than the margin in its own plane, which
+// the homothety would not reproduce); false otherwise (the clips decide).
+// `result` nullopt: nothing of area is left.
+bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward, double margin,
+                     double eps, std::optional<std::vector<Eigen::Vector3d>> &result, double &area) {
+    const Eigen::Vector3d &p0 = loop[0], &p1 = loop[1], &p2 = loop[2];
+    const double a = (p2 - p1).norm(), b = (p0 - p2).norm(), c = (p1 - p0).norm();
+    const double perimeter = a + b + c;
+    const Eigen::Vector3d twice = (p1 - p0).cross(p2 - p0);  // twice the area, along the triangle's normal
+    const double whole = 0.5 * twice.dot(outward);
+    if (!(whole > 0) || std::min({a, b, c}) <= 4 * eps || 2 * whole < (1 - 1e-12) * twice.norm()) return false;
+    const double r = 2 * whole / perimeter, scale = (r - margin) / r;
+    if (!(scale > 0)) {
+        result.reset();
+        return true;
+    }
+    if (scale * std::min({a, b, c}) <= 4 * eps) return false;  // corners the clips would merge
+    const Eigen::Vector3d centre = (a * p0 + b * p1 + c * p2) / perimeter;
+    std::vector<Eigen::Vector3d> out{centre + scale * (p0 - centre), centre + scale * (p1 - centre),
+                                     centre + scale * (p2 - centre)};
+    area = loop_area(out, outward);  // of the points as rounded, as for the clipped loops
+    if (area <= 1e6 * eps * eps)
+        result.reset();
+    else
+        result.emplace(std::move(out));
+    return true;
+}
+
 // shrink_polygon, with the loops it works in given, and the area of what is
 // left (loop_area, computed anyway for the test below) into `area`.
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
                                                            const Eigen::Vector3d &outward, double margin,
                                                            double eps, ShrinkScratch &scratch, double &area) {
+    if (loop.size() == 3) {
+        std::optional<std::vector<Eigen::Vector3d>> tri;
+        if (shrink_triangle(loop, outward, margin, eps, tri, area)) return tri;
+    }
     std::vector<Eigen::Vector3d> &poly = scratch.poly, &next = scratch.next;
     poly.assign(loop.begin(), loop.end());
     const size_t n = loop.size();

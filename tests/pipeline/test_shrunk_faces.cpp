@@ -159,4 +159,91 @@ TEST(ShrinkFaces, PiecesAreTheOnesValidatePolygonGives) {
     }
 }
 
+// A triangle is shrunk in closed form (scaled about its incentre), and a
+// piece tilted off the plane normal to its face's outward normal by the
+// clips. Either way the result is what clipping by the three half-planes
+// {x : in_i . (x - p_i) >= margin} (in_i normal to `outward` and to edge i,
+// pointing in) leaves, computed here on its own: random triangles (slivers
+// and obtuse ones among them) in random planes, some tilted by up to 1e-3
+// rad, at margins from 0 to past their inradius.
+TEST(ShrinkFaces, ATriangleIsClippedByItsThreeEdgesMovedInByTheMargin) {
+    auto clip_by_edges = [](const std::vector<Eigen::Vector3d> &tri, const Eigen::Vector3d &outward, double margin) {
+        std::vector<Eigen::Vector3d> poly = tri;
+        for (int i = 0; i < 3; ++i) {
+            const Eigen::Vector3d in = outward.cross(tri[(i + 1) % 3] - tri[i]).normalized();
+            const double b = in.dot(tri[i]) + margin;
+            std::vector<Eigen::Vector3d> next;
+            for (size_t k = 0; k < poly.size(); ++k) {
+                const Eigen::Vector3d &p = poly[k], &q = poly[(k + 1) % poly.size()];
+                const double sp = in.dot(p) - b, sq = in.dot(q) - b;
+                if (sp >= 0) next.push_back(p);
+                if ((sp >= 0) != (sq >= 0)) next.push_back(p + sp / (sp - sq) * (q - p));
+            }
+            poly = next;
+        }
+        return poly;
+    };
+    uint64_t state = 12345;
+    auto uniform = [&state]() {  // [0, 1), a fixed LCG so that the draws are the same everywhere
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) / 9007199254740992.0;
+    };
+    const fcg::geometry::Tolerance tol(1.0);
+    int kept = 0, vanished = 0, tilted = 0;
+    for (int t = 0; t < 2000; ++t) {
+        const Eigen::Vector3d n =
+            Eigen::Vector3d(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5).normalized();
+        const Eigen::Vector3d u = n.unitOrthogonal(), w = n.cross(u);
+        // Corners in the plane; every fourth triangle a sliver (its third
+        // corner near the first edge's line).
+        const double x2 = uniform() * 2 - 0.5, y2 = t % 4 == 0 ? 0.02 * uniform() + 1e-4 : 0.2 + uniform();
+        const double scale = 0.1 + uniform();
+        const Eigen::Vector3d origin = Eigen::Vector3d(uniform(), uniform(), uniform()) - Eigen::Vector3d::Constant(0.5);
+        std::vector<Eigen::Vector3d> tri{origin, origin + scale * u, origin + scale * (x2 * u + y2 * w)};
+        Eigen::Vector3d outward = -n;  // the loop turns clockwise about -n: reverse it
+        std::swap(tri[1], tri[2]);
+        if (t % 3 == 0) {
+            // A piece of a merged face: its plane off the face's by up to 1e-3 rad.
+            outward = (outward + 1e-3 * uniform() * u).normalized();
+            ++tilted;
+        }
+        const double inradius = [&] {
+            const double a = (tri[2] - tri[1]).norm(), b = (tri[0] - tri[2]).norm(), c = (tri[1] - tri[0]).norm();
+            return (tri[1] - tri[0]).cross(tri[2] - tri[0]).norm() / (a + b + c);
+        }();
+        const double margin = inradius * 1.2 * uniform();
+        const auto got = fcg::pipeline::detail::shrink_polygon(tri, outward, margin, tol.eps());
+        const std::vector<Eigen::Vector3d> want = clip_by_edges(tri, outward, margin);
+        double want_area = 0;
+        if (want.size() >= 3) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (size_t k = 0; k < want.size(); ++k) sum += want[k].cross(want[(k + 1) % want.size()]);
+            want_area = 0.5 * sum.dot(outward);
+        }
+        if (want_area <= 1e-9) {
+            // Nothing left, or a sliver below what shrink_polygon keeps (1e6 eps^2).
+            if (want_area <= 1e-13) {
+                EXPECT_FALSE(got) << "triangle " << t;
+            }
+            vanished += !got;
+            continue;
+        }
+        ASSERT_TRUE(got) << "triangle " << t << ": margin " << margin << " of inradius " << inradius;
+        ASSERT_EQ(got->size(), 3u) << "triangle " << t;
+        ASSERT_EQ(want.size(), 3u) << "triangle " << t;
+        // The same corners, up to where the loop starts.
+        int shift = 0;
+        for (int k = 1; k < 3; ++k)
+            if ((want[k] - (*got)[0]).norm() < (want[shift] - (*got)[0]).norm()) shift = k;
+        for (int k = 0; k < 3; ++k)
+            EXPECT_LT(((*got)[k] - want[(k + shift) % 3]).norm(), 1e-12)
+                << "triangle " << t << ", corner " << k << ", margin " << margin << " of inradius " << inradius;
+        ++kept;
+    }
+    // Both outcomes, and tilted pieces, in numbers.
+    EXPECT_GT(kept, 1000);
+    EXPECT_GT(vanished, 100);
+    EXPECT_GT(tilted, 600);
+}
+
 }  // namespace
