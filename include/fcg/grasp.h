@@ -96,7 +96,9 @@ typedef struct fcg_plan_stats {
     uint64_t orientation_ok;      /* sets whose friction cones span R^3 */
     uint64_t position_ok;         /* sets also valid by position (flat-pencil at least) */
     uint64_t concurrent_ok;       /* of those, sets that allow concurrent grasps */
-    uint64_t verification_rejected; /* constructed grasps that failed the wrench-space check */
+    uint64_t verification_rejected; /* constructed grasps that failed the wrench-space check
+                                     * (one per type and set; a type whose contacts could
+                                     * not be built is not counted) */
     double edge_margin;           /* the margin used (absolute length) */
     double torque_scale;          /* largest distance from the centre of mass to a vertex */
     double center_of_mass[3];     /* the one used */
@@ -147,7 +149,11 @@ typedef struct fcg_grasp {
      * directions' hull over its largest value, 1/3, not the paper's 0.5). */
     double q1, q2, q3;
     double epsilon;               /* Ferrari–Canny epsilon (dimensionless: torques / torque_scale) */
-    double regulus_offset;        /* d used for a regulus grasp (length); 0 otherwise */
+    double regulus_offset;        /* d used for a regulus grasp (length); 0 otherwise. Its
+                                   * lines pass d either side of the meeting points of a
+                                   * flat pencil on the set: the flat-pencil grasp's, or
+                                   * those of one nearer the centre of C_D when these
+                                   * leave no room inside the pair regions */
 } fcg_grasp;
 
 FCG_API fcg_status fcg_plan_result_grasp(fcg_grasp *out, const fcg_plan_result *result, size_t index);

@@ -48,6 +48,18 @@ Grasp base(GraspType type, const Candidate &c, const std::array<const polyhedron
     return g;
 }
 
+// The two meeting points of a flat pencil through `at` (a point of C_D):
+// L_n through it along n_I crosses both parts, which share their projection
+// along n_I (so does C_D), and the points are the crossings' mid-points.
+bool pencil_points(const SetGeometry &s, const Eigen::Vector3d &at, Eigen::Vector3d &p1, Eigen::Vector3d &p2) {
+    const auto ia = s.part_a->intersectLine(at, s.n_I);
+    const auto ib = s.part_b->intersectLine(at, s.n_I);
+    if (!ia || !ib) return false;
+    p1 = at + 0.5 * (ia->t0 + ia->t1) * s.n_I;
+    p2 = at + 0.5 * (ib->t0 + ib->t1) * s.n_I;
+    return true;
+}
+
 }  // namespace
 
 std::optional<Grasp> concurrent_grasp(const SetGeometry &s, const Candidate &c,
@@ -64,13 +76,7 @@ std::optional<Grasp> flat_pencil_grasp(const SetGeometry &s, const Candidate &c,
                                        const Geometry &g, Eigen::Vector3d &p1, Eigen::Vector3d &p2) {
     if (s.pairing < 0 || !s.CD || !s.part_a || !s.part_b) return std::nullopt;
     const auto pi = construction_point(*s.CD, g.com);
-    if (!pi) return std::nullopt;
-    // L_n through P_I along n_I crosses both parts (they share their projection along n_I).
-    const auto ia = s.part_a->intersectLine(*pi, s.n_I);
-    const auto ib = s.part_b->intersectLine(*pi, s.n_I);
-    if (!ia || !ib) return std::nullopt;
-    p1 = *pi + 0.5 * (ia->t0 + ia->t1) * s.n_I;
-    p2 = *pi + 0.5 * (ib->t0 + ib->t1) * s.n_I;
+    if (!pi || !pencil_points(s, *pi, p1, p2)) return std::nullopt;
     const auto &q = kPairings[s.pairing];
     std::array<Eigen::Vector3d, 4> through;
     through[q[0]] = through[q[1]] = p1;
@@ -88,6 +94,25 @@ double regulus_room(const SetGeometry &s, const Candidate &c, const Eigen::Vecto
     if (!s1 || !s2) return 0.0;
     const double dm = std::min({s1->t1, -s1->t0, s2->t1, -s2->t0});
     return std::max(dm, 0.0);
+}
+
+double regulus_base(const SetGeometry &s, const Candidate &c, const Geometry &g, double min_room,
+                    Eigen::Vector3d &p1, Eigen::Vector3d &p2) {
+    const double room = regulus_room(s, c, p1, p2);
+    if (room > min_room || !s.CD) return room;
+    const auto pi = construction_point(*s.CD, g.com);
+    if (!pi) return room;
+    const Eigen::Vector3d centre = s.CD->centroid();
+    for (double k : {0.25, 0.5, 1.0}) {
+        Eigen::Vector3d q1, q2;
+        if (!pencil_points(s, *pi + k * (centre - *pi), q1, q2)) continue;
+        const double r = regulus_room(s, c, q1, q2);
+        if (r > min_room) {
+            p1 = q1, p2 = q2;
+            return r;
+        }
+    }
+    return room;
 }
 
 Grasp regulus_grasp(const Candidate &c, const std::array<const polyhedron::Face *, 4> &faces,

@@ -267,6 +267,17 @@ std::optional<Grasp> concurrent_grasp(const SetGeometry &s, const Candidate &c,
 std::optional<Grasp> flat_pencil_grasp(const SetGeometry &s, const Candidate &c,
                                        const std::array<const polyhedron::Face *, 4> &faces,
                                        const Geometry &g, Eigen::Vector3d &p1, Eigen::Vector3d &p2);
+// Where a regulus offsets its lines from: the flat-pencil points p1, p2
+// (flat_pencil_grasp's), unless regulus_room leaves at most min_room there.
+// P_I lies next to C_D's boundary when c_m is outside C_D, and where that
+// boundary is a side of a pair region along its force plane's normal (thin
+// regions of small faces), no offset fits; then the meeting points of the
+// flat pencils through the points a quarter and half of the way from P_I
+// to C_D's centroid, and through the centroid, are tried in turn, and the
+// first with more room replaces p1, p2. Returns the room at the points left
+// in p1, p2.
+double regulus_base(const SetGeometry &s, const Candidate &c, const Geometry &g, double min_room,
+                    Eigen::Vector3d &p1, Eigen::Vector3d &p2);
 // Regulus with offset d (<= d_m).
 Grasp regulus_grasp(const Candidate &c, const std::array<const polyhedron::Face *, 4> &faces,
                     const Eigen::Vector3d &p1, const Eigen::Vector3d &p2, double d);

@@ -614,8 +614,9 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             if (gr && want_f) add_task(*gr, kFlatPencilTask, -1);
             if (gr && want_r) {
                 t0 = Clock::now();
-                double d = 0.5 * detail::regulus_room(sg, cand, p1, p2);
-                for (int h = 0; h < kRegulusHalvings && d > 1e-6 * object.length_scale; ++h, d *= 0.5)
+                const double min_d = 1e-6 * object.length_scale;
+                double d = 0.5 * detail::regulus_base(sg, cand, g, 2 * min_d, p1, p2);
+                for (int h = 0; h < kRegulusHalvings && d > min_d; ++h, d *= 0.5)
                     add_task(detail::regulus_grasp(cand, faces, p1, p2, d), kRegulusTask, 0);
                 t_cont += since(t0);
             }
@@ -623,18 +624,19 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         detail::verify_batch(tasks, threads, [&](Grasp &gr) {
             return detail::verify_grasp(gr, object, shrunk, cand.slots, opt, tol);
         });
-        std::array<bool, 3> kept{};
+        std::array<bool, 3> kept{}, built{};
         for (const detail::VerifyTask &t : tasks) {
             t_ver += t.time_s;  // CPU time, summed as for the search's stages
+            built[t.kind] = true;
             if (t.passed && !kept[t.kind]) {
                 kept[t.kind] = true;
                 result.grasps.push_back(t.grasp);
             }
         }
         const unsigned produced = unsigned(kept[0]) + unsigned(kept[1]) + unsigned(kept[2]);
-        st.verification_rejected += unsigned(want_c && !kept[kConcurrentTask]) +
-                                    unsigned(want_f && !kept[kFlatPencilTask]) +
-                                    unsigned(want_r && !kept[kRegulusTask]);
+        // A type the set allows but whose contacts could not be built (no
+        // room for a regulus offset) was never verified.
+        for (int k = 0; k < 3; ++k) st.verification_rejected += unsigned(built[k] && !kept[k]);
         if (produced) ++sets_done;
         else ++sets_failed;
     }
@@ -680,6 +682,8 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             st.no_grasp_reason = "no face set passed position";
         else if (!any_type_available)
             st.no_grasp_reason = "no valid face set admits the requested grasp types";
+        else if (st.verification_rejected == 0)
+            st.no_grasp_reason = "no grasp could be constructed on the valid face sets taken";
         else
             st.no_grasp_reason = "every constructed grasp failed verification";
         if (!st.complete && st.face_sets_examined > 0 && n >= 4)
