@@ -665,6 +665,15 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         return unsigned(x.type) < unsigned(y.type);
     });
     if (result.grasps.empty()) {
+        // When the margin excluded most faces (the default one on a scan,
+        // whose triangles are small), a margin that leaves nearly all.
+        std::string most_faces;
+        if (st.faces_excluded * 2 > object.faces.size()) {
+            uint64_t kept = 0;
+            if (const auto most = detail::margin_keeping_most_faces(object, tol, kept))
+                most_faces = "at an edge_margin of " + number_text(*most, 6) + ", " + std::to_string(kept) +
+                             " of the " + std::to_string(object.faces.size()) + " faces keep room";
+        }
         if (n < 4) {
             st.no_grasp_reason = "fewer than four faces can hold a finger after the edge margin of " +
                                  number_text(opt.margin, 6) + " (" + std::to_string(st.faces_excluded) + " of " +
@@ -672,6 +681,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             if (const auto fits = detail::largest_margin_for_four_faces(object, tol))
                 st.no_grasp_reason +=
                     "; an edge_margin of at most " + number_text(*fits, 6) + " leaves four faces room for a finger";
+            if (!most_faces.empty()) st.no_grasp_reason += "; " + most_faces;
         }
         else if (st.face_sets_examined == 0 && !st.complete)
             st.no_grasp_reason = "the search stopped before it examined a face set: the time budget went on "
@@ -689,6 +699,10 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         if (!st.complete && st.face_sets_examined > 0 && n >= 4)
             st.no_grasp_reason += " (the search stopped after " + std::to_string(st.face_sets_examined) + " of " +
                                   std::to_string(st.face_sets_total) + " face sets)";
+        if (n >= 4 && !most_faces.empty())
+            st.no_grasp_reason += "; the edge margin of " + number_text(opt.margin, 6) + " excluded " +
+                                  std::to_string(st.faces_excluded) + " of the " +
+                                  std::to_string(object.faces.size()) + " faces, and " + most_faces;
     }
     st.time_total_s = since(t_start);
     if (run_again && !(options.time_budget_s > 0 && st.time_total_s >= options.time_budget_s)) {

@@ -3,6 +3,7 @@
 // away from every edge of the piece. Pieces that vanish are dropped.
 #include <algorithm>
 #include <charconv>
+#include <functional>
 #include <cmath>
 #include <iterator>
 #include <string>
@@ -208,6 +209,39 @@ std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron
     for (const auto &kept : best)
         if (!face_kept(object.faces[kept.second], shown, tol)) return std::nullopt;
     return shown;
+}
+
+std::optional<double> margin_keeping_most_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol,
+                                                uint64_t &kept) {
+    // Per face, the largest of its pieces' 2A / P: a triangle's inradius,
+    // above which nothing of it is left, and a bound on any other piece's.
+    // The bound of the face at rank nine tenths is where that many faces
+    // may still keep room; it is lowered by a fifth at a time until they
+    // do (once or twice on a scan, whose faces are nearly all triangles).
+    const size_t n = object.faces.size();
+    if (n < 8) return std::nullopt;
+    const size_t need = (9 * n + 9) / 10;
+    std::vector<double> bound(n, 0.0);
+    for (size_t f = 0; f < n; ++f) {
+        const auto &face = object.faces[f];
+        for (const auto &piece : face.pieces) {
+            double perimeter = 0;
+            for (size_t i = 0; i < piece.size(); ++i) perimeter += (piece[(i + 1) % piece.size()] - piece[i]).norm();
+            if (perimeter > 0) bound[f] = std::max(bound[f], 2.0 * std::abs(loop_area(piece, -face.normal)) / perimeter);
+        }
+    }
+    std::nth_element(bound.begin(), bound.begin() + (need - 1), bound.end(), std::greater<double>());
+    double margin = bound[need - 1] * (1 - 1e-5);
+    for (int step = 0; step < 40 && margin > 1e3 * tol.eps(); ++step, margin *= 0.8) {
+        // The value as it will be shown (6 digits, rounded down), checked.
+        const std::string text = number_text(margin, 6);
+        double shown = 0;
+        if (std::from_chars(text.data(), text.data() + text.size(), shown).ec != std::errc()) return std::nullopt;
+        kept = 0;
+        for (const auto &face : object.faces) kept += face_kept(face, shown, tol);
+        if (kept >= need) return shown;
+    }
+    return std::nullopt;
 }
 
 bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,

@@ -106,6 +106,80 @@ TEST(PlanOptions, TooSmallFacesGetAWorkableMargin) {
     EXPECT_TRUE(too_big.grasps.empty());
 }
 
+// The margin of a reason's "at an edge_margin of Z, K of the N faces keep
+// room", with K and N; false when the reason has none.
+bool most_faces_hint(const std::string &why, double &margin, uint64_t &kept, uint64_t &faces) {
+    const std::string key = "at an edge_margin of ";
+    const size_t at = why.find(key);
+    if (at == std::string::npos) return false;
+    char tail[32] = {};
+    unsigned long long k = 0, n = 0;
+    if (std::sscanf(why.c_str() + at + key.size(), "%lf, %llu of the %llu faces keep room%1s", &margin, &k, &n, tail) < 3)
+        return false;
+    kept = k, faces = n;
+    return true;
+}
+
+// A scan's triangles are smaller than the default margin (2% of its size):
+// it excludes them all, and the four faces the largest workable margin
+// leaves seldom hold a grasp. The reason also names a margin that keeps
+// nine tenths of them room, and that margin does. (Room, not a grasp: on
+// 60 scan-like meshes a search of 2 s found one at such a margin on 57.)
+TEST(PlanOptions, AScanTheDefaultMarginEmptiesGetsAMarginThatKeepsMostFaces) {
+    for (uint32_t seed : {1u, 2u}) {
+        const auto scan = test::to_polyhedron(shapes::scanned_box(10, 0.01, seed));
+        const uint64_t faces = scan.faces.size();
+        auto o = test::opts(0.25);
+        o.max_face_sets = 64;
+        const auto r = pipeline::plan_grasps(scan, o);
+        ASSERT_TRUE(r.grasps.empty());
+        ASSERT_GT(r.stats.faces_excluded, faces - 4);
+        double margin = 0;
+        uint64_t kept = 0, of = 0;
+        ASSERT_TRUE(most_faces_hint(r.stats.no_grasp_reason, margin, kept, of)) << r.stats.no_grasp_reason;
+        EXPECT_EQ(of, faces);
+        EXPECT_GE(10 * kept, 9 * faces);
+        EXPECT_LT(margin, r.stats.edge_margin);
+        o.edge_margin = margin;
+        const auto at = pipeline::plan_grasps(scan, o);
+        EXPECT_EQ(at.stats.faces_excluded, faces - kept) << "the hint's count is not the planner's";
+        // A little more excludes more: the hint is within a fifth of the
+        // largest margin that keeps nine tenths.
+        o.edge_margin = 1.25 * margin;
+        EXPECT_GT(10 * pipeline::plan_grasps(scan, o).stats.faces_excluded, faces);
+    }
+}
+
+// With four faces or more left but most excluded, the reason says so after
+// why no grasp came, and names the margin that keeps most of them.
+TEST(PlanOptions, AMarginThatExcludesMostFacesIsNamedAfterTheReason) {
+    const auto sphere = test::to_polyhedron(shapes::uv_sphere(25, 40));  // 1,000 faces
+    const uint64_t faces = sphere.faces.size();
+    auto o = test::opts(0.0);  // frictionless: never a grasp
+    o.max_face_sets = 100;
+    o.edge_margin = 0.06;
+    const auto r = pipeline::plan_grasps(sphere, o);
+    ASSERT_TRUE(r.grasps.empty());
+    ASSERT_GT(2 * r.stats.faces_excluded, faces);
+    ASSERT_LE(r.stats.faces_excluded, faces - 4);
+    const std::string &why = r.stats.no_grasp_reason;
+    const std::string excluded = "; the edge margin of 0.06 excluded " + std::to_string(r.stats.faces_excluded) +
+                                 " of the " + std::to_string(faces) + " faces, and ";
+    EXPECT_NE(why.find(excluded), std::string::npos) << why;
+    double margin = 0;
+    uint64_t kept = 0, of = 0;
+    ASSERT_TRUE(most_faces_hint(why, margin, kept, of)) << why;
+    EXPECT_EQ(of, faces);
+    EXPECT_GE(10 * kept, 9 * faces);
+    o.edge_margin = margin;
+    EXPECT_EQ(pipeline::plan_grasps(sphere, o).stats.faces_excluded, faces - kept);
+    // Fewer than half excluded: no such hint.
+    o.edge_margin = 0.001;
+    const auto few = pipeline::plan_grasps(sphere, o);
+    ASSERT_LT(2 * few.stats.faces_excluded, faces);
+    EXPECT_EQ(few.stats.no_grasp_reason.find("at an edge_margin of"), std::string::npos) << few.stats.no_grasp_reason;
+}
+
 TEST(PlanOptions, CubeMarginSuggestionIsHalfTheEdge) {
     // Huge margin on the unit cube: every face excluded; 0.5 (half the edge) is the bound.
     const auto cube = test::to_polyhedron(shapes::cube(1.0));
