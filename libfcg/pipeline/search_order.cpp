@@ -12,7 +12,11 @@
 //   then those whose polygon comes within r h of that foot, h being c_m's
 //   height over the plane, for r = 1/32, 1/16, 1/8, 1/4, 1/2 in turn
 //   (a line through c_m tilted from the normal by atan r meets them);
-//   last, the others and the faces with c_m on their outer side.
+//   last, the others and the faces with c_m on their outer side, unless
+//   a piece holds the foot (a torus's inner wall about c_m in the hole:
+//   their lines of action through c_m serve a concurrent grasp as well;
+//   putting them last, 4 of the 5 scanned tori it changed, among 100
+//   scan-like meshes, came to their first grasp later).
 // The first tiers are taken together, in one spread order, until the
 // normals of their first dozen faces span R^3 (a cone's side faces that
 // face c_m all point downwards: no four of them pass orientation).
@@ -123,7 +127,7 @@ constexpr size_t kSpanProbe = 12;
 }  // namespace
 
 SearchOrder::SearchOrder(const std::vector<Eigen::Vector3d> &normals, const std::vector<unsigned char> &tier,
-                         const std::vector<double> &area)
+                         const std::vector<double> &area, std::unique_ptr<SpreadOrder> group0)
     : size_(normals.size()) {
     unsigned char top = 0;
     for (unsigned char t : tier) top = std::max(top, t);
@@ -131,6 +135,11 @@ SearchOrder::SearchOrder(const std::vector<Eigen::Vector3d> &normals, const std:
     for (uint32_t i = 0; i < size_; ++i) group_[tier[i]].push_back(i);
     start_.push_back(0);
     for (const std::vector<uint32_t> &members : group_) {
+        if (group0 && order_.empty() && group0->size() == members.size()) {
+            order_.push_back(std::move(group0));
+            start_.push_back(start_.back() + members.size());
+            continue;
+        }
         std::vector<Eigen::Vector3d> n;
         n.reserve(members.size());
         size_t first = 0;
@@ -167,7 +176,10 @@ std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, 
     // The first tiers are taken together, in one spread order, until their
     // first faces' normals span R^3: the faces of a cone's side that face
     // its centre of mass all point downwards, and every set of them failed
-    // orientation (C(70, 4) sets of a 4,700-face cone).
+    // orientation (C(70, 4) sets of a 4,700-face cone). The spread order
+    // of the tiers taken together is group 0's (the same faces, in
+    // ascending index, from the same largest face): SearchOrder keeps it.
+    std::unique_ptr<SpreadOrder> group0;
     for (unsigned char t = 0; t < top; ++t) {
         std::vector<Eigen::Vector3d> members;
         std::vector<double> member_area;
@@ -176,15 +188,16 @@ std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, 
         if (members.empty()) continue;
         const size_t first = static_cast<size_t>(std::max_element(member_area.begin(), member_area.end()) -
                                                  member_area.begin());
-        const SpreadOrder spread(members, first);
+        auto spread = std::make_unique<SpreadOrder>(members, first);
         std::vector<Eigen::Vector3d> probe;
-        for (size_t p = 0; p < std::min(members.size(), kSpanProbe); ++p) probe.push_back(members[spread[p]]);
+        for (size_t p = 0; p < std::min(members.size(), kSpanProbe); ++p) probe.push_back(members[(*spread)[p]]);
         if (spans(probe)) {
             for (unsigned char &x : tier) x = x <= t ? 0 : x;
+            group0 = std::move(spread);
             break;
         }
     }
-    return std::make_unique<SearchOrder>(normals, tier, area);
+    return std::make_unique<SearchOrder>(normals, tier, area, std::move(group0));
 }
 
 }  // namespace fcg::pipeline::detail

@@ -18,9 +18,11 @@ public:
     // normals: unit, one per face; tier: each face's group (0 first; the
     // groups follow in increasing tier, an empty one taking no place);
     // area: what picks each group's first face (the largest, ties to the
-    // lower index).
+    // lower index). group0, when given: the SpreadOrder of group 0 as this
+    // constructor would make it (over its faces in ascending index, from
+    // the largest), made already by whoever chose the tiers.
     SearchOrder(const std::vector<Eigen::Vector3d> &normals, const std::vector<unsigned char> &tier,
-                const std::vector<double> &area);
+                const std::vector<double> &area, std::unique_ptr<SpreadOrder> group0 = nullptr);
     SearchOrder(const SearchOrder &) = delete;
     SearchOrder &operator=(const SearchOrder &) = delete;
 
