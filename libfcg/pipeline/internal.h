@@ -180,8 +180,11 @@ void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max
 // farthest-point order of its normals from its largest shrunk face (area:
 // each one's, as summed from its pieces), computed as far as it is read
 // (search_order.h).
+// The faces' tiers are found on up to `threads` threads; the same order
+// for any count.
 std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const std::vector<double> &area, const Eigen::Vector3d &com, double eps);
+                                          const std::vector<double> &area, const Eigen::Vector3d &com, double eps,
+                                          unsigned threads = 1);
 
 // ---- spread_order.cpp
 // The whole farthest-point order of unit vectors from `first` by 1 - cos,

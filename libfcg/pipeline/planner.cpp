@@ -357,7 +357,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // Computed as far as the search reads it (a capped search reads a few
     // faces): the faces facing c_m first (search_order.cpp).
     const std::unique_ptr<detail::SearchOrder> order_of =
-        detail::search_order(object, shrunk, face_area, opt.com, tol.eps());
+        detail::search_order(object, shrunk, face_area, opt.com, tol.eps(), threads);
     const detail::SearchOrder &face_order = *order_of;
     // Also computed as the search reads them: the faces' axes and how far
     // their normals may be off by the mesh's rounding.

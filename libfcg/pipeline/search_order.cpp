@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "pipeline/internal.h"
@@ -44,46 +45,36 @@ namespace {
 
 // The tiers' bounds on (distance from c_m's foot to the face) / (c_m's height).
 constexpr double kTierRatio[] = {1.0 / 32, 1.0 / 16, 1.0 / 8, 1.0 / 4, 1.0 / 2};
+// The last tier: past every bound.
+constexpr unsigned char kLastTier = std::size(kTierRatio) + 1;
+// Faces per worker below which more threads do not pay (as shrink_faces').
+constexpr size_t kFacesPerWorker = 2048;
 
-// Whether the foot of c on the face's plane lies in one of its convex
-// pieces, to within eps of an edge (so that the faces of a symmetric
-// tessellation meeting at the foot are judged alike).
-bool faces_point(const polyhedron::Face &f, const Eigen::Vector3d &c, double eps) {
-    const Eigen::Vector3d foot = c - (f.normal.dot(c) - f.offset) * f.normal;
-    for (const polyhedron::Polygon3 &q : f.pieces) {
-        bool in = true;
-        for (size_t k = 0, m = q.size(); k < m && in; ++k) {
-            const Eigen::Vector3d e = q[(k + 1) % m] - q[k];
-            // Pieces run counter-clockwise seen from outside (normal inward):
-            // the foot is inside every edge when (e x (foot - q_k)) . n <= 0.
-            in = e.cross(foot - q[k]).dot(f.normal) <= eps * e.norm();
-        }
-        if (in) return true;
-    }
-    return false;
-}
-
-// The distance from c's foot on the face's plane to the nearest of its
-// pieces (their outlines: the foot is outside them all), over c's height
-// above the plane on its inner side; infinity when c is not above it.
-double off_foot_ratio(const polyhedron::Face &f, const Eigen::Vector3d &c) {
+// The face's tier about c (the comment above), in one pass over its
+// pieces' edges: c's foot on the plane lies in a piece when it is inside
+// every edge of it to within eps (so that the faces of a symmetric
+// tessellation meeting at the foot are judged alike), and otherwise its
+// distance to the nearest piece outline over c's height (on the inner side)
+// picks the tier.
+unsigned char tier_of(const polyhedron::Face &f, const Eigen::Vector3d &c, double eps) {
     const double h = f.normal.dot(c) - f.offset;  // the normal points inward
-    if (!(h > 0)) return std::numeric_limits<double>::infinity();
     const Eigen::Vector3d foot = c - h * f.normal;
     double d2 = std::numeric_limits<double>::infinity();
-    for (const polyhedron::Polygon3 &q : f.pieces)
+    for (const polyhedron::Polygon3 &q : f.pieces) {
+        bool in = true;
         for (size_t k = 0, m = q.size(); k < m; ++k) {
-            const Eigen::Vector3d e = q[(k + 1) % m] - q[k];
+            const Eigen::Vector3d e = q[(k + 1) % m] - q[k], to_foot = foot - q[k];
+            // Pieces run counter-clockwise seen from outside (normal inward):
+            // the foot is inside an edge when (e x (foot - q_k)) . n <= 0.
+            in = in && e.cross(to_foot).dot(f.normal) <= eps * e.norm();
             const double len2 = e.squaredNorm();
-            const double t = len2 > 0 ? std::clamp(e.dot(foot - q[k]) / len2, 0.0, 1.0) : 0.0;
+            const double t = len2 > 0 ? std::clamp(e.dot(to_foot) / len2, 0.0, 1.0) : 0.0;
             d2 = std::min(d2, (q[k] + t * e - foot).squaredNorm());
         }
-    return std::sqrt(d2) / h;
-}
-
-unsigned char tier_of(const polyhedron::Face &f, const Eigen::Vector3d &c, double eps) {
-    if (faces_point(f, c, eps)) return 0;
-    const double r = off_foot_ratio(f, c);
+        if (in) return 0;
+    }
+    if (!(h > 0)) return kLastTier;  // c on the outer side
+    const double r = std::sqrt(d2) / h;
     unsigned char t = 1;
     for (double bound : kTierRatio) {
         if (r <= bound) return t;
@@ -162,17 +153,23 @@ const std::vector<uint32_t> &SearchOrder::all() const {
 }
 
 std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
-                                          const std::vector<double> &area, const Eigen::Vector3d &com, double eps) {
+                                          const std::vector<double> &area, const Eigen::Vector3d &com, double eps,
+                                          unsigned threads) {
     const size_t n = shrunk.size();
     std::vector<Eigen::Vector3d> normals(n);
     std::vector<unsigned char> tier(n);
+    // Each face's tier on its own: worker w takes [n w / workers, n (w + 1) / workers).
+    const unsigned workers =
+        static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
+    run_workers(workers, [&](unsigned w) {
+        for (size_t i = n * w / workers; i < n * (w + 1) / workers; ++i) {
+            const polyhedron::Face &f = object.faces[shrunk[i].face];
+            normals[i] = f.normal;
+            tier[i] = tier_of(f, com, eps);
+        }
+    });
     unsigned char top = 0;
-    for (size_t i = 0; i < n; ++i) {
-        const polyhedron::Face &f = object.faces[shrunk[i].face];
-        normals[i] = f.normal;
-        tier[i] = tier_of(f, com, eps);
-        top = std::max(top, tier[i]);
-    }
+    for (unsigned char t : tier) top = std::max(top, t);
     // The first tiers are taken together, in one spread order, until their
     // first faces' normals span R^3: the faces of a cone's side that face
     // its centre of mass all point downwards, and every set of them failed

@@ -180,6 +180,29 @@ TEST(SearchOrder, AScannedConesFirstTiersAreTakenTogetherUntilTheySpan) {
             }
 }
 
+// The faces' tiers are found on the planner's threads: any count gives
+// the order one thread gives, on a scan of 19,200 triangles (up to nine
+// workers) and a UV sphere of 10,800 faces.
+TEST(SearchOrder, AnyThreadCountGivesTheSameOrder) {
+    for (const auto &mesh : {fcg::shapes::scanned_box(40, 0.01, 3), fcg::shapes::uv_sphere(90, 120)}) {
+        const auto object = fcg::test::to_polyhedron(mesh);
+        const fcg::geometry::Tolerance tol(object.length_scale);
+        uint64_t excluded = 0;
+        const auto shrunk = fcg::pipeline::detail::shrink_faces(object, 0.001, tol, excluded);
+        ASSERT_GT(shrunk.size(), 10000u);
+        std::vector<double> area(shrunk.size(), 0.0);
+        for (size_t i = 0; i < shrunk.size(); ++i)
+            for (double a : shrunk[i].areas) area[i] += a;
+        const auto one = fcg::pipeline::detail::search_order(object, shrunk, area, object.center_of_mass, tol.eps(), 1);
+        for (unsigned threads : {2u, 3u, 16u}) {
+            const auto many =
+                fcg::pipeline::detail::search_order(object, shrunk, area, object.center_of_mass, tol.eps(), threads);
+            EXPECT_EQ(many->facing(), one->facing()) << threads << " threads";
+            EXPECT_EQ(many->all(), one->all()) << threads << " threads";
+        }
+    }
+}
+
 TEST(SearchOrder, AScannedBoxsFacesComeInTiersOfHowNearlyTheyFaceTheCentre) {
     for (uint32_t seed : {1u, 5u}) {
         const auto object = fcg::test::to_polyhedron(fcg::shapes::scanned_box(10, 0.01, seed));
