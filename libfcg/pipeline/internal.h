@@ -71,7 +71,8 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
 // when all but three faces are excluded.
 std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron &object,
                                                     const geometry::Tolerance &tol);
-// An edge margin (6 digits, rounded down) at which at least nine tenths
+// An edge margin (6 significant digits, the value shown being the one
+// checked) at which at least nine tenths
 // of the object's faces keep room for a finger, checked at that value, and
 // how many do (`kept`): what the planner suggests when the margin excluded
 // most faces (a scan's small triangles; with half of them kept, 8 of 60
@@ -80,6 +81,19 @@ std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron
 // fewer than 8 faces or when none is found.
 std::optional<double> margin_keeping_most_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol,
                                                 uint64_t &kept);
+// A triangle's inward offset by `margin` (>= 0) in closed form: every edge
+// moved in by the margin gives the copy of the triangle scaled about its
+// incentre by (r - margin) / r (r: the inradius), nothing when margin >= r.
+// Applies only when no corner comes within 4 eps of another (none would
+// merge) and the triangle's plane is the one normal to `outward` (unit) to
+// 1e-12 (1 - cos): shrink_polygon's clips have half-planes normal to
+// `outward`, so a tilted piece of a merged face is offset by slightly more
+// than the margin in its own plane, which the homothety would not
+// reproduce. False when it does not apply (shrink_polygon then clips);
+// otherwise `result` (nullopt when nothing of area, 1e6 eps^2, is left) and
+// its `area` (loop_area of the points as rounded).
+bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward, double margin,
+                     double eps, std::optional<std::vector<Eigen::Vector3d>> &result, double &area);
 // One convex polygon (CCW about outward) shrunk by `margin` in its plane;
 // nullopt when nothing of area is left. Its points come merged within eps
 // exactly as geometry::validatePolygon merges them (each more than eps from

@@ -666,7 +666,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     });
     if (result.grasps.empty()) {
         // When the margin excluded most faces (the default one on a scan,
-        // whose triangles are small), a margin that leaves nearly all.
+        // whose triangles are small), a margin that leaves nine tenths.
         std::string most_faces;
         if (st.faces_excluded * 2 > object.faces.size()) {
             uint64_t kept = 0;

@@ -59,17 +59,11 @@ struct ShrinkScratch {
     std::vector<Eigen::Vector3d> poly, next;
 };
 
-// A triangle's inward offset by `margin` in closed form: every edge moved in
-// by the margin gives the copy of the triangle scaled about its incentre I
-// by (r - margin) / r (r: the inradius), nothing when margin >= r. What the
-// three clips below compute, without them: a scan is nearly all triangles,
-// and the clips were a third of the time to its first grasp. Applies only
-// when no corner comes within 4 eps of another (none would merge) and the
-// triangle's plane is the one normal to `outward` to 1e-12 (1 - cos; the
-// clips' half-planes are normal to `outward`, so a tilted piece of a merged
-// face is offset by slightly more than the margin in its own plane, which
-// the homothety would not reproduce); false otherwise (the clips decide).
-// `result` nullopt: nothing of area is left.
+}  // namespace
+
+// shrink_triangle (internal.h): what the three clips of shrink_polygon
+// compute, without them (a scan is nearly all triangles, and the clips were
+// a third of the time to its first grasp).
 bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward, double margin,
                      double eps, std::optional<std::vector<Eigen::Vector3d>> &result, double &area) {
     const Eigen::Vector3d &p0 = loop[0], &p1 = loop[1], &p2 = loop[2];
@@ -77,8 +71,9 @@ bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vect
     const double perimeter = a + b + c;
     const Eigen::Vector3d twice = (p1 - p0).cross(p2 - p0);  // twice the area, along the triangle's normal
     const double whole = 0.5 * twice.dot(outward);
-    if (!(whole > 0) || std::min({a, b, c}) <= 4 * eps || 2 * whole < (1 - 1e-12) * twice.norm()) return false;
-    const double r = 2 * whole / perimeter, scale = (r - margin) / r;
+    if (!(margin >= 0) || !(whole > 0) || std::min({a, b, c}) <= 4 * eps || 2 * whole < (1 - 1e-12) * twice.norm())
+        return false;
+    const double r = twice.norm() / perimeter, scale = (r - margin) / r;
     if (!(scale > 0)) {
         result.reset();
         return true;
@@ -95,6 +90,8 @@ bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vect
     return true;
 }
 
+namespace {
+
 // shrink_polygon, with the loops it works in given, and the area of what is
 // left (loop_area, computed anyway for the test below) into `area`.
 std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eigen::Vector3d> &loop,
@@ -102,7 +99,7 @@ std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eig
                                                            double eps, ShrinkScratch &scratch, double &area) {
     if (loop.size() == 3) {
         std::optional<std::vector<Eigen::Vector3d>> tri;
-        if (shrink_triangle(loop, outward, margin, eps, tri, area)) return tri;
+        if (detail::shrink_triangle(loop, outward, margin, eps, tri, area)) return tri;
     }
     std::vector<Eigen::Vector3d> &poly = scratch.poly, &next = scratch.next;
     poly.assign(loop.begin(), loop.end());
@@ -155,35 +152,49 @@ std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d
 }
 
 // Whether some piece of the face keeps room for a finger at this margin.
-bool face_kept(const polyhedron::Face &face, double margin, const geometry::Tolerance &tol) {
-    ShrinkScratch scratch;
+bool face_kept(const polyhedron::Face &face, double margin, const geometry::Tolerance &tol, ShrinkScratch &scratch) {
     double area = 0;
     for (const auto &piece : face.pieces)
         if (shrunk_piece(piece, -face.normal, margin, tol, scratch, area)) return true;
     return false;
+}
+bool face_kept(const polyhedron::Face &face, double margin, const geometry::Tolerance &tol) {
+    ShrinkScratch scratch;
+    return face_kept(face, margin, tol, scratch);
+}
+
+// The largest 2A / P of the face's pieces: a convex piece of area A and
+// perimeter P has inradius at most that (a triangle's is exactly that), and
+// shrinking by more than the inradius leaves nothing.
+double room_bound(const polyhedron::Face &face) {
+    double b = 0;
+    for (const auto &piece : face.pieces) {
+        double perimeter = 0;
+        for (size_t i = 0; i < piece.size(); ++i) perimeter += (piece[(i + 1) % piece.size()] - piece[i]).norm();
+        if (perimeter > 0) b = std::max(b, 2.0 * std::abs(loop_area(piece, -face.normal)) / perimeter);
+    }
+    return b;
+}
+
+// x as a reason shows it (number_text, 6 significant digits), read back:
+// the value the suggestions check. nullopt if it does not read back.
+std::optional<double> shown_margin(double x) {
+    const std::string text = number_text(x, 6);
+    double shown = 0;
+    if (std::from_chars(text.data(), text.data() + text.size(), shown).ec != std::errc()) return std::nullopt;
+    return shown;
 }
 
 }  // namespace
 
 std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron &object,
                                                     const geometry::Tolerance &tol) {
-    // A convex piece of area A and perimeter P has inradius at most 2A / P,
-    // and shrinking by more than the inradius leaves nothing: faces are
-    // bisected in decreasing order of that bound, until the bound of the
-    // next one cannot beat the fourth-largest margin found; once four are
-    // known, a face that has no room at the fourth-largest is passed over
-    // and the others are bisected from there.
+    // Faces are bisected in decreasing order of room_bound, until the bound
+    // of the next one cannot beat the fourth-largest margin found; once
+    // four are known, a face that has no room at the fourth-largest is
+    // passed over and the others are bisected from there.
     std::vector<std::pair<double, uint32_t>> bound;
-    for (uint32_t f = 0; f < object.faces.size(); ++f) {
-        const auto &face = object.faces[f];
-        double b = 0;
-        for (const auto &piece : face.pieces) {
-            double perimeter = 0;
-            for (size_t i = 0; i < piece.size(); ++i) perimeter += (piece[(i + 1) % piece.size()] - piece[i]).norm();
-            if (perimeter > 0) b = std::max(b, 2.0 * std::abs(loop_area(piece, -face.normal)) / perimeter);
-        }
-        bound.emplace_back(b, f);
-    }
+    for (uint32_t f = 0; f < object.faces.size(); ++f) bound.emplace_back(room_bound(object.faces[f]), f);
     std::stable_sort(bound.begin(), bound.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
     std::vector<std::pair<double, uint32_t>> best;  // the largest margins found and their faces, at most four
     for (const auto &[b, f] : bound) {
@@ -203,42 +214,38 @@ std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron
     if (best.size() < 4) return std::nullopt;
     // The value as it will be shown (6 digits, rounded down), checked rather
     // than assumed to leave the four faces room.
-    const std::string text = number_text(best[3].first * (1 - 1e-5), 6);
-    double shown = 0;
-    if (std::from_chars(text.data(), text.data() + text.size(), shown).ec != std::errc()) return std::nullopt;
+    const std::optional<double> shown = shown_margin(best[3].first * (1 - 1e-5));
+    if (!shown) return std::nullopt;
     for (const auto &kept : best)
-        if (!face_kept(object.faces[kept.second], shown, tol)) return std::nullopt;
+        if (!face_kept(object.faces[kept.second], *shown, tol)) return std::nullopt;
     return shown;
 }
 
 std::optional<double> margin_keeping_most_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol,
                                                 uint64_t &kept) {
-    // Per face, the largest of its pieces' 2A / P: a triangle's inradius,
-    // above which nothing of it is left, and a bound on any other piece's.
-    // The bound of the face at rank nine tenths is where that many faces
-    // may still keep room; it is lowered by a fifth at a time until they
-    // do (once or twice on a scan, whose faces are nearly all triangles).
+    // The room_bound of the face at rank nine tenths is where that many
+    // faces may still keep room; it is lowered by a fifth at a time until
+    // they do (once or twice on a scan, whose faces are nearly all
+    // triangles, for which the bound is exact). A face whose bound is below
+    // the margin by more than a percent has no room at it and is not shrunk
+    // (the clips work in the plane normal to the face's normal, in which a
+    // piece tilted by up to 0.1 rad, the coarsest coplanar angle, has a
+    // shorter perimeter, by up to 0.5%).
     const size_t n = object.faces.size();
     if (n < 8) return std::nullopt;
     const size_t need = (9 * n + 9) / 10;
-    std::vector<double> bound(n, 0.0);
-    for (size_t f = 0; f < n; ++f) {
-        const auto &face = object.faces[f];
-        for (const auto &piece : face.pieces) {
-            double perimeter = 0;
-            for (size_t i = 0; i < piece.size(); ++i) perimeter += (piece[(i + 1) % piece.size()] - piece[i]).norm();
-            if (perimeter > 0) bound[f] = std::max(bound[f], 2.0 * std::abs(loop_area(piece, -face.normal)) / perimeter);
-        }
-    }
-    std::nth_element(bound.begin(), bound.begin() + (need - 1), bound.end(), std::greater<double>());
-    double margin = bound[need - 1] * (1 - 1e-5);
+    std::vector<double> bound(n);
+    for (size_t f = 0; f < n; ++f) bound[f] = room_bound(object.faces[f]);
+    std::vector<double> ranked = bound;
+    std::nth_element(ranked.begin(), ranked.begin() + (need - 1), ranked.end(), std::greater<double>());
+    ShrinkScratch scratch;
+    double margin = ranked[need - 1] * (1 - 1e-5);
     for (int step = 0; step < 40 && margin > 1e3 * tol.eps(); ++step, margin *= 0.8) {
-        // The value as it will be shown (6 digits, rounded down), checked.
-        const std::string text = number_text(margin, 6);
-        double shown = 0;
-        if (std::from_chars(text.data(), text.data() + text.size(), shown).ec != std::errc()) return std::nullopt;
+        const std::optional<double> shown = shown_margin(margin);
+        if (!shown) return std::nullopt;
         kept = 0;
-        for (const auto &face : object.faces) kept += face_kept(face, shown, tol);
+        for (size_t f = 0; f < n; ++f)
+            kept += 1.01 * bound[f] >= *shown && face_kept(object.faces[f], *shown, tol, scratch);
         if (kept >= need) return shown;
     }
     return std::nullopt;

@@ -112,9 +112,10 @@ bool most_faces_hint(const std::string &why, double &margin, uint64_t &kept, uin
     const std::string key = "at an edge_margin of ";
     const size_t at = why.find(key);
     if (at == std::string::npos) return false;
-    char tail[32] = {};
     unsigned long long k = 0, n = 0;
-    if (std::sscanf(why.c_str() + at + key.size(), "%lf, %llu of the %llu faces keep room%1s", &margin, &k, &n, tail) < 3)
+    int end = -1;  // set only when the whole phrase matched
+    if (std::sscanf(why.c_str() + at + key.size(), "%lf, %llu of the %llu faces keep room%n", &margin, &k, &n, &end) < 3 ||
+        end < 0)
         return false;
     kept = k, faces = n;
     return true;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include "common/error.h"
 #include "geometry/prism.h"
@@ -189,7 +190,7 @@ TEST(ShrinkFaces, ATriangleIsClippedByItsThreeEdgesMovedInByTheMargin) {
         return static_cast<double>(state >> 11) / 9007199254740992.0;
     };
     const fcg::geometry::Tolerance tol(1.0);
-    int kept = 0, vanished = 0, tilted = 0;
+    int kept = 0, vanished = 0, tilted = 0, closed_applied = 0;
     for (int t = 0; t < 2000; ++t) {
         const Eigen::Vector3d n =
             Eigen::Vector3d(uniform() - 0.5, uniform() - 0.5, uniform() - 0.5).normalized();
@@ -211,9 +212,33 @@ TEST(ShrinkFaces, ATriangleIsClippedByItsThreeEdgesMovedInByTheMargin) {
             const double a = (tri[2] - tri[1]).norm(), b = (tri[0] - tri[2]).norm(), c = (tri[1] - tri[0]).norm();
             return (tri[1] - tri[0]).cross(tri[2] - tri[0]).norm() / (a + b + c);
         }();
-        const double margin = inradius * 1.2 * uniform();
+        // Margin 0 on untilted triangles too (the clips may leave a tilted
+        // one a fourth point on an edge, from the sign of rounding noise).
+        const double margin = t % 10 == 1 && t % 3 != 0 ? 0.0 : inradius * 1.2 * uniform();
         const auto got = fcg::pipeline::detail::shrink_polygon(tri, outward, margin, tol.eps());
-        const std::vector<Eigen::Vector3d> want = clip_by_edges(tri, outward, margin);
+        // The closed form is what shrink_polygon used, unless the piece is
+        // tilted or a corner would merge with another.
+        std::optional<std::vector<Eigen::Vector3d>> closed;
+        double closed_area = 0;
+        const bool applies = fcg::pipeline::detail::shrink_triangle(tri, outward, margin, tol.eps(), closed, closed_area);
+        // (1 - cos of its tilt: the closed form needs at most 1e-12; near
+        // that bound either way is right.)
+        const double off = 1 - (tri[1] - tri[0]).cross(tri[2] - tri[0]).normalized().dot(outward);
+        if (off > 2e-12) {
+            EXPECT_FALSE(applies) << "triangle " << t << ": tilted, yet the closed form applied";
+        } else if (off < 5e-13 && (inradius - margin) / inradius * (tri[1] - tri[0]).norm() > 1e-6) {
+            EXPECT_TRUE(applies) << "triangle " << t;
+            closed_applied += applies;
+        }
+        if (applies) {
+            EXPECT_EQ(closed.has_value(), got.has_value()) << "triangle " << t;
+            if (closed && got) {
+                EXPECT_EQ(*closed, *got) << "triangle " << t;
+            }
+        }
+        // (At margin 0 the triangle itself: clipping it by its own edges may
+        // add a point on an edge from the sign of rounding noise.)
+        const std::vector<Eigen::Vector3d> want = margin > 0 ? clip_by_edges(tri, outward, margin) : tri;
         double want_area = 0;
         if (want.size() >= 3) {
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -244,6 +269,7 @@ TEST(ShrinkFaces, ATriangleIsClippedByItsThreeEdgesMovedInByTheMargin) {
     EXPECT_GT(kept, 1000);
     EXPECT_GT(vanished, 100);
     EXPECT_GT(tilted, 600);
+    EXPECT_GT(closed_applied, 900);
 }
 
 }  // namespace
