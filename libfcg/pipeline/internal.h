@@ -71,14 +71,13 @@ std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, doubl
 // when all but three faces are excluded.
 std::optional<double> largest_margin_for_four_faces(const polyhedron::Polyhedron &object,
                                                     const geometry::Tolerance &tol);
-// An edge margin (6 significant digits, the value shown being the one
-// checked) at which at least nine tenths
-// of the object's faces keep room for a finger, checked at that value, and
-// how many do (`kept`): what the planner suggests when the margin excluded
-// most faces (a scan's small triangles; with half of them kept, 8 of 60
-// scan-like meshes still gave no grasp within 2 s, with nine tenths 3).
-// Not the largest such margin, but within a fifth of it; nullopt for
-// fewer than 8 faces or when none is found.
+// An edge margin at which at least nine tenths of the object's faces keep
+// room for a finger, and how many do (`kept`), checked at the value a
+// reason shows (6 significant digits): what the planner suggests when the
+// margin excluded most faces (a scan's small triangles; with half of them
+// kept, 8 of 60 scan-like meshes still gave no grasp within 2 s, with nine
+// tenths 3). Not the largest such margin, but within a fifth of it;
+// nullopt for fewer than 8 faces or when none is found.
 std::optional<double> margin_keeping_most_faces(const polyhedron::Polyhedron &object, const geometry::Tolerance &tol,
                                                 uint64_t &kept);
 // A triangle's inward offset by `margin` (>= 0) in closed form: every edge

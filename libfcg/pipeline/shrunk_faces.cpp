@@ -3,8 +3,8 @@
 // away from every edge of the piece. Pieces that vanish are dropped.
 #include <algorithm>
 #include <charconv>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <string>
 
