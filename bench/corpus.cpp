@@ -65,6 +65,9 @@ std::vector<Item> corpus(bool quick) {
     c.push_back({"scanned-cylinder-1104", fcg::shapes::scanned_cylinder(24, 8, 8, 0.01, 20240609), 0.001});
     c.push_back({"scanned-cylinder-4512", fcg::shapes::scanned_cylinder(48, 16, 16, 0.01, 20240610), 0.001});
     c.push_back({"scanned-cylinder-18240", fcg::shapes::scanned_cylinder(96, 32, 32, 0.01, 20240611), 0.001});
+    // A scan five times larger, as high-resolution scanners give: the setup
+    // (shrinking the faces, the search order) grows with the face count.
+    c.push_back({"scanned-box-97200", fcg::shapes::scanned_box(90, 0.01, 20240612), 0.001});
     return c;
 }
 

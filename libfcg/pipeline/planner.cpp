@@ -664,48 +664,51 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         if (x.quality != y.quality) return x.quality > y.quality;
         return unsigned(x.type) < unsigned(y.type);
     });
-    if (result.grasps.empty()) {
-        // When the margin excluded most faces (the default one on a scan,
-        // whose triangles are small), a margin that leaves nine tenths.
-        std::string most_faces;
-        if (st.faces_excluded * 2 > object.faces.size()) {
-            uint64_t kept = 0;
-            if (const auto most = detail::margin_keeping_most_faces(object, tol, kept))
-                most_faces = "at an edge_margin of " + number_text(*most, 6) + ", " + std::to_string(kept) +
-                             " of the " + std::to_string(object.faces.size()) + " faces keep room";
+    // Why no grasp came, for the result returned only: a search that runs
+    // again explains its own (the margin hint shrinks every face again).
+    auto explain_no_grasp = [&] {
+        if (result.grasps.empty()) {
+            // When the margin excluded most faces (the default one on a scan,
+            // whose triangles are small), a margin that leaves nine tenths.
+            std::string most_faces;
+            if (st.faces_excluded * 2 > object.faces.size()) {
+                uint64_t kept = 0;
+                if (const auto most = detail::margin_keeping_most_faces(object, tol, kept))
+                    most_faces = "at an edge_margin of " + number_text(*most, 6) + ", " + std::to_string(kept) +
+                                 " of the " + std::to_string(object.faces.size()) + " faces keep room";
+            }
+            if (n < 4) {
+                st.no_grasp_reason = "fewer than four faces can hold a finger after the edge margin of " +
+                                     number_text(opt.margin, 6) + " (" + std::to_string(st.faces_excluded) + " of " +
+                                     std::to_string(object.faces.size()) + " faces excluded)";
+                if (const auto fits = detail::largest_margin_for_four_faces(object, tol))
+                    st.no_grasp_reason +=
+                        "; an edge_margin of at most " + number_text(*fits, 6) + " leaves four faces room for a finger";
+                if (!most_faces.empty()) st.no_grasp_reason += "; " + most_faces;
+            }
+            else if (st.face_sets_examined == 0 && !st.complete)
+                st.no_grasp_reason = "the search stopped before it examined a face set: the time budget went on "
+                                     "preparing the faces (or the progress callback stopped it)";
+            else if (st.orientation_ok == 0)
+                st.no_grasp_reason = "no face set passed orientation";
+            else if (st.position_ok == 0)
+                st.no_grasp_reason = "no face set passed position";
+            else if (!any_type_available)
+                st.no_grasp_reason = "no valid face set admits the requested grasp types";
+            else if (st.verification_rejected == 0)
+                st.no_grasp_reason = "no grasp could be constructed on the valid face sets taken";
+            else
+                st.no_grasp_reason = "every constructed grasp failed verification";
+            if (!st.complete && st.face_sets_examined > 0 && n >= 4)
+                st.no_grasp_reason += " (the search stopped after " + std::to_string(st.face_sets_examined) + " of " +
+                                      std::to_string(st.face_sets_total) + " face sets)";
+            if (n >= 4 && !most_faces.empty())
+                st.no_grasp_reason += "; the edge margin of " + number_text(opt.margin, 6) + " excluded " +
+                                      std::to_string(st.faces_excluded) + " of the " +
+                                      std::to_string(object.faces.size()) + " faces, and " + most_faces;
         }
-        if (n < 4) {
-            st.no_grasp_reason = "fewer than four faces can hold a finger after the edge margin of " +
-                                 number_text(opt.margin, 6) + " (" + std::to_string(st.faces_excluded) + " of " +
-                                 std::to_string(object.faces.size()) + " faces excluded)";
-            if (const auto fits = detail::largest_margin_for_four_faces(object, tol))
-                st.no_grasp_reason +=
-                    "; an edge_margin of at most " + number_text(*fits, 6) + " leaves four faces room for a finger";
-            if (!most_faces.empty()) st.no_grasp_reason += "; " + most_faces;
-        }
-        else if (st.face_sets_examined == 0 && !st.complete)
-            st.no_grasp_reason = "the search stopped before it examined a face set: the time budget went on "
-                                 "preparing the faces (or the progress callback stopped it)";
-        else if (st.orientation_ok == 0)
-            st.no_grasp_reason = "no face set passed orientation";
-        else if (st.position_ok == 0)
-            st.no_grasp_reason = "no face set passed position";
-        else if (!any_type_available)
-            st.no_grasp_reason = "no valid face set admits the requested grasp types";
-        else if (st.verification_rejected == 0)
-            st.no_grasp_reason = "no grasp could be constructed on the valid face sets taken";
-        else
-            st.no_grasp_reason = "every constructed grasp failed verification";
-        if (!st.complete && st.face_sets_examined > 0 && n >= 4)
-            st.no_grasp_reason += " (the search stopped after " + std::to_string(st.face_sets_examined) + " of " +
-                                  std::to_string(st.face_sets_total) + " face sets)";
-        if (n >= 4 && !most_faces.empty())
-            st.no_grasp_reason += "; the edge margin of " + number_text(opt.margin, 6) + " excluded " +
-                                  std::to_string(st.faces_excluded) + " of the " +
-                                  std::to_string(object.faces.size()) + " faces, and " + most_faces;
-    }
-    st.time_total_s = since(t_start);
-    if (run_again && !(options.time_budget_s > 0 && st.time_total_s >= options.time_budget_s)) {
+    };
+    if (run_again && !(options.time_budget_s > 0 && since(t_start) >= options.time_budget_s)) {
         // The same options (so the same choices, symmetry included), the
         // same start (so what is left of the time budget); should the budget
         // stop it short of the sets this run examined, this run's grasps stand.
@@ -713,8 +716,9 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         keep_all.candidate_drop_at = 0;
         PlanResult again = plan_moved(object, original, keep_all, t_start);
         if (again.stats.face_sets_examined >= st.face_sets_examined) return again;
-        st.time_total_s = since(t_start);
     }
+    explain_no_grasp();
+    st.time_total_s = since(t_start);
     return result;
 }
 
