@@ -558,6 +558,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     double t_cont = 0, t_ver = 0;
     unsigned sets_done = 0;
     uint64_t sets_failed = 0;  // candidates taken that gave no grasp
+    uint64_t regulus_no_room = 0;  // sets on which a wanted regulus had no room for its offset
     bool any_type_available = false;
     for (const auto &cand : candidates) {
         if (sets_done >= opt.k) break;
@@ -616,6 +617,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                 t0 = Clock::now();
                 const double min_d = 1e-6 * object.length_scale;
                 double d = 0.5 * detail::regulus_base(sg, cand, g, 2 * min_d, p1, p2);
+                if (!(d > min_d)) ++regulus_no_room;
                 for (int h = 0; h < kRegulusHalvings && d > min_d; ++h, d *= 0.5)
                     add_task(detail::regulus_grasp(cand, faces, p1, p2, d), kRegulusTask, 0);
                 t_cont += since(t0);
@@ -679,7 +681,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             }
             if (n < 4) {
                 st.no_grasp_reason = "fewer than four faces can hold a finger after the edge margin of " +
-                                     number_text(opt.margin, 6) + " (" + std::to_string(st.faces_excluded) + " of " +
+                                     number_text(opt.margin) + " (" + std::to_string(st.faces_excluded) + " of " +
                                      std::to_string(object.faces.size()) + " faces excluded)";
                 if (const auto fits = detail::largest_margin_for_four_faces(object, tol))
                     st.no_grasp_reason +=
@@ -695,15 +697,20 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
                 st.no_grasp_reason = "no face set passed position";
             else if (!any_type_available)
                 st.no_grasp_reason = "no valid face set admits the requested grasp types";
-            else if (st.verification_rejected == 0)
+            else if (st.verification_rejected == 0) {
                 st.no_grasp_reason = "no grasp could be constructed on the valid face sets taken";
+                if (regulus_no_room > 0)
+                    st.no_grasp_reason += " (on " + std::to_string(regulus_no_room) +
+                                          " of them the shrunk faces left a regulus no room for its offset; a "
+                                          "smaller edge_margin leaves more)";
+            }
             else
                 st.no_grasp_reason = "every constructed grasp failed verification";
             if (!st.complete && st.face_sets_examined > 0 && n >= 4)
                 st.no_grasp_reason += " (the search stopped after " + std::to_string(st.face_sets_examined) + " of " +
                                       std::to_string(st.face_sets_total) + " face sets)";
             if (n >= 4 && !most_faces.empty())
-                st.no_grasp_reason += "; the edge margin of " + number_text(opt.margin, 6) + " excluded " +
+                st.no_grasp_reason += "; the edge margin of " + number_text(opt.margin) + " excluded " +
                                       std::to_string(st.faces_excluded) + " of the " +
                                       std::to_string(object.faces.size()) + " faces, and " + most_faces;
         }

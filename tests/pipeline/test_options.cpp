@@ -287,3 +287,42 @@ TEST(PlanOptions, CappedSearchMeetsSpreadSetsFirst) {
     ASSERT_FALSE(r.grasps.empty()) << r.stats.no_grasp_reason;
     for (const auto &g : r.grasps) test::expect_valid_grasp(sphere, g, r.stats.edge_margin);
 }
+
+// A regulus needs room beside the flat-pencil points for its offset. On the
+// unit cube at an edge margin of 0.499999 every face keeps a square of side
+// 2e-6, too small for an offset of at least 1e-6 of the object's size: with
+// only the regulus asked for, the valid sets give no grasp to verify, and
+// the reason says the regulus had no room. The same sets give a flat pencil,
+// and a margin ten times smaller leaves a regulus room.
+TEST(PlanOptions, ARegulusWithNoRoomSaysSo) {
+    const auto cube = test::to_polyhedron(shapes::cube(1.0));
+    auto o = test::opts(0.25);
+    o.grasp_types = unsigned(pipeline::GraspType::kRegulus);
+    o.edge_margin = 0.499999;
+    const auto r = pipeline::plan_grasps(cube, o);
+    EXPECT_TRUE(r.grasps.empty());
+    EXPECT_GT(r.stats.position_ok, 0u);
+    EXPECT_EQ(r.stats.verification_rejected, 0u);
+    const std::string head = "no grasp could be constructed on the valid face sets taken (on ";
+    const std::string &why = r.stats.no_grasp_reason;
+    ASSERT_EQ(why.rfind(head, 0), 0u) << why;
+    const unsigned long sets = std::stoul(why.substr(head.size()));
+    EXPECT_GE(sets, 1u);
+    EXPECT_LE(sets, r.stats.position_ok);
+    EXPECT_NE(why.find(" of them the shrunk faces left a regulus no room for its offset; a smaller edge_margin "
+                       "leaves more)"),
+              std::string::npos)
+        << why;
+
+    auto pencil = o;
+    pencil.grasp_types = unsigned(pipeline::GraspType::kFlatPencil);
+    const auto p = pipeline::plan_grasps(cube, pencil);
+    ASSERT_FALSE(p.grasps.empty()) << p.stats.no_grasp_reason;
+    EXPECT_EQ(p.grasps[0].type, pipeline::GraspType::kFlatPencil);
+
+    auto roomier = o;
+    roomier.edge_margin = 0.49999;
+    const auto q = pipeline::plan_grasps(cube, roomier);
+    ASSERT_FALSE(q.grasps.empty()) << q.stats.no_grasp_reason;
+    EXPECT_EQ(q.grasps[0].type, pipeline::GraspType::kRegulus);
+}
