@@ -45,6 +45,7 @@ struct Options {
     bool anytime = false;  // the best epsilon found after 1, 3, 10, ... face sets
     uint64_t anytime_limit = 20000;  // only objects whose complete search is at most this many sets
     bool repeat_given = false;
+    std::vector<std::string> only;  // --only: these corpus objects, in corpus order
 };
 
 uint64_t choose4(uint64_t f) {
@@ -544,7 +545,8 @@ void usage(FILE *f) {
                  "  --no-first         do not measure the time to the first grasp\n"
                  "  --anytime          also run searches capped at 1, 3, 10, 30, ... face sets and compare\n"
                  "                     their grasps' epsilon with the complete search's (no time budget)\n"
-                 "  --anytime-limit N  ... on objects of at most N searchable face sets (default 20000)\n");
+                 "  --anytime-limit N  ... on objects of at most N searchable face sets (default 20000)\n"
+                 "  --only A,B,...     only the corpus objects of these names (an unknown name is an error)\n");
 }
 
 bool parse_args(int argc, char **argv, Options &o) {
@@ -572,6 +574,16 @@ bool parse_args(int argc, char **argv, Options &o) {
             o.anytime_limit = n;
         }
         else if (a == "-h" || a == "--help") { usage(stdout); std::exit(0); }
+        else if (a == "--only") {
+            if (!value(v)) return false;
+            std::string list = v;
+            for (size_t at = 0; at <= list.size();) {
+                const size_t comma = std::min(list.find(',', at), list.size());
+                if (comma == at) { std::fprintf(stderr, "fcg-bench: bad --only %s\n", v); return false; }
+                o.only.push_back(list.substr(at, comma - at));
+                at = comma + 1;
+            }
+        }
         else if (a == "--repeat") {
             if (!value(v)) return false;
             const long n = std::strtol(v, &end, 10);
@@ -614,7 +626,20 @@ bool parse_args(int argc, char **argv, Options &o) {
 int main(int argc, char **argv) {
     Options o;
     if (!parse_args(argc, argv, o)) return 2;
-    const std::vector<Item> items = corpus(o.quick);
+    std::vector<Item> items = corpus(o.quick);
+    if (!o.only.empty()) {
+        for (const std::string &name : o.only)
+            if (std::none_of(items.begin(), items.end(), [&](const Item &it) { return it.name == name; })) {
+                std::fprintf(stderr, "fcg-bench: --only: no object %s in the%s corpus\n", name.c_str(),
+                             o.quick ? " quick" : "");
+                return 2;
+            }
+        items.erase(std::remove_if(items.begin(), items.end(),
+                                   [&](const Item &it) {
+                                       return std::find(o.only.begin(), o.only.end(), it.name) == o.only.end();
+                                   }),
+                    items.end());
+    }
     std::vector<Row> rows;
     bool failed = false;
     for (const Item &it : items) {

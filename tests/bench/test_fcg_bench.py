@@ -78,3 +78,17 @@ def test_complete_search_matches_fcg_tool(bench_doc):
     assert doc["search"]["complete"] and doc["faces"] == 6
     best = max(g["epsilon"] for g in doc["grasps"])
     assert abs(cube["anytime"]["runs"][-1]["best_epsilon"] - best) < 1e-9
+
+
+def test_only_picks_objects_by_name():
+    path = os.environ.get("FCG_BENCH")
+    assert path and os.path.exists(path), "FCG_BENCH must name the fcg-bench binary (run through ctest)"
+    args = [path, "--quick", "--no-first", "--repeat", "1", "--max-face-sets", "5", "--json"]
+    r = subprocess.run(args + ["--only", "octahedron,cube"], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    # Corpus order, not the order given.
+    assert [o["name"] for o in json.loads(r.stdout)["objects"]] == ["cube", "octahedron"]
+    for bad in ("no-such-object", "cube,,octahedron", ""):
+        r = subprocess.run(args + ["--only", bad], capture_output=True, text=True, timeout=120)
+        assert r.returncode == 2, (bad, r.stdout)
+        assert "--only" in r.stderr and r.stdout == "", (bad, r.stderr)
