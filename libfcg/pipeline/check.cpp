@@ -22,7 +22,7 @@ std::array<int, 4> ascending_face_order(const std::array<uint32_t, 4> &faces) {
 }
 
 bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
-                  const std::vector<ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
+                  const ShrunkFaces &shrunk, const std::array<uint32_t, 4> &slots,
                   const Resolved &opt, const geometry::Tolerance &tol) {
     grasp.force_closure = false;
     std::set<uint32_t> distinct(grasp.faces.begin(), grasp.faces.end());

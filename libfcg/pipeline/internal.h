@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <vector>
 
@@ -60,11 +61,41 @@ struct ShrunkFace {
     Eigen::Vector3d centroid{0, 0, 0};  // of the pieces together (area centroid)
     // (Its in-plane axis is face_axis.h's, computed when the search needs it.)
 };
-// Pieces that vanish are dropped; faces left without a piece are not returned
+// The faces that can hold a finger, in face order. Each one's id, area and
+// centroid are known from the start; its pieces are made the first time they
+// are asked for: a capped search on a scan reads a few dozen faces of
+// 100,000, and making every face's pieces (three allocations each) was half
+// its time to the first grasp. Refers to the object, which must outlive it
+// where it is.
+class ShrunkFaces {
+public:
+    ShrunkFaces() = default;
+    size_t size() const { return face_.size(); }
+    bool empty() const { return face_.empty(); }
+    uint32_t face(size_t i) const { return face_[i]; }
+    // The sum of (*this)[i].areas, in their order, from 0.
+    double area(size_t i) const { return area_[i]; }
+    const Eigen::Vector3d &centroid(size_t i) const { return centroid_[i]; }
+    // Safe to call from several threads; the same face as one made up front.
+    const ShrunkFace &operator[](size_t i) const;
+
+private:
+    friend ShrunkFaces shrink_faces(const polyhedron::Polyhedron &, double, const geometry::Tolerance &, uint64_t &,
+                                    unsigned);
+    const polyhedron::Polyhedron *object_ = nullptr;
+    double margin_ = 0;
+    geometry::Tolerance tol_{1.0};
+    std::vector<uint32_t> face_;
+    std::vector<double> area_;
+    std::vector<Eigen::Vector3d> centroid_;
+    std::unique_ptr<ShrunkFace[]> made_;
+    std::unique_ptr<std::once_flag[]> once_;
+};
+// Pieces that vanish are dropped; faces left without a piece are not listed
 // (excluded counts them).
 // On up to `threads` threads; the same list for any count.
-std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
-                                     const geometry::Tolerance &tol, uint64_t &excluded, unsigned threads = 1);
+ShrunkFaces shrink_faces(const polyhedron::Polyhedron &object, double margin, const geometry::Tolerance &tol,
+                         uint64_t &excluded, unsigned threads = 1);
 // The largest edge margin (to 1e-5 relative, rounded down to 6 digits) at
 // which four faces still keep room for a finger, checked at that value;
 // nullopt when no margin is found to leave four: what the planner suggests
@@ -195,7 +226,7 @@ void score_and_rank(std::vector<Candidate> &candidates, double eps, double d_max
 // (search_order.h).
 // The faces' tiers are found on up to `threads` threads; the same order
 // for any count.
-std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
+std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const ShrunkFaces &shrunk,
                                           const std::vector<double> &area, const Eigen::Vector3d &com, double eps,
                                           unsigned threads = 1);
 
@@ -241,7 +272,7 @@ struct Rotation {
 // group, beyond 1000 faces or 256 rotations, when `largest` is more than
 // 100 sizes, or when the search has compared more than `max_work` points
 // (the cost is bounded by the input, not the clock).
-std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
+std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const ShrunkFaces &shrunk,
                                           const Eigen::Vector3d &com, double largest, uint64_t max_work = 10000000);
 
 // C(n, k), exactly (each partial product is a binomial coefficient).
@@ -319,7 +350,7 @@ std::array<int, 4> ascending_face_order(const std::array<uint32_t, 4> &faces);
 // piece, four different faces), the contacts scored in ascending_face_order.
 // Fills epsilon and force_closure.
 bool verify_grasp(Grasp &grasp, const polyhedron::Polyhedron &object,
-                  const std::vector<ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
+                  const ShrunkFaces &shrunk, const std::array<uint32_t, 4> &slots,
                   const Resolved &opt, const geometry::Tolerance &tol);
 
 // ---- verify_batch.cpp

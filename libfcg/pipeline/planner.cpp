@@ -76,7 +76,7 @@ int equal_area_run_end(const detail::ShrunkFace &f, int k) {
 // face's largest pieces (its first run of equal ones when those fit, else
 // its largest piece) one more run at a time, round robin over the faces,
 // while the product stays within the cap.
-std::array<int, 4> piece_counts(const std::vector<detail::ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots) {
+std::array<int, 4> piece_counts(const detail::ShrunkFaces &shrunk, const std::array<uint32_t, 4> &slots) {
     std::array<int, 4> counts{1, 1, 1, 1};
     // Products saturate just above the cap: faces may have hundreds of pieces.
     auto times = [](int64_t a, int64_t b) { return std::min<int64_t>(a * b, kMaxPieceCombos + 1); };
@@ -177,7 +177,7 @@ struct SetChoice {
 // The position stage over the piece combinations of the faces in `slots`
 // (piece_counts), with the force directions of `o`: the best combination
 // (better()), or nothing when none is valid.
-std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shrunk, const std::array<uint32_t, 4> &slots,
+std::optional<SetChoice> best_pieces(const detail::ShrunkFaces &shrunk, const std::array<uint32_t, 4> &slots,
                                      const orientation::OrientationResult &o, const detail::Geometry &g, double &tq) {
     const std::array<int, 4> counts = piece_counts(shrunk, slots);
     const int combos = counts[0] * counts[1] * counts[2] * counts[3];
@@ -214,7 +214,7 @@ std::optional<SetChoice> best_pieces(const std::vector<detail::ShrunkFace> &shru
 // than kSymmetryMinBudget_s, and the points the search for them may compare
 // grow with `limit`. All of it depends on the options only, never the clock.
 std::vector<detail::Rotation> search_rotations(const polyhedron::Polyhedron &object,
-                                               const std::vector<detail::ShrunkFace> &shrunk,
+                                               const detail::ShrunkFaces &shrunk,
                                                const detail::Resolved &opt, uint64_t limit,
                                                double largest_coordinate) {
     const uint64_t n = shrunk.size();
@@ -290,7 +290,7 @@ Placements equal_normal_placements(const std::array<uint32_t, 4> &slots, const o
 // `slots`), the best placement (better()), or nothing when none is valid.
 // Stage times are added to t_orient, t_pos, t_qual.
 std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
-                                        const std::vector<detail::ShrunkFace> &shrunk,
+                                        const detail::ShrunkFaces &shrunk,
                                         const std::array<uint32_t, 4> &slots, const orientation::Quad &normals,
                                         const orientation::Quad &positions, const orientation::Quad &axes,
                                         const orientation::OrientationResult &o,
@@ -308,7 +308,7 @@ std::optional<SetChoice> best_placement(const polyhedron::Polyhedron &object,
             // placement's order: normals on one line then get its frame, as
             // bit-equal ones do.
             orientation::Quad na;
-            for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk[alt[i]].face].normal;
+            for (int i = 0; i < 4; ++i) na[i] = object.faces[shrunk.face(alt[i])].normal;
             if (na != normals) {
                 const auto t0 = Clock::now();
                 o_alt = orientation::evaluate_orientation(na, mu, ro, &positions, &axes);
@@ -346,14 +346,12 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     const detail::Geometry g{3.0 * opt.torque_scale, tol, opt.com};
 
     const unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-    const std::vector<detail::ShrunkFace> shrunk =
-        detail::shrink_faces(object, opt.margin, tol, st.faces_excluded, threads);
+    const detail::ShrunkFaces shrunk = detail::shrink_faces(object, opt.margin, tol, st.faces_excluded, threads);
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
     // Per face, its shrunk area: it picks the search order's first faces and
     // orders each set's faces.
     std::vector<double> face_area(n, 0.0);
-    for (uint32_t i = 0; i < n; ++i)
-        for (double x : shrunk[i].areas) face_area[i] += x;
+    for (uint32_t i = 0; i < n; ++i) face_area[i] = shrunk.area(i);
     // Computed as far as the search reads it (a capped search reads a few
     // faces): the faces facing c_m first (search_order.cpp).
     const std::unique_ptr<detail::SearchOrder> order_of =
@@ -363,7 +361,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     // their normals may be off by the mesh's rounding.
     const detail::LazyPerFace<Eigen::Vector3d> face_axes(n, [&](size_t i) { return detail::face_axis(shrunk[i]); });
     const detail::LazyPerFace<double> face_rounding(n, [&](size_t i) {
-        return normal_rounding(original.faces[shrunk[i].face], original.coordinate_rounding);
+        return normal_rounding(original.faces[shrunk.face(i)], original.coordinate_rounding);
     });
     // Per face, for the order of each set's faces beside the area: plane
     // offset from c_m, and where the face lies (its centroid from c_m, over
@@ -372,9 +370,9 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     std::vector<double> face_offset(n);
     std::vector<Eigen::Vector3d> face_position(n);
     for (uint32_t i = 0; i < n; ++i) {
-        const polyhedron::Face &f = object.faces[shrunk[i].face];
+        const polyhedron::Face &f = object.faces[shrunk.face(i)];
         face_offset[i] = f.offset - f.normal.dot(opt.com);
-        face_position[i] = (shrunk[i].centroid - opt.com) / opt.torque_scale;
+        face_position[i] = (shrunk.centroid(i) - opt.com) / opt.torque_scale;
     }
     st.face_sets_total = detail::choose(n, 4);
     // c_d within the rounding of the mesh's coordinates of c_m is at c_m
@@ -421,7 +419,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         std::array<uint32_t, 4> slots{face_order[at[0]], face_order[at[1]], face_order[at[2]], face_order[at[3]]};
         std::sort(slots.begin(), slots.end());  // face order on ties of the canonical order
         orientation::Quad normals, positions, axes;
-        for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk[slots[i]].face].normal;
+        for (int i = 0; i < 4; ++i) normals[i] = object.faces[shrunk.face(slots[i])].normal;
         // Every tie over directions and positions in this set is judged to
         // its faces' rounding (orientation::RepresentativeOptions::rounding).
         orientation::RepresentativeOptions ro;
@@ -438,7 +436,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
             const std::array<uint32_t, 4> s0 = slots;
             for (int i = 0; i < 4; ++i) {
                 slots[i] = s0[perm[i]];
-                normals[i] = object.faces[shrunk[slots[i]].face].normal;
+                normals[i] = object.faces[shrunk.face(slots[i])].normal;
                 positions[i] = where[perm[i]];
                 axes[i] = face_axes[slots[i]];
             }
@@ -573,7 +571,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
         std::array<uint32_t, 4> ids;
         for (int i = 0; i < 4; ++i) {
             polys[i] = &shrunk[cand.slots[i]].pieces[cand.piece[i]];
-            ids[i] = shrunk[cand.slots[i]].face;
+            ids[i] = shrunk.face(cand.slots[i]);
             faces[i] = &object.faces[ids[i]];
         }
         detail::SetGeometry sg;

@@ -152,7 +152,7 @@ const std::vector<uint32_t> &SearchOrder::all() const {
     return all_;
 }
 
-std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
+std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, const ShrunkFaces &shrunk,
                                           const std::vector<double> &area, const Eigen::Vector3d &com, double eps,
                                           unsigned threads) {
     const size_t n = shrunk.size();
@@ -163,7 +163,7 @@ std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, 
         static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
     run_workers(workers, [&](unsigned w) {
         for (size_t i = n * w / workers; i < n * (w + 1) / workers; ++i) {
-            const polyhedron::Face &f = object.faces[shrunk[i].face];
+            const polyhedron::Face &f = object.faces[shrunk.face(i)];
             normals[i] = f.normal;
             tier[i] = tier_of(f, com, eps);
         }

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <functional>
 #include <iterator>
+#include <mutex>
+#include <optional>
 #include <string>
 
 #include "common/error.h"
@@ -61,33 +63,46 @@ struct ShrinkScratch {
 
 }  // namespace
 
-// shrink_triangle (internal.h): what the three clips of shrink_polygon
-// compute, without them (a scan is nearly all triangles, and the clips were
-// a third of the time to its first grasp).
-bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward, double margin,
-                     double eps, std::optional<std::vector<Eigen::Vector3d>> &result, double &area) {
+namespace {
+
+// What shrink_triangle computes, into `out` (its storage reused): kNotApplicable,
+// kNothing (nothing of area left), or kLeft with `out` and `area` set.
+enum class TriangleShrink { kNotApplicable, kNothing, kLeft };
+TriangleShrink shrink_triangle_into(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
+                                    double margin, double eps, std::vector<Eigen::Vector3d> &out, double &area) {
     const Eigen::Vector3d &p0 = loop[0], &p1 = loop[1], &p2 = loop[2];
     const double a = (p2 - p1).norm(), b = (p0 - p2).norm(), c = (p1 - p0).norm();
     const double perimeter = a + b + c;
     const Eigen::Vector3d twice = (p1 - p0).cross(p2 - p0);  // twice the area, along the triangle's normal
     const double whole = 0.5 * twice.dot(outward);
     if (!(margin >= 0) || !(whole > 0) || std::min({a, b, c}) <= 4 * eps || 2 * whole < (1 - 1e-12) * twice.norm())
-        return false;
+        return TriangleShrink::kNotApplicable;
     const double r = twice.norm() / perimeter, scale = (r - margin) / r;
-    if (!(scale > 0)) {
-        result.reset();
-        return true;
-    }
-    if (scale * std::min({a, b, c}) <= 4 * eps) return false;  // corners the clips would merge
+    if (!(scale > 0)) return TriangleShrink::kNothing;
+    if (scale * std::min({a, b, c}) <= 4 * eps) return TriangleShrink::kNotApplicable;  // corners the clips would merge
     const Eigen::Vector3d centre = (a * p0 + b * p1 + c * p2) / perimeter;
-    std::vector<Eigen::Vector3d> out{centre + scale * (p0 - centre), centre + scale * (p1 - centre),
-                                     centre + scale * (p2 - centre)};
+    out.resize(3);
+    out[0] = centre + scale * (p0 - centre);
+    out[1] = centre + scale * (p1 - centre);
+    out[2] = centre + scale * (p2 - centre);
     area = loop_area(out, outward);  // of the points as rounded, as for the clipped loops
-    if (area <= 1e6 * eps * eps)
-        result.reset();
-    else
-        result.emplace(std::move(out));
-    return true;
+    return area <= 1e6 * eps * eps ? TriangleShrink::kNothing : TriangleShrink::kLeft;
+}
+
+}  // namespace
+
+// shrink_triangle (internal.h): what the three clips of shrink_polygon
+// compute, without them (a scan is nearly all triangles, and the clips were
+// a third of the time to its first grasp).
+bool shrink_triangle(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward, double margin,
+                     double eps, std::optional<std::vector<Eigen::Vector3d>> &result, double &area) {
+    std::vector<Eigen::Vector3d> out;
+    switch (shrink_triangle_into(loop, outward, margin, eps, out, area)) {
+    case TriangleShrink::kNotApplicable: return false;
+    case TriangleShrink::kNothing: result.reset(); return true;
+    case TriangleShrink::kLeft: result.emplace(std::move(out)); return true;
+    }
+    return false;
 }
 
 namespace {
@@ -270,6 +285,21 @@ namespace {
 struct FaceScratch {
     ShrinkScratch shrink;
     std::vector<std::pair<double, geometry::Polygon3>> kept;  // pieces and their areas
+    std::vector<Eigen::Vector3d> points;                      // survey_face's triangle
+};
+
+// A face's area and area centroid, accumulated piece by piece in one order
+// (shrink_face's and survey_face's, so that both give the same bits).
+struct Summary {
+    double area = 0;
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    void add(double piece_area, const std::vector<Eigen::Vector3d> &points, const Eigen::Vector3d &outward) {
+        area += piece_area;
+        moment += loop_moment(points, outward);
+    }
+    Eigen::Vector3d centroid(const Eigen::Vector3d &fallback) const {
+        return area > 0 ? Eigen::Vector3d(moment / area) : fallback;
+    }
 };
 
 // One face shrunk by the margin, or nothing when no piece keeps room.
@@ -290,18 +320,57 @@ std::optional<ShrunkFace> shrink_face(const polyhedron::Polyhedron &object, uint
     // (stable_sort allocates even for the one piece of most faces)
     if (kept.size() > 1)
         std::stable_sort(kept.begin(), kept.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
-    double area = 0;
-    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    Summary sum;
     sf.areas.reserve(kept.size());
     sf.pieces.reserve(kept.size());
     for (auto &k : kept) {
-        area += k.first;
-        moment += loop_moment(k.second.points, outward);
+        sum.add(k.first, k.second.points, outward);
         sf.areas.push_back(k.first);
         sf.pieces.push_back(std::move(k.second));
     }
-    sf.centroid = area > 0 ? Eigen::Vector3d(moment / area) : sf.pieces.front().points.front();
+    sf.centroid = sum.centroid(sf.pieces.front().points.front());
     return sf;
+}
+
+// A face's area and centroid as shrink_face makes them, without making its
+// pieces when it is one triangle that shrinks in closed form (nearly every
+// face of a scan); otherwise the face itself, made into `made`. False when
+// no piece keeps room.
+bool survey_face(const polyhedron::Polyhedron &object, uint32_t f, double margin, const geometry::Tolerance &tol,
+                 FaceScratch &scratch, double &area, Eigen::Vector3d &centroid, std::optional<ShrunkFace> &made) {
+    const auto &face = object.faces[f];
+    const Eigen::Vector3d outward = -face.normal;
+    if (face.pieces.size() == 1 && face.pieces[0].size() == 3) {
+        std::vector<Eigen::Vector3d> &points = scratch.points;
+        double piece_area = 0;
+        switch (shrink_triangle_into(face.pieces[0], outward, margin, tol.eps(), points, piece_area)) {
+        case TriangleShrink::kNothing: return false;
+        case TriangleShrink::kLeft: {
+            // As shrunk_piece: what validation refuses cannot hold a finger.
+            geometry::Polygon3 poly{std::move(points), outward};
+            bool valid = true;
+            try {
+                poly = geometry::validateMergedPolygon(std::move(poly), tol);
+            } catch (const fcg::Error &) {
+                valid = false;
+            }
+            points = std::move(poly.points);  // the storage, back for the next face
+            if (!valid) return false;
+            Summary sum;
+            sum.add(piece_area, points, outward);
+            area = sum.area;
+            centroid = sum.centroid(points.front());
+            return true;
+        }
+        case TriangleShrink::kNotApplicable: break;
+        }
+    }
+    made = shrink_face(object, f, margin, tol, scratch);
+    if (!made) return false;
+    area = 0;
+    for (double x : made->areas) area += x;
+    centroid = made->centroid;
+    return true;
 }
 
 // Faces per worker below which more threads do not pay.
@@ -309,33 +378,74 @@ constexpr size_t kFacesPerWorker = 2048;
 
 }  // namespace
 
-std::vector<ShrunkFace> shrink_faces(const polyhedron::Polyhedron &object, double margin,
-                                     const geometry::Tolerance &tol, uint64_t &excluded, unsigned threads) {
+ShrunkFaces shrink_faces(const polyhedron::Polyhedron &object, double margin, const geometry::Tolerance &tol,
+                         uint64_t &excluded, unsigned threads) {
     const size_t n = object.faces.size();
     const unsigned workers =
         static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
-    // Worker w shrinks the faces [n w / workers, n (w + 1) / workers): the
+    // Worker w surveys the faces [n w / workers, n (w + 1) / workers): the
     // parts joined in order are the list one thread makes.
-    std::vector<std::vector<ShrunkFace>> parts(workers);
-    std::vector<uint64_t> dropped(workers, 0);
+    struct Part {
+        std::vector<uint32_t> face;
+        std::vector<double> area;
+        std::vector<Eigen::Vector3d> centroid;
+        std::vector<std::pair<size_t, ShrunkFace>> made;  // (index in the part, face) of those made already
+        uint64_t dropped = 0;
+    };
+    std::vector<Part> parts(workers);
     run_workers(workers, [&](unsigned w) {
-        parts[w].reserve(n * (w + 1) / workers - n * w / workers);
+        Part &part = parts[w];
+        const size_t from = n * w / workers, to = n * (w + 1) / workers;
+        part.face.reserve(to - from);
+        part.area.reserve(to - from);
+        part.centroid.reserve(to - from);
         FaceScratch scratch;
-        for (size_t f = n * w / workers; f < n * (w + 1) / workers; ++f) {
-            if (std::optional<ShrunkFace> sf = shrink_face(object, static_cast<uint32_t>(f), margin, tol, scratch))
-                parts[w].push_back(std::move(*sf));
-            else
-                ++dropped[w];
+        for (size_t f = from; f < to; ++f) {
+            double area = 0;
+            Eigen::Vector3d centroid;
+            std::optional<ShrunkFace> made;
+            if (!survey_face(object, static_cast<uint32_t>(f), margin, tol, scratch, area, centroid, made)) {
+                ++part.dropped;
+                continue;
+            }
+            if (made) part.made.emplace_back(part.face.size(), std::move(*made));
+            part.face.push_back(static_cast<uint32_t>(f));
+            part.area.push_back(area);
+            part.centroid.push_back(centroid);
         }
     });
+    ShrunkFaces result;
+    result.object_ = &object;
+    result.margin_ = margin;
+    result.tol_ = tol;
     excluded = 0;
     size_t total = 0;
-    for (unsigned w = 0; w < workers; ++w) excluded += dropped[w], total += parts[w].size();
-    if (workers == 1) return std::move(parts[0]);
-    std::vector<ShrunkFace> result;
-    result.reserve(total);
-    for (auto &part : parts) std::move(part.begin(), part.end(), std::back_inserter(result));
+    for (const Part &part : parts) excluded += part.dropped, total += part.face.size();
+    result.face_.reserve(total);
+    result.area_.reserve(total);
+    result.centroid_.reserve(total);
+    result.made_ = std::make_unique<ShrunkFace[]>(total);
+    result.once_ = std::make_unique<std::once_flag[]>(total);
+    for (Part &part : parts) {
+        const size_t base = result.face_.size();
+        for (auto &[at, sf] : part.made)
+            std::call_once(result.once_[base + at], [&, at = at] { result.made_[base + at] = std::move(sf); });
+        result.face_.insert(result.face_.end(), part.face.begin(), part.face.end());
+        result.area_.insert(result.area_.end(), part.area.begin(), part.area.end());
+        result.centroid_.insert(result.centroid_.end(), part.centroid.begin(), part.centroid.end());
+    }
     return result;
+}
+
+const ShrunkFace &ShrunkFaces::operator[](size_t i) const {
+    std::call_once(once_[i], [this, i] {
+        static thread_local FaceScratch scratch;
+        std::optional<ShrunkFace> sf = shrink_face(*object_, face_[i], margin_, tol_, scratch);
+        // The survey said it keeps room, by the same arithmetic.
+        if (!sf) fail(FCG_E_INTERNAL, "pipeline: face " + std::to_string(face_[i]) + " lost its room for a finger");
+        made_[i] = std::move(*sf);
+    });
+    return made_[i];
 }
 
 }  // namespace fcg::pipeline::detail

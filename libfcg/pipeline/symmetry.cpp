@@ -65,11 +65,11 @@ Matrix3d frame_of(const Vector3d &a, const Vector3d &b) {
 
 class Finder {
 public:
-    Finder(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk, const Vector3d &com, double tol,
+    Finder(const polyhedron::Polyhedron &object, const ShrunkFaces &shrunk, const Vector3d &com, double tol,
            uint64_t max_work)
         : shrunk_(shrunk), com_(com), tol_(tol), max_work_(max_work), info_(shrunk.size()) {
         for (size_t i = 0; i < shrunk.size(); ++i) {
-            const polyhedron::Face &f = object.faces[shrunk[i].face];
+            const polyhedron::Face &f = object.faces[shrunk.face(i)];
             FaceInfo &fi = info_[i];
             fi.loops = &f.loops;
             fi.c.setZero();
@@ -272,7 +272,7 @@ private:
         return true;
     }
 
-    const std::vector<ShrunkFace> &shrunk_;
+    const ShrunkFaces &shrunk_;
     const Vector3d com_;
     const double tol_;
     const uint64_t max_work_;
@@ -283,7 +283,7 @@ private:
 
 }  // namespace
 
-std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const std::vector<ShrunkFace> &shrunk,
+std::vector<Rotation> rotation_symmetries(const polyhedron::Polyhedron &object, const ShrunkFaces &shrunk,
                                           const Eigen::Vector3d &com, double largest, uint64_t max_work) {
     // Far from its origin (beyond kMaxFarness sizes) an object's tolerance
     // would grow towards its own size: no symmetry is looked for there.

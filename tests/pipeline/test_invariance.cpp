@@ -293,7 +293,8 @@ TEST(Invariance, FaceAxesTurnWithTheirFaces) {
         const auto shrunk = pipeline::detail::shrink_faces(obj, 0.01, geometry::Tolerance(obj.length_scale), excluded);
         std::vector<Eigen::Vector3d> a;
         normals.clear();
-        for (const auto &sf : shrunk) a.push_back(pipeline::detail::face_axis(sf)), normals.push_back(obj.faces[sf.face].normal);
+        for (size_t i = 0; i < shrunk.size(); ++i)
+            a.push_back(pipeline::detail::face_axis(shrunk[i])), normals.push_back(obj.faces[shrunk.face(i)].normal);
         return a;
     };
     const shapes::Mesh trapezoid = shapes::prism({{-2, 0}, {2, 0}, {1, 1}, {-1, 1}}, 0, 0.8);

@@ -21,7 +21,7 @@ using fcg::pipeline::detail::ShrunkFace;
 
 bool same_bits(const Eigen::Vector3d &a, const Eigen::Vector3d &b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
 
-void expect_same(const std::vector<ShrunkFace> &a, const std::vector<ShrunkFace> &b) {
+void expect_same(const fcg::pipeline::detail::ShrunkFaces &a, const fcg::pipeline::detail::ShrunkFaces &b) {
     ASSERT_EQ(a.size(), b.size());
     for (size_t i = 0; i < a.size(); ++i) {
         ASSERT_EQ(a[i].face, b[i].face) << i;
@@ -270,6 +270,43 @@ TEST(ShrinkFaces, ATriangleIsClippedByItsThreeEdgesMovedInByTheMargin) {
     EXPECT_GT(vanished, 100);
     EXPECT_GT(tilted, 600);
     EXPECT_GT(closed_applied, 900);
+}
+
+}  // namespace
+
+namespace {
+
+// The face id, area and centroid shrink_faces knows before it makes a face's
+// pieces are the ones of the pieces made later, bit for bit: on meshes of
+// triangles (the closed-form survey), of larger faces and of faces of several
+// pieces (made up front), at margins that keep, clip and exclude, with the
+// pieces asked for in a scattered order.
+TEST(ShrinkFaces, WhatIsKnownBeforeThePiecesAreMadeIsWhatTheyGive) {
+    const std::vector<fcg::shapes::Mesh> meshes{fcg::shapes::prism(fcg::shapes::star(5, 1.0, 0.4), 0, 0.5),
+                                                fcg::shapes::geodesic_sphere(3, 0.3, 11), fcg::shapes::uv_sphere(12, 16),
+                                                fcg::shapes::scanned_box(10, 0.01, 2), fcg::shapes::cube(1.0)};
+    size_t checked = 0;
+    for (const auto &mesh : meshes) {
+        const fcg::polyhedron::Polyhedron obj = fcg::test::to_polyhedron(mesh);
+        const fcg::geometry::Tolerance tol(obj.length_scale);
+        for (double margin : {0.0, 0.005, 0.02, 0.2}) {
+            uint64_t excluded = 0;
+            const auto shrunk = fcg::pipeline::detail::shrink_faces(obj, margin, tol, excluded, 2);
+            EXPECT_EQ(shrunk.size() + excluded, obj.faces.size());
+            const size_t n = shrunk.size();
+            for (size_t k = 0; k < n; ++k) {
+                const size_t i = (k * 7919) % n;  // scattered (7919 is prime, n a few thousand at most)
+                const ShrunkFace &sf = shrunk[i];
+                ASSERT_EQ(sf.face, shrunk.face(i));
+                double area = 0;
+                for (double x : sf.areas) area += x;
+                ASSERT_EQ(area, shrunk.area(i)) << "face " << sf.face << ", margin " << margin;
+                ASSERT_TRUE(same_bits(sf.centroid, shrunk.centroid(i))) << "face " << sf.face << ", margin " << margin;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 5000u);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -45,18 +46,23 @@ std::vector<Solid> solids() {
     };
 }
 
+// The object stays where it was built however Prepared moves: the shrunk
+// faces refer to it.
 struct Prepared {
-    polyhedron::Polyhedron object;
+    std::shared_ptr<const polyhedron::Polyhedron> held;
+    const polyhedron::Polyhedron &object;
     pipeline::detail::Resolved opt;
-    std::vector<pipeline::detail::ShrunkFace> shrunk;
+    pipeline::detail::ShrunkFaces shrunk;
 };
 
 Prepared prepare(const shapes::Mesh &m) {
-    Prepared s{test::to_polyhedron(m), {}, {}};
-    s.opt = pipeline::detail::resolve_options(s.object, test::opts(0.25));
+    auto held = std::make_shared<const polyhedron::Polyhedron>(test::to_polyhedron(m));
+    const pipeline::detail::Resolved opt = pipeline::detail::resolve_options(*held, test::opts(0.25));
     uint64_t excluded = 0;
-    s.shrunk = pipeline::detail::shrink_faces(s.object, s.opt.margin, geometry::Tolerance(s.object.length_scale), excluded);
-    return s;
+    pipeline::detail::ShrunkFaces shrunk =
+        pipeline::detail::shrink_faces(*held, opt.margin, geometry::Tolerance(held->length_scale), excluded);
+    const polyhedron::Polyhedron &object = *held;
+    return Prepared{std::move(held), object, opt, std::move(shrunk)};
 }
 
 TEST(Symmetry, FindsTheRotationsOfTheSolidAndEachMapsItsVertices) {
@@ -74,7 +80,7 @@ TEST(Symmetry, FindsTheRotationsOfTheSolidAndEachMapsItsVertices) {
             // Independently of how it was found: every vertex of every face
             // goes to a vertex of its image face, and normals to normals.
             for (size_t i = 0; i < s.shrunk.size(); ++i) {
-                const auto &f = s.object.faces[s.shrunk[i].face], &g = s.object.faces[s.shrunk[r.face[i]].face];
+                const auto &f = s.object.faces[s.shrunk.face(i)], &g = s.object.faces[s.shrunk.face(r.face[i])];
                 EXPECT_NEAR((r.R * f.normal - g.normal).norm(), 0, 1e-9);
                 for (const Eigen::Vector3d &v : f.loops.front()) {
                     const Eigen::Vector3d x = r.R * (v - s.opt.com) + s.opt.com;
@@ -202,7 +208,7 @@ void expect_same_search(const Prepared &s, pipeline::PlanOptions o, const std::s
     // The face sets are images of each other under the solid's rotations.
     const auto rot = pipeline::detail::rotation_symmetries(object, s.shrunk, s.opt.com, polyhedron::largest_coordinate(object));
     std::map<uint32_t, uint32_t> shrunk_of;
-    for (uint32_t i = 0; i < s.shrunk.size(); ++i) shrunk_of[s.shrunk[i].face] = i;
+    for (uint32_t i = 0; i < s.shrunk.size(); ++i) shrunk_of[s.shrunk.face(i)] = i;
     auto image = [&](const pipeline::detail::Rotation &r, std::array<uint32_t, 4> f) {
         for (uint32_t &x : f) x = s.shrunk[r.face[shrunk_of.at(x)]].face;
         std::sort(f.begin(), f.end());
