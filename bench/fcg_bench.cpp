@@ -475,10 +475,16 @@ void print_json(const std::vector<Row> &rows, const Options &o) {
                 jstr(fcg_version_string()).c_str());
     std::printf("  \"cores\": %u,\n  \"load_average\": %s,\n", core_count(),
                 jstr(load_average()).c_str());
+    std::string only = "null";  // --only's names, or null for the whole corpus
+    if (!o.only.empty()) {
+        only = "[";
+        for (size_t i = 0; i < o.only.size(); ++i) only += (i ? ", " : "") + jstr(o.only[i]);
+        only += "]";
+    }
     std::printf("  \"options\": {\"mu\": %s, \"repeat\": %d, \"max_face_sets\": %llu, "
-                "\"time_budget_s\": %s, \"threads\": %u, \"quick\": %s},\n",
+                "\"time_budget_s\": %s, \"threads\": %u, \"quick\": %s, \"only\": %s},\n",
                 jnum(o.mu).c_str(), o.repeat, (unsigned long long)o.max_face_sets,
-                jnum(o.time_budget_s).c_str(), o.threads, o.quick ? "true" : "false");
+                jnum(o.time_budget_s).c_str(), o.threads, o.quick ? "true" : "false", only.c_str());
     std::printf("  \"statistic\": \"median\",\n  \"objects\": [");
     for (size_t i = 0; i < rows.size(); ++i) {
         const Row &r = rows[i];

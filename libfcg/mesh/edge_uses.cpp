@@ -33,7 +33,7 @@ std::vector<std::pair<uint64_t, uint64_t>> sorted_edge_uses(const std::vector<Tr
     by(lo, by_hi, order);
     std::vector<std::pair<uint64_t, uint64_t>> uses;
     uses.reserve(n);
-    for (uint64_t u : order) uses.emplace_back((uint64_t{lo[u]} << 32) | hi[u], u);
+    for (uint64_t u : order) uses.emplace_back(edge_key(lo[u], hi[u]), u);
     return uses;
 }
 

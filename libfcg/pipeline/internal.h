@@ -65,8 +65,8 @@ struct ShrunkFace {
 // centroid are known from the start; its pieces are made the first time they
 // are asked for: a capped search on a scan reads a few dozen faces of
 // 100,000, and making every face's pieces (three allocations each) was half
-// its time to the first grasp. Refers to the object, which must outlive it
-// where it is.
+// its time to the first grasp. Refers to the object, which must stay alive
+// and in place (not moved) while it is used.
 class ShrunkFaces {
 public:
     ShrunkFaces() = default;
@@ -96,6 +96,8 @@ private:
 // On up to `threads` threads; the same list for any count.
 ShrunkFaces shrink_faces(const polyhedron::Polyhedron &object, double margin, const geometry::Tolerance &tol,
                          uint64_t &excluded, unsigned threads = 1);
+ShrunkFaces shrink_faces(polyhedron::Polyhedron &&, double, const geometry::Tolerance &, uint64_t &,
+                         unsigned = 1) = delete;  // it would refer to a temporary
 // The largest edge margin (to 1e-5 relative, rounded down to 6 digits) at
 // which four faces still keep room for a finger, checked at that value;
 // nullopt when no margin is found to leave four: what the planner suggests
@@ -199,7 +201,7 @@ bool quality_region(const geometry::ConvexPolytope &pjk, const geometry::ConvexP
 // A valid set as the search keeps it (scalars only; the geometry is rebuilt
 // for the sets that get contacts).
 struct Candidate {
-    std::array<uint32_t, 4> slots{};   // indices into the ShrunkFace list
+    std::array<uint32_t, 4> slots{};   // indices into the ShrunkFaces list
     std::array<int, 4> piece{};
     orientation::Quad n_f;
     std::array<double, 4> beta{};

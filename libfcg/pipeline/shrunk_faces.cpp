@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <functional>
-#include <iterator>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -67,8 +66,11 @@ namespace {
 
 // What shrink_triangle computes, into `out` (its storage reused): kNotApplicable,
 // kNothing (nothing of area left), or kLeft with `out` and `area` set.
+// Not inlined, nor is Summary::add: survey_face and shrink_face must get the
+// same bits, which one copy of the code guarantees even where the compiler
+// would fuse multiplies and adds differently at two inlined sites.
 enum class TriangleShrink { kNotApplicable, kNothing, kLeft };
-TriangleShrink shrink_triangle_into(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
+[[gnu::noinline]] TriangleShrink shrink_triangle_into(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vector3d &outward,
                                     double margin, double eps, std::vector<Eigen::Vector3d> &out, double &area) {
     const Eigen::Vector3d &p0 = loop[0], &p1 = loop[1], &p2 = loop[2];
     const double a = (p2 - p1).norm(), b = (p0 - p2).norm(), c = (p1 - p0).norm();
@@ -280,8 +282,9 @@ bool inside_polygon(const std::vector<Eigen::Vector3d> &loop, const Eigen::Vecto
 
 namespace {
 
-// A worker's buffers for shrink_face (passed down rather than thread_local:
-// each thread_local costs a call in a shared library).
+// A worker's buffers for shrink_face and survey_face, passed down to them
+// (each thread_local costs a call in a shared library); ShrunkFaces, making
+// faces one at a time as the search asks, keeps one per thread.
 struct FaceScratch {
     ShrinkScratch shrink;
     std::vector<std::pair<double, geometry::Polygon3>> kept;  // pieces and their areas
@@ -293,7 +296,8 @@ struct FaceScratch {
 struct Summary {
     double area = 0;
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-    void add(double piece_area, const std::vector<Eigen::Vector3d> &points, const Eigen::Vector3d &outward) {
+    [[gnu::noinline]] void add(double piece_area, const std::vector<Eigen::Vector3d> &points,
+                               const Eigen::Vector3d &outward) {
         area += piece_area;
         moment += loop_moment(points, outward);
     }
@@ -428,8 +432,11 @@ ShrunkFaces shrink_faces(const polyhedron::Polyhedron &object, double margin, co
     result.once_ = std::make_unique<std::once_flag[]>(total);
     for (Part &part : parts) {
         const size_t base = result.face_.size();
-        for (auto &[at, sf] : part.made)
-            std::call_once(result.once_[base + at], [&, at = at] { result.made_[base + at] = std::move(sf); });
+        for (auto &m : part.made) {
+            const size_t i = base + m.first;
+            ShrunkFace &sf = m.second;
+            std::call_once(result.once_[i], [&] { result.made_[i] = std::move(sf); });
+        }
         result.face_.insert(result.face_.end(), part.face.begin(), part.face.end());
         result.area_.insert(result.area_.end(), part.area.begin(), part.area.end());
         result.centroid_.insert(result.centroid_.end(), part.centroid.begin(), part.centroid.end());

@@ -87,7 +87,9 @@ def test_only_picks_objects_by_name():
     r = subprocess.run(args + ["--only", "octahedron,cube"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     # Corpus order, not the order given.
-    assert [o["name"] for o in json.loads(r.stdout)["objects"]] == ["cube", "octahedron"]
+    doc = json.loads(r.stdout)
+    assert [o["name"] for o in doc["objects"]] == ["cube", "octahedron"]
+    assert doc["options"]["only"] == ["octahedron", "cube"]
     for bad in ("no-such-object", "cube,,octahedron", ""):
         r = subprocess.run(args + ["--only", bad], capture_output=True, text=True, timeout=120)
         assert r.returncode == 2, (bad, r.stdout)

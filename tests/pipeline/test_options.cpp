@@ -293,7 +293,7 @@ TEST(PlanOptions, CappedSearchMeetsSpreadSetsFirst) {
 // 2e-6, too small for an offset of at least 1e-6 of the object's size: with
 // only the regulus asked for, the valid sets give no grasp to verify, and
 // the reason says the regulus had no room. The same sets give a flat pencil,
-// and a margin ten times smaller leaves a regulus room.
+// and at 0.49999, which leaves squares ten times as wide, a regulus.
 TEST(PlanOptions, ARegulusWithNoRoomSaysSo) {
     const auto cube = test::to_polyhedron(shapes::cube(1.0));
     auto o = test::opts(0.25);

@@ -277,36 +277,48 @@ TEST(ShrinkFaces, ATriangleIsClippedByItsThreeEdgesMovedInByTheMargin) {
 namespace {
 
 // The face id, area and centroid shrink_faces knows before it makes a face's
-// pieces are the ones of the pieces made later, bit for bit: on meshes of
-// triangles (the closed-form survey), of larger faces and of faces of several
-// pieces (made up front), at margins that keep, clip and exclude, with the
-// pieces asked for in a scattered order.
+// pieces are the ones of the pieces made later, bit for bit. For a face that
+// is one triangle they come from the closed-form survey, which must agree
+// with the shrink that makes the pieces (and keep exactly the faces it keeps:
+// a face the survey keeps and the shrink drops throws FCG_E_INTERNAL here;
+// the converse shows in PiecesAreTheOnesValidatePolygonGives, which counts
+// the faces kept). Faces of larger or several pieces are made up front, and
+// their values come from the faces made. Pieces are asked for in a scattered
+// order, and on 10,800 faces with one and three workers (whose parts must
+// join at the right offsets): a scan's triangles, and a UV sphere's quads,
+// made up front.
 TEST(ShrinkFaces, WhatIsKnownBeforeThePiecesAreMadeIsWhatTheyGive) {
     const std::vector<fcg::shapes::Mesh> meshes{fcg::shapes::prism(fcg::shapes::star(5, 1.0, 0.4), 0, 0.5),
                                                 fcg::shapes::geodesic_sphere(3, 0.3, 11), fcg::shapes::uv_sphere(12, 16),
-                                                fcg::shapes::scanned_box(10, 0.01, 2), fcg::shapes::cube(1.0)};
-    size_t checked = 0;
+                                                fcg::shapes::scanned_box(10, 0.01, 2), fcg::shapes::scanned_box(30, 0.01, 4),
+                                                fcg::shapes::uv_sphere(90, 120)};
+    size_t checked = 0, triangles = 0;
     for (const auto &mesh : meshes) {
         const fcg::polyhedron::Polyhedron obj = fcg::test::to_polyhedron(mesh);
         const fcg::geometry::Tolerance tol(obj.length_scale);
         for (double margin : {0.0, 0.005, 0.02, 0.2}) {
-            uint64_t excluded = 0;
-            const auto shrunk = fcg::pipeline::detail::shrink_faces(obj, margin, tol, excluded, 2);
-            EXPECT_EQ(shrunk.size() + excluded, obj.faces.size());
-            const size_t n = shrunk.size();
-            for (size_t k = 0; k < n; ++k) {
-                const size_t i = (k * 7919) % n;  // scattered (7919 is prime, n a few thousand at most)
-                const ShrunkFace &sf = shrunk[i];
-                ASSERT_EQ(sf.face, shrunk.face(i));
-                double area = 0;
-                for (double x : sf.areas) area += x;
-                ASSERT_EQ(area, shrunk.area(i)) << "face " << sf.face << ", margin " << margin;
-                ASSERT_TRUE(same_bits(sf.centroid, shrunk.centroid(i))) << "face " << sf.face << ", margin " << margin;
-                ++checked;
+            for (unsigned threads : {1u, 3u}) {
+                uint64_t excluded = 0;
+                const auto shrunk = fcg::pipeline::detail::shrink_faces(obj, margin, tol, excluded, threads);
+                const size_t n = shrunk.size();
+                for (size_t k = 0; k < n; ++k) {
+                    const size_t i = (k * 7919) % n;  // scattered (7919 is prime, n not a multiple of it)
+                    ASSERT_NE(n % 7919, 0u);
+                    const ShrunkFace &sf = shrunk[i];
+                    ASSERT_EQ(sf.face, shrunk.face(i));
+                    double area = 0;
+                    for (double x : sf.areas) area += x;
+                    ASSERT_EQ(area, shrunk.area(i)) << "face " << sf.face << ", margin " << margin;
+                    ASSERT_TRUE(same_bits(sf.centroid, shrunk.centroid(i))) << "face " << sf.face << ", margin " << margin;
+                    ++checked;
+                    const auto &face = obj.faces[sf.face];
+                    triangles += face.pieces.size() == 1 && face.pieces[0].size() == 3;
+                }
             }
         }
     }
-    EXPECT_GT(checked, 5000u);
+    EXPECT_GT(checked, 50000u);
+    EXPECT_GT(2 * triangles, checked);  // most of them through the survey
 }
 
 }  // namespace
