@@ -109,7 +109,9 @@ TEST(Progress, ReportsAndStopsTheSearch) {
 TEST(Progress, ReportsChangeNothingAndNeverOverlap) {
     // 2,000 sets of the example on two workers, a report due before nearly
     // every set and each report taking 100 us: without the one-at-a-time
-    // gate two reports would overlap many times over.
+    // gate two reports would overlap many times over. Every set evaluated
+    // (no symmetry): with its 24 rotations the search took about as long as
+    // 50 reports, fewer on a loaded machine (8% of runs under ctest -j2).
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::rhombicuboctahedron(1));
     ASSERT_NE(obj, nullptr);
     fcg_plan_options o;
@@ -117,6 +119,7 @@ TEST(Progress, ReportsChangeNothingAndNeverOverlap) {
     o.mu = 0.25;
     o.threads = 2;
     o.max_face_sets = 2000;
+    o.use_symmetry = 0;
     fcg_plan_result *r = nullptr;
     ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
     const auto want = fcg::test::grasps_of(r);
