@@ -4,12 +4,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/inline_vector.h"
 #include "mesh/triangle_mesh.h"
 
 namespace fcg::polyhedron {
 
 struct TriangleRegion {
-    std::vector<uint32_t> triangles;  // indices into the surface's triangles, ascending
+    // Indices into the surface's triangles, ascending: inline for up to
+    // four (a scan's faces are single triangles).
+    InlineVector<uint32_t, 4> triangles;
     Eigen::Vector3d outward_normal;   // area-weighted, unit
     Eigen::Vector3d point;            // area-weighted centroid, on the plane
     double area = 0;
