@@ -4,9 +4,10 @@
 // (geometry::IndexLoop), and a scan's faces are nearly all one triangle
 // (polyhedron::TriangleRegion): with a std::vector each, allocation was a
 // tenth of the search, and the scattered lists a tenth of building a scan.
-// T must be trivially copyable.
+// T must be copyable and comparable bytewise (an integer type).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -19,6 +20,8 @@ namespace fcg {
 template <class T, uint32_t N>
 class InlineVector {
     static_assert(std::is_trivially_copyable_v<T>, "copied with memcpy");
+    static_assert(std::has_unique_object_representations_v<T>, "compared with memcmp");
+    static_assert(N > 0, "room for one inline");
 
 public:
     static constexpr uint32_t kInline = N;
@@ -85,6 +88,7 @@ private:
         size_ += static_cast<uint32_t>(n);
     }
     void grow(size_t n) {
+        n = std::max(n, size_t{size_} + 1);  // (always so; said for the compiler's overflow check)
         T *p = new T[n];
         if (size_) std::memcpy(p, data(), size_ * sizeof(T));
         delete[] heap_;

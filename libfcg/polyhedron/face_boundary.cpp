@@ -29,7 +29,7 @@ std::vector<std::vector<uint32_t>> boundary_loops(const mesh::TriangleMesh &surf
 
     const Eigen::Vector3d n = region.outward_normal;
     std::vector<std::vector<uint32_t>> loops;
-    size_t left = out.size(), first = 0;
+    std::size_t left = out.size(), first = 0;
     while (left > 0) {
         while (used[first]) ++first;
         const uint32_t start = out[first].first;
@@ -40,11 +40,12 @@ std::vector<std::vector<uint32_t>> boundary_loops(const mesh::TriangleMesh &surf
         std::size_t guard = 0;
         while (cur != start && guard++ < surface.vertices.size() + 8) {
             loop.push_back(cur);
-            const size_t lo = static_cast<size_t>(std::lower_bound(out.begin(), out.end(), Edge{cur, 0}) - out.begin());
-            size_t hi = lo;
+            const std::size_t lo =
+                static_cast<std::size_t>(std::lower_bound(out.begin(), out.end(), Edge{cur, 0}) - out.begin());
+            std::size_t hi = lo;
             while (hi < out.size() && out[hi].first == cur) ++hi;
-            size_t pick = lo, open = 0;
-            for (size_t k = lo; k < hi; ++k)
+            std::size_t pick = lo, open = 0;
+            for (std::size_t k = lo; k < hi; ++k)
                 if (!used[k]) {
                     if (open++ == 0) pick = k;
                 }
@@ -54,7 +55,7 @@ std::vector<std::vector<uint32_t>> boundary_loops(const mesh::TriangleMesh &surf
             if (open > 1) {
                 const Eigen::Vector3d back = V[prev] - V[cur];
                 double best = INFINITY;
-                for (size_t k = lo; k < hi; ++k) {
+                for (std::size_t k = lo; k < hi; ++k) {
                     if (used[k]) continue;
                     const Eigen::Vector3d d = V[out[k].second] - V[cur];
                     double ang = std::atan2(d.cross(back).dot(n), d.dot(back));

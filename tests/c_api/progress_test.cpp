@@ -110,8 +110,9 @@ TEST(Progress, ReportsChangeNothingAndNeverOverlap) {
     // 2,000 sets of the example on two workers, a report due before nearly
     // every set and each report taking 100 us: without the one-at-a-time
     // gate two reports would overlap many times over. Every set evaluated
-    // (no symmetry): with its 24 rotations the search took about as long as
-    // 50 reports, fewer on a loaded machine (8% of runs under ctest -j2).
+    // (no symmetry), so that the search lasts many reports even on a loaded
+    // machine; with symmetry (the default) only the gate and the grasps are
+    // checked, below.
     fcg_object *obj = fcg::test::from_mesh(fcg::shapes::rhombicuboctahedron(1));
     ASSERT_NE(obj, nullptr);
     fcg_plan_options o;
@@ -138,6 +139,25 @@ TEST(Progress, ReportsChangeNothingAndNeverOverlap) {
     EXPECT_EQ(rec.most_inside.load(), 1);
     for (const Report &p : rec.reports) EXPECT_LT(p.examined, 2000u);  // reports come before a set
     fcg::test::expect_same_grasps(fcg::test::grasps_of(r), want);
+    fcg_plan_result_destroy(r);
+
+    // With its 24 rotations: one set per orbit evaluated, the examined count
+    // jumping by the images between reports.
+    o.use_symmetry = 1;
+    o.progress = nullptr;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
+    const auto want_sym = fcg::test::grasps_of(r);
+    fcg_plan_result_destroy(r);
+    Recorder sym;
+    sym.sleep_us = 100;
+    o.progress = record;
+    o.progress_payload = &sym;
+    ASSERT_EQ(fcg_plan_grasps(&r, obj, &o), FCG_OK);
+    EXPECT_GT(stats_of(r).symmetry_order, 1u);
+    EXPECT_GT(sym.reports.size(), 0u);
+    EXPECT_EQ(sym.most_inside.load(), 1);
+    for (const Report &p : sym.reports) EXPECT_LT(p.examined, 2000u);
+    fcg::test::expect_same_grasps(fcg::test::grasps_of(r), want_sym);
     fcg_plan_result_destroy(r);
     fcg_object_destroy(obj);
 }

@@ -87,11 +87,11 @@ TEST(FaceBoundary, LoopsAreTheOnesTheMapWalkGave) {
     std::mt19937 rng(1224);
     size_t loops_seen = 0, multi_loop = 0;
     for (int trial = 0; trial < 300; ++trial) {
-        const TriangleMesh m = grid(2 + trial % 9, trial % 2 == 1);
+        const uint32_t k = 2 + trial % 9;
+        const TriangleMesh m = grid(k, trial % 2 == 1);
         TriangleRegion r;
         r.outward_normal = Eigen::Vector3d(0, 0, trial % 3 == 0 ? -1.0 : 1.0);
         // Squares kept at random (with both triangles, or one), or a checkerboard of them.
-        const uint32_t k = 2 + trial % 9;
         for (uint32_t t = 0; t < m.triangles.size(); ++t) {
             const uint32_t sq = t / 2, x = sq % k, y = sq / k;
             const bool keep = trial % 10 == 9 ? (x + y) % 2 == 0 : (trial % 4 == 0 ? rng() % 3 != 0 : rng() % 2 == 0);
@@ -105,6 +105,44 @@ TEST(FaceBoundary, LoopsAreTheOnesTheMapWalkGave) {
     }
     EXPECT_GT(loops_seen, 500u);
     EXPECT_GT(multi_loop, 100u);
+}
+
+// Two squares of the grid touching at one corner (vertex 4 of a 2 x 2 grid):
+// the walk turns at the touch to keep each square its own loop.
+TEST(FaceBoundary, SquaresTouchingAtACornerAreTwoLoops) {
+    const TriangleMesh m = grid(2, false);  // vertices y * 3 + x; squares 0 (lower left) .. 3
+    TriangleRegion r;
+    r.outward_normal = Eigen::Vector3d(0, 0, 1);
+    r.triangles = {0, 1, 6, 7};  // squares 0 and 3
+    const std::vector<std::vector<uint32_t>> want{{0, 1, 4, 3}, {4, 5, 8, 7}};
+    EXPECT_EQ(fcg::polyhedron::boundary_loops(m, r), want);
+    EXPECT_EQ(reference_loops(m, r), want);
+}
+
+// Triangle soups: repeated and reversed triangles, shared and coincident
+// vertices, random normals, boundaries that do not close (the walk stops).
+TEST(FaceBoundary, SoupsGiveTheLoopsTheMapWalkGave) {
+    std::mt19937 rng(2412);
+    std::uniform_real_distribution<double> coord(-1.0, 1.0);
+    for (int trial = 0; trial < 2000; ++trial) {
+        TriangleMesh m;
+        const uint32_t nv = 3 + trial % 12;
+        for (uint32_t v = 0; v < nv; ++v) m.vertices.emplace_back(coord(rng), coord(rng), trial % 5 == 0 ? 0.0 : coord(rng));
+        if (trial % 7 == 0) m.vertices.back() = m.vertices.front();  // coincident
+        const uint32_t nt = 1 + rng() % 10;
+        for (uint32_t t = 0; t < nt; ++t) {
+            fcg::mesh::Triangle tri{uint32_t(rng() % nv), uint32_t(rng() % nv), uint32_t(rng() % nv)};
+            m.triangles.push_back(tri);
+            if (rng() % 4 == 0) m.triangles.push_back(tri);                        // repeated
+            if (rng() % 4 == 0) m.triangles.push_back({tri[0], tri[2], tri[1]});  // reversed
+        }
+        TriangleRegion r;
+        for (uint32_t t = 0; t < m.triangles.size(); ++t)
+            if (rng() % 3 != 0) r.triangles.push_back(t);
+        if (r.triangles.empty()) r.triangles.push_back(0);
+        r.outward_normal = Eigen::Vector3d(coord(rng), coord(rng), coord(rng)).normalized();
+        ASSERT_EQ(fcg::polyhedron::boundary_loops(m, r), reference_loops(m, r)) << "trial " << trial;
+    }
 }
 
 }  // namespace
