@@ -75,6 +75,7 @@ public:
     uint32_t face(size_t i) const { return face_[i]; }
     // The sum of (*this)[i].areas, in their order, from 0.
     double area(size_t i) const { return area_[i]; }
+    const std::vector<double> &areas() const { return area_; }  // area(i) for every i
     const Eigen::Vector3d &centroid(size_t i) const { return centroid_[i]; }
     // Safe to call from several threads; the same face as one made up front.
     const ShrunkFace &operator[](size_t i) const;
@@ -386,5 +387,8 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
 // others can stop early (what they would still compute is thrown away with
 // the rethrow); which exception comes out may then depend on the timing.
 void run_workers(unsigned workers, const std::function<void(unsigned)> &work, std::atomic<bool> *failed = nullptr);
+// Workers for a pass over n faces on up to `threads` threads: one per 2,048
+// faces at most (below that, more threads do not pay), at least one.
+unsigned face_workers(size_t n, unsigned threads);
 
 }  // namespace fcg::pipeline::detail

@@ -350,8 +350,7 @@ PlanResult plan_moved(const polyhedron::Polyhedron &object, const polyhedron::Po
     const uint32_t n = static_cast<uint32_t>(shrunk.size());
     // Per face, its shrunk area: it picks the search order's first faces and
     // orders each set's faces.
-    std::vector<double> face_area(n, 0.0);
-    for (uint32_t i = 0; i < n; ++i) face_area[i] = shrunk.area(i);
+    const std::vector<double> &face_area = shrunk.areas();
     // Computed as far as the search reads it (a capped search reads a few
     // faces): the faces facing c_m first (search_order.cpp).
     const std::unique_ptr<detail::SearchOrder> order_of =

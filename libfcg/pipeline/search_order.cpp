@@ -47,8 +47,6 @@ namespace {
 constexpr double kTierRatio[] = {1.0 / 32, 1.0 / 16, 1.0 / 8, 1.0 / 4, 1.0 / 2};
 // The last tier: past every bound.
 constexpr unsigned char kLastTier = std::size(kTierRatio) + 1;
-// Faces per worker below which more threads do not pay (as shrink_faces').
-constexpr size_t kFacesPerWorker = 2048;
 
 // The face's tier about c (the comment above), in one pass over its
 // pieces' edges: c's foot on the plane lies in a piece when it is inside
@@ -159,8 +157,7 @@ std::unique_ptr<SearchOrder> search_order(const polyhedron::Polyhedron &object, 
     std::vector<Eigen::Vector3d> normals(n);
     std::vector<unsigned char> tier(n);
     // Each face's tier on its own: worker w takes [n w / workers, n (w + 1) / workers).
-    const unsigned workers =
-        static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
+    const unsigned workers = face_workers(n, threads);
     run_workers(workers, [&](unsigned w) {
         for (size_t i = n * w / workers; i < n * (w + 1) / workers; ++i) {
             const polyhedron::Face &f = object.faces[shrunk.face(i)];

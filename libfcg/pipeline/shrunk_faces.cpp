@@ -153,6 +153,17 @@ std::optional<std::vector<Eigen::Vector3d>> shrink_polygon(const std::vector<Eig
 
 namespace {
 
+// Whether the geometry layer accepts a shrunk piece (validated in place):
+// a sliver it refuses cannot hold a finger.
+bool accepted(geometry::Polygon3 &poly, const geometry::Tolerance &tol) {
+    try {
+        poly = geometry::validateMergedPolygon(std::move(poly), tol);
+        return true;
+    } catch (const fcg::Error &) {
+        return false;
+    }
+}
+
 // One convex piece shrunk by the margin, as the search takes it, or
 // nothing; `area`: its loop_area (validation takes the merged points as they are).
 std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d> &piece,
@@ -161,11 +172,9 @@ std::optional<geometry::Polygon3> shrunk_piece(const std::vector<Eigen::Vector3d
                                                double &area) {
     auto s = shrink_polygon(piece, outward, margin, tol.eps(), scratch, area);
     if (!s) return std::nullopt;
-    try {
-        return geometry::validateMergedPolygon(geometry::Polygon3{std::move(*s), outward}, tol);
-    } catch (const fcg::Error &) {
-        return std::nullopt;  // a sliver the geometry layer does not accept: it cannot hold a finger
-    }
+    geometry::Polygon3 poly{std::move(*s), outward};
+    if (!accepted(poly, tol)) return std::nullopt;
+    return poly;
 }
 
 // Whether some piece of the face keeps room for a finger at this margin.
@@ -350,14 +359,8 @@ bool survey_face(const polyhedron::Polyhedron &object, uint32_t f, double margin
         switch (shrink_triangle_into(face.pieces[0], outward, margin, tol.eps(), points, piece_area)) {
         case TriangleShrink::kNothing: return false;
         case TriangleShrink::kLeft: {
-            // As shrunk_piece: what validation refuses cannot hold a finger.
-            geometry::Polygon3 poly{std::move(points), outward};
-            bool valid = true;
-            try {
-                poly = geometry::validateMergedPolygon(std::move(poly), tol);
-            } catch (const fcg::Error &) {
-                valid = false;
-            }
+            geometry::Polygon3 poly{std::move(points), outward};  // as shrunk_piece takes it
+            const bool valid = accepted(poly, tol);
             points = std::move(poly.points);  // the storage, back for the next face
             if (!valid) return false;
             Summary sum;
@@ -377,16 +380,12 @@ bool survey_face(const polyhedron::Polyhedron &object, uint32_t f, double margin
     return true;
 }
 
-// Faces per worker below which more threads do not pay.
-constexpr size_t kFacesPerWorker = 2048;
-
 }  // namespace
 
 ShrunkFaces shrink_faces(const polyhedron::Polyhedron &object, double margin, const geometry::Tolerance &tol,
                          uint64_t &excluded, unsigned threads) {
     const size_t n = object.faces.size();
-    const unsigned workers =
-        static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
+    const unsigned workers = face_workers(n, threads);
     // Worker w surveys the faces [n w / workers, n (w + 1) / workers): the
     // parts joined in order are the list one thread makes.
     struct Part {

@@ -62,6 +62,11 @@ void verify_batch(std::vector<VerifyTask> &tasks, unsigned threads, const std::f
     }
 }
 
+unsigned face_workers(size_t n, unsigned threads) {
+    constexpr size_t kFacesPerWorker = 2048;
+    return static_cast<unsigned>(std::clamp<size_t>(n / kFacesPerWorker, 1, std::max(1u, threads)));
+}
+
 void run_workers(unsigned workers, const std::function<void(unsigned)> &work, std::atomic<bool> *failed) {
     std::vector<std::exception_ptr> errors(workers);
     auto guarded = [&](unsigned w) {

@@ -208,9 +208,8 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
         for (const auto &ids : boundary_loops(surface.mesh, r)) {
             Loop2 loop;
             for (uint32_t id : ids) loop.push_back(to2(surface.mesh.vertices[id]));
-            const std::vector<std::size_t> kept = simplify_loop(loop, dist_tol);
             Loop2 clean;
-            for (std::size_t i : kept) clean.push_back(loop[i]);
+            for (std::size_t i : simplify_loop(loop, dist_tol)) clean.push_back(loop[i]);
             if (clean.size() < 3) continue;
             (twice_signed_area(clean) > 0 ? outer_candidates : holes).push_back(std::move(clean));
         }
