@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 
 namespace fcg::polyhedron {
 namespace {
@@ -135,25 +136,43 @@ std::vector<std::vector<uint32_t>> hertel_mehlhorn(std::vector<std::vector<uint3
                                                    const std::vector<Eigen::Vector2d> &pts, double tol) {
     using Edge = std::pair<uint32_t, uint32_t>;
     std::map<Edge, std::size_t> directed;  // edge a->b: its piece
+    // Edges that two pieces run the same way: the triangles overlap there (a
+    // folded region), and a merge across them would leave the map wrong.
+    std::set<Edge> twice;
     for (std::size_t p = 0; p < pieces.size(); ++p)
-        for (std::size_t k = 0; k < pieces[p].size(); ++k)
-            directed[{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]}] = p;
+        for (std::size_t k = 0; k < pieces[p].size(); ++k) {
+            const Edge e{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]};
+            if (!directed.emplace(e, p).second) twice.insert(e);
+        }
     auto position = [](const std::vector<uint32_t> &cycle, uint32_t v) {
         return static_cast<std::size_t>(std::find(cycle.begin(), cycle.end(), v) - cycle.begin());
     };
+    std::vector<uint32_t> seen(pts.size(), 0);  // stamp per point id: in P
+    uint32_t stamp = 0;
     // Whether the diagonal a->b of piece p can go (its twin in another piece q).
     auto droppable = [&](const Edge &edge, std::size_t p, std::size_t &q) {
         auto twin = directed.find({edge.second, edge.first});
         if (twin == directed.end()) return false;
         q = twin->second;
         if (q == p) return false;
+        if (!twice.empty() && (twice.count(edge) || twice.count(twin->first))) return false;
         const auto &P = pieces[p], &Q = pieces[q];
         const uint32_t a = edge.first, b = edge.second;
         const std::size_t ia = position(P, a), ja = position(Q, a), jb = position(Q, b);
         const std::size_t ib = (ia + 1) % P.size();
         const uint32_t a_prev = P[(ia + P.size() - 1) % P.size()], a_next = Q[(ja + 1) % Q.size()];
         const uint32_t b_prev = Q[(jb + Q.size() - 1) % Q.size()], b_next = P[(ib + 1) % P.size()];
-        return turn(pts[a_prev], pts[a], pts[a_next]) >= -tol && turn(pts[b_prev], pts[b], pts[b_next]) >= -tol;
+        if (!(turn(pts[a_prev], pts[a], pts[a_next]) >= -tol && turn(pts[b_prev], pts[b], pts[b_next]) >= -tol))
+            return false;
+        // Pieces that share a corner besides a and b (where the face's region
+        // touches itself, or at corners flat within tol) would merge into a
+        // cycle passing a point twice: not a convex piece, and position()
+        // could no longer find its corners.
+        ++stamp;
+        for (uint32_t v : P) seen[v] = stamp;
+        for (uint32_t v : Q)
+            if (v != a && v != b && seen[v] == stamp) return false;
+        return true;
     };
     auto it = directed.begin();
     while (it != directed.end()) {
@@ -208,24 +227,53 @@ double twice_signed_area(const Loop2 &loop) {
 }
 
 std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
-    std::vector<std::size_t> keep(loop.size());
+    const std::size_t n = loop.size();
+    std::vector<std::size_t> keep(n);
     std::iota(keep.begin(), keep.end(), std::size_t{0});
+    // Whether every corner of the loop from ia to ic (cyclically, both ends
+    // excluded) lies within tolerance of the segment from ia to ic. Judging
+    // only the corner removed against its current neighbours let the loop
+    // drift: on a scan's jagged boundary, with a coplanar distance of its
+    // noise, each removal moved it up to the tolerance further, and faces
+    // came out with half or one and a half times their triangles' area.
+    auto spans = [&](std::size_t ia, std::size_t ic) {
+        const Eigen::Vector2d &a = loop[ia], &c = loop[ic];
+        const Eigen::Vector2d e = c - a;
+        const double len2 = e.squaredNorm();
+        for (std::size_t k = (ia + 1) % n; k != ic; k = (k + 1) % n) {
+            const double t = len2 > 0 ? std::clamp((loop[k] - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+            if ((loop[k] - (a + t * e)).norm() > tolerance) return false;
+        }
+        return true;
+    };
     bool changed = true;
     while (changed && keep.size() > 3) {
         changed = false;
         for (std::size_t i = 0; i < keep.size() && keep.size() > 3; ++i) {
-            const auto &a = loop[keep[(i + keep.size() - 1) % keep.size()]];
+            const std::size_t ia = keep[(i + keep.size() - 1) % keep.size()], ic = keep[(i + 1) % keep.size()];
+            const auto &a = loop[ia];
             const auto &b = loop[keep[i]];
-            const auto &c = loop[keep[(i + 1) % keep.size()]];
+            const auto &c = loop[ic];
             const bool duplicate = (b - a).norm() <= tolerance;
             // On the line a-c and between a and c (a spike back is not collinear).
             const bool collinear = std::abs(turn(a, b, c)) <= tolerance && (b - a).dot(c - b) > 0;
-            if (duplicate || collinear) {
+            if ((duplicate || collinear) && spans(ia, ic)) {
                 keep.erase(keep.begin() + static_cast<std::ptrdiff_t>(i));
                 changed = true;
                 --i;
             }
         }
+    }
+    // A loop narrower than the tolerance (a sliver face, which a coplanar
+    // tolerance of a scan's noise leaves between larger faces) can lose the
+    // corners of both its sides and come out turned the other way, a hole
+    // without an outer boundary: such a loop is kept as it is.
+    Loop2 kept;
+    for (std::size_t i : keep) kept.push_back(loop[i]);
+    const double before = twice_signed_area(loop), after = twice_signed_area(kept);
+    if (!(before > 0 ? after > 0 : after < 0)) {
+        keep.resize(loop.size());
+        std::iota(keep.begin(), keep.end(), std::size_t{0});
     }
     return keep;
 }

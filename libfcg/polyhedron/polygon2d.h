@@ -15,7 +15,10 @@ using Loop2 = std::vector<Eigen::Vector2d>;
 double twice_signed_area(const Loop2 &loop);
 
 // Remove consecutive duplicates and vertices lying on the line of their
-// neighbours within `tolerance` (a length). Returns the kept indices.
+// neighbours within `tolerance` (a length), so long as every vertex removed
+// stays within `tolerance` of the simplified loop and the loop keeps its
+// turn (a loop narrower than `tolerance` comes back whole). Returns the
+// kept indices.
 std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance);
 
 // True when the counter-clockwise loop has no reflex vertex (beyond `tolerance`).
@@ -26,7 +29,9 @@ bool is_convex(const Loop2 &loop, double tolerance);
 // Hertel–Mehlhorn merging (at most four times the fewest pieces). Pieces come
 // back as counter-clockwise loops of points. `fallback_triangles` (a valid
 // triangulation of the same region over `fallback_points`, e.g. the mesh's own
-// triangles) is used when ear clipping fails numerically.
+// triangles) is used when ear clipping fails numerically. Pieces are never
+// merged into a loop that passes a point twice (where the region touches
+// itself), nor across an edge two triangles run the same way.
 std::vector<Loop2> convex_decomposition(const Loop2 &outer, const std::vector<Loop2> &holes,
                                         double tolerance, const std::vector<Eigen::Vector2d> &fallback_points,
                                         const std::vector<std::array<uint32_t, 3>> &fallback_triangles);

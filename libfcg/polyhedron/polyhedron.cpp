@@ -179,6 +179,15 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
                                      kCoplanarRoundings * P.coordinate_rounding * largest_coordinate(P));
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol,
                                         P.coordinate_rounding * largest_coordinate(P));
+    // The faces' outlines are the exact projections of their boundary edges
+    // onto the face's plane, so they are straightened (collinear corners
+    // dropped) and split into convex pieces with the default distance, not
+    // with a wider one set for a scan's noise across the plane: with that
+    // (1% of the size), jagged outlines of small faces were cut across, and
+    // a noisy cone's faces came out with 69% of their triangles' area.
+    const double outline_tol = std::min(dist_tol, std::max(BuildOptions{}.coplanar_distance * diag,
+                                                           kCoplanarRoundings * P.coordinate_rounding *
+                                                               largest_coordinate(P)));
     // The face list sized once, and the lists of loops kept from face to
     // face. (Reserving each face's own vectors to their size saved nothing
     // here, and left the faces' pieces where the planner's passes over every
@@ -209,7 +218,7 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
             Loop2 loop;
             for (uint32_t id : ids) loop.push_back(to2(surface.mesh.vertices[id]));
             Loop2 clean;
-            for (std::size_t i : simplify_loop(loop, dist_tol)) clean.push_back(loop[i]);
+            for (std::size_t i : simplify_loop(loop, outline_tol)) clean.push_back(loop[i]);
             if (clean.size() < 3) continue;
             (twice_signed_area(clean) > 0 ? outer_candidates : holes).push_back(std::move(clean));
         }
@@ -230,7 +239,7 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
         f.loops.push_back(lift(outer));
         for (const auto &h : holes) f.loops.push_back(lift(h));
 
-        if (holes.empty() && is_convex(outer, dist_tol)) {
+        if (holes.empty() && is_convex(outer, outline_tol)) {
             f.pieces.push_back(f.loops[0]);
         } else {
             // The face's own triangles, renumbered locally: the fallback
@@ -248,7 +257,7 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
                 }
                 tris.push_back(lt);
             }
-            for (const auto &piece : convex_decomposition(outer, holes, dist_tol, pts, tris))
+            for (const auto &piece : convex_decomposition(outer, holes, outline_tol, pts, tris))
                 f.pieces.push_back(lift(piece));
         }
         P.report.convex_pieces += f.pieces.size();

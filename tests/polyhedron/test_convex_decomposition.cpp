@@ -14,6 +14,7 @@
 #include "polyhedron/polygon2d.h"
 
 using fcg::polyhedron::convex_decomposition;
+using fcg::polyhedron::simplify_loop;
 using fcg::polyhedron::Loop2;
 using fcg::polyhedron::twice_signed_area;
 using V2 = Eigen::Vector2d;
@@ -194,4 +195,62 @@ TEST(ConvexDecomposition, APlateWithFourRoundHolesKeepsLargePieces) {
     double largest = 0;
     for (double a : areas(pieces)) largest = std::max(largest, a);
     EXPECT_GT(largest, 500.0);  // of 5800
+}
+
+// Fan triangles meeting at a corner that lies flat on the line of two
+// others (b on a-c): the two halves of the diamond share two edges, a-b and
+// b-c. Merged across one of them alone, they made a loop passing c twice (a
+// spike), and the pieces after it no longer matched the edge map: on a
+// scan merged with a wide coplanar tolerance that ended in a division by
+// zero. The pieces must stay simple, convex and tile the diamond.
+TEST(ConvexDecomposition, PiecesSharingTwoEdgesStaySimple) {
+    const std::vector<V2> pts = {V2(0, 0), V2(1, 0), V2(2, 0), V2(1, 1), V2(1, -1)};  // a b c p q
+    const std::vector<std::array<uint32_t, 3>> tris = {{0, 1, 3}, {1, 2, 3}, {0, 4, 1}, {1, 4, 2}};
+    // No outer loop for ear clipping: the face's own triangles are split.
+    const auto pieces = convex_decomposition({}, {}, 1e-9, pts, tris);
+    ASSERT_FALSE(pieces.empty());
+    for (const Loop2 &p : pieces)
+        for (size_t i = 0; i < p.size(); ++i)
+            for (size_t j = i + 1; j < p.size(); ++j) EXPECT_NE(p[i], p[j]) << "a piece passes a point twice";
+    std::mt19937 rng(5);
+    expect_tiling(loop({{0, 0}, {1, -1}, {2, 0}, {1, 1}}), {}, pieces, rng, "diamond");
+}
+
+// A face two triangles wide and narrower than the tolerance (0.0056 here):
+// both middle corners lie within it of the long diagonal. Dropping the
+// first left the other on the wrong side, a clockwise triangle, and the
+// face was taken for a hole without an outer boundary (an internal error
+// on a noisy cylinder merged with a coplanar distance of 0.003).
+TEST(SimplifyLoop, ALoopNarrowerThanTheToleranceKeepsItsTurn) {
+    const Loop2 kite = loop({{0.010339, 0.048857}, {-0.003533, 0.000809}, {-0.006587, -0.049716}, {0.001658, -0.000376}});
+    ASSERT_GT(twice_signed_area(kite), 0);
+    Loop2 kept;
+    for (size_t i : simplify_loop(kite, 0.0056)) kept.push_back(kite[i]);
+    ASSERT_GE(kept.size(), 3u);
+    EXPECT_GT(twice_signed_area(kept), 0);
+}
+
+// Each corner is judged with its neighbours, which move as corners go: on
+// a finely divided circle every corner lies within the tolerance of its
+// neighbours' chord, and dropping them in turn walked the loop off the
+// circle by several tolerances. Every corner dropped must stay within the
+// tolerance of the loop that is left.
+TEST(SimplifyLoop, DroppedCornersStayWithinTheToleranceOfTheLoop) {
+    Loop2 circle;
+    for (int i = 0; i < 400; ++i) circle.emplace_back(std::cos(2 * M_PI * i / 400), std::sin(2 * M_PI * i / 400));
+    const double tol = 1e-3;  // 8 times the sagitta over two segments: it came out 2.5 tol off
+    Loop2 kept;
+    for (size_t i : simplify_loop(circle, tol)) kept.push_back(circle[i]);
+    EXPECT_LT(kept.size(), 400u);  // it does simplify
+    double worst = 0;
+    for (const V2 &p : circle) {
+        double d = INFINITY;
+        for (size_t k = 0; k < kept.size(); ++k) {
+            const V2 a = kept[k], e = kept[(k + 1) % kept.size()] - a;
+            const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+            d = std::min(d, (p - (a + t * e)).norm());
+        }
+        worst = std::max(worst, d);
+    }
+    EXPECT_LE(worst, tol);
 }

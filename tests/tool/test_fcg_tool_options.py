@@ -4,6 +4,8 @@ check taking them from the document grasp --json wrote. Epsilon is
 recomputed here from the contacts with numpy and scipy."""
 import json
 import math
+import os
+import sys
 
 import numpy as np
 from scipy.spatial import ConvexHull
@@ -161,3 +163,49 @@ def test_bad_option_values_name_the_option(tool, tmp_path):
         path.write_text(json.dumps({**doc, key: bad}))
         r = run(tool, "check", mesh, str(path))
         assert r.returncode == 2 and key in r.stderr, (key, r.stderr)
+
+
+def test_scan_tolerances_give_faces_whose_pieces_cover_their_triangles(tool, tmp_path):
+    """A scan loaded with the wide coplanar tolerances --coplanar-angle's help
+    suggests for it: each face's convex pieces cover exactly its triangles
+    projected onto its plane, and each piece is convex. These settings used to
+    crash fcg-tool (a division by zero in the convex split), fail with "a face
+    has no outer boundary" (internal error), or cut faces' outlines across by
+    the coplanar distance (a noisy cone's faces lost 31% of their area)."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+    import first_grasp_audit as audit
+
+    for kind, triangles, noise, angle, distance in (("box", 1000, 0.001, "2", "0.002"),
+                                                    ("cylinder", 5000, 0.001, "5", "0.003"),
+                                                    ("cone", 5000, 0.001, "5.7", "0.01")):
+        verts, tris, size = audit.mesh(kind, triangles, noise, 7)
+        path = str(tmp_path / f"{kind}.off")
+        audit.write_off(path, verts, tris)
+        what = f"{kind} {triangles} at {angle} deg, {distance}"
+        r = run(tool, "faces", path, "--json", "--coplanar-angle", angle, "--coplanar-distance", distance)
+        assert r.returncode == 0, (what, r.returncode, r.stderr)
+        doc = json.loads(r.stdout)
+        assert doc["faces"] < len(tris) / 2, what  # the tolerances did merge
+        cross = np.cross(verts[tris[:, 1]] - verts[tris[:, 0]], verts[tris[:, 2]] - verts[tris[:, 0]])
+        covered = []
+        for f in doc["face_table"]:
+            inward = np.array(f["normal"])
+            covered += f["triangles"]
+            # Triangles wound outward: their area vectors point against the inward normal.
+            projected = -cross[f["triangles"]].dot(inward).sum() / 2
+            pieces = 0.0
+            for piece in f["convex_pieces"]:
+                p = np.array(piece)
+                # Each corner's distance from the line of its neighbours: a
+                # right turn only within the outline tolerance.
+                e1, e2 = np.roll(p, -1, 0) - p, np.roll(p, -2, 0) - np.roll(p, -1, 0)
+                turns = np.cross(e1, e2).dot(-inward) / np.linalg.norm(e1 + e2, axis=1)
+                assert turns.min() > -2e-6 * size, (what, f["id"], "a piece turns right")
+                pieces += -np.cross(p, np.roll(p, -1, 0)).sum(0).dot(inward) / 2
+            # Outlines are straightened within 1e-6 of the size (the default
+            # coplanar distance, whatever the one asked): so much per unit of
+            # outline, doubled for rounding.
+            perimeter = sum(np.linalg.norm(np.roll(np.array(l), -1, 0) - np.array(l), axis=1).sum()
+                            for l in [f["polygon"]] + f["holes"])
+            assert abs(pieces - projected) <= 2e-6 * size * perimeter, (what, f["id"], pieces, projected)
+        assert sorted(covered) == list(range(len(tris))), what
