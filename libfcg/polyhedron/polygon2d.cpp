@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <cstdint>
 #include <numeric>
 #include <set>
 
@@ -128,7 +129,9 @@ bool ear_clip(const std::vector<PVert> &poly, std::vector<std::array<uint32_t, 3
 // from the start after every merge (which took minutes for a cap of a few
 // thousand corners), because a merge changes whether an edge can be dropped
 // only at the merged diagonal's two ends: elsewhere each corner keeps its
-// two neighbours. So after a merge only the (at most eight) edges at those
+// two neighbours. (The shared-corner test below looks at whole pieces, but
+// a merge only adds corners to a piece, so it can only refuse more later,
+// never accept an edge it refused.) So after a merge only the (at most eight) edges at those
 // ends that lie before it are looked at again, and the scan goes on.
 // Pieces keep their slots, and the emptied ones are dropped at the end,
 // so the pieces come out in the order the rebuilding scan left them.
@@ -236,7 +239,7 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
     // drift: on a scan's jagged boundary, with a coplanar distance of its
     // noise, each removal moved it up to the tolerance further, and faces
     // came out with half or one and a half times their triangles' area.
-    auto spans = [&](std::size_t ia, std::size_t ic) {
+    auto walk = [&](std::size_t ia, std::size_t ic) {
         const Eigen::Vector2d &a = loop[ia], &c = loop[ic];
         const Eigen::Vector2d e = c - a;
         const double len2 = e.squaredNorm();
@@ -245,6 +248,44 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
             if ((loop[k] - (a + t * e)).norm() > tolerance) return false;
         }
         return true;
+    };
+    // Along a straight run the left end stays while the right one advances,
+    // and walking the whole gap each time took 21 s for an outline of 50,000
+    // corners a side. So the corners seen from the left end a are kept as a
+    // wedge of directions: a corner p farther than the tolerance from a is
+    // within it of segment a-c only if the angle between c - a and p - a is
+    // at most asin(tol / |p - a|), and then is when |c - a| >= |p - a|. The
+    // wedge decides the clear cases (bounds widened and narrowed by far more
+    // than their rounding); the walk decides the rest.
+    struct Wedge {
+        std::size_t anchor = SIZE_MAX, end = 0;  // corners (anchor, end) are in
+        double ref = 0, lo_in = 0, hi_in = 0, lo_out = 0, hi_out = 0, farthest = 0;
+        bool any = false;  // some corner farther than the tolerance from the anchor
+    } w;
+    auto spans = [&](std::size_t ia, std::size_t ic) {
+        const Eigen::Vector2d &a = loop[ia];
+        if (w.anchor != ia) w = Wedge{ia, (ia + 1) % n};
+        if ((ic + n - ia) % n < (w.end + n - ia) % n) return walk(ia, ic);  // holds corners past ic
+        for (; w.end != ic; w.end = (w.end + 1) % n) {
+            const Eigen::Vector2d v = loop[w.end] - a;
+            const double r = v.norm();
+            if (r <= tolerance) continue;  // within it of a, whatever c is
+            const double angle = std::atan2(v.y(), v.x());
+            if (!w.any) w.ref = angle, w.lo_in = w.lo_out = -INFINITY, w.hi_in = w.hi_out = INFINITY;
+            w.any = true;
+            const double rel = std::remainder(angle - w.ref, 2 * M_PI), half = std::asin(tolerance / r);
+            w.lo_in = std::max(w.lo_in, rel - (half * (1 - 1e-9) - 1e-12));
+            w.hi_in = std::min(w.hi_in, rel + (half * (1 - 1e-9) - 1e-12));
+            w.lo_out = std::max(w.lo_out, rel - (half * (1 + 1e-9) + 1e-12));
+            w.hi_out = std::min(w.hi_out, rel + (half * (1 + 1e-9) + 1e-12));
+            w.farthest = std::max(w.farthest, r);
+        }
+        if (!w.any) return true;
+        const Eigen::Vector2d e = loop[ic] - a;
+        const double rel = std::remainder(std::atan2(e.y(), e.x()) - w.ref, 2 * M_PI);
+        if (rel < w.lo_out || rel > w.hi_out) return false;
+        if (rel >= w.lo_in && rel <= w.hi_in && e.norm() >= w.farthest) return true;
+        return walk(ia, ic);
     };
     bool changed = true;
     while (changed && keep.size() > 3) {
@@ -267,7 +308,8 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
     // A loop narrower than the tolerance (a sliver face, which a coplanar
     // tolerance of a scan's noise leaves between larger faces) can lose the
     // corners of both its sides and come out turned the other way, a hole
-    // without an outer boundary: such a loop is kept as it is.
+    // without an outer boundary: a loop whose signed area would change sign
+    // (or vanish) is kept as it is.
     Loop2 kept;
     for (std::size_t i : keep) kept.push_back(loop[i]);
     const double before = twice_signed_area(loop), after = twice_signed_area(kept);

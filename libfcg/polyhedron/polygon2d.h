@@ -16,9 +16,9 @@ double twice_signed_area(const Loop2 &loop);
 
 // Remove consecutive duplicates and vertices lying on the line of their
 // neighbours within `tolerance` (a length), so long as every vertex removed
-// stays within `tolerance` of the simplified loop and the loop keeps its
-// turn (a loop narrower than `tolerance` comes back whole). Returns the
-// kept indices.
+// stays within `tolerance` of the simplified loop. A loop whose signed area
+// would change sign or vanish (one narrower than `tolerance`) comes back
+// whole. Returns the kept indices.
 std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance);
 
 // True when the counter-clockwise loop has no reflex vertex (beyond `tolerance`).

@@ -199,8 +199,8 @@ TEST(ConvexDecomposition, APlateWithFourRoundHolesKeepsLargePieces) {
 
 // Fan triangles meeting at a corner that lies flat on the line of two
 // others (b on a-c): the two halves of the diamond share two edges, a-b and
-// b-c. Merged across one of them alone, they made a loop passing c twice (a
-// spike), and the pieces after it no longer matched the edge map: on a
+// b-c. Merged across them one at a time, they made a loop passing q twice
+// (p a q b q c), and the pieces after it no longer matched the edge map: on a
 // scan merged with a wide coplanar tolerance that ended in a division by
 // zero. The pieces must stay simple, convex and tile the diamond.
 TEST(ConvexDecomposition, PiecesSharingTwoEdgesStaySimple) {
@@ -253,4 +253,61 @@ TEST(SimplifyLoop, DroppedCornersStayWithinTheToleranceOfTheLoop) {
         worst = std::max(worst, d);
     }
     EXPECT_LE(worst, tol);
+}
+
+// Triangles that overlap (two run the edge 0-1 the same way: a fold no
+// repaired mesh has, kept out of the map's reach): no merge across that
+// edge, in either direction, so each comes back as it was.
+TEST(ConvexDecomposition, AnEdgeTwoTrianglesRunTheSameWayIsNotMergedAcross) {
+    const std::vector<V2> pts = {V2(0, 0), V2(1, 0), V2(0.5, 1), V2(0.6, 0.8), V2(0.5, -1)};
+    const std::vector<std::array<uint32_t, 3>> tris = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}};
+    const auto pieces = convex_decomposition({}, {}, 1e-9, pts, tris);
+    ASSERT_EQ(pieces.size(), 3u);
+    for (const Loop2 &p : pieces) EXPECT_EQ(p.size(), 3u);
+}
+
+// The distance of p from the loop's outline.
+double distance_to_loop(const V2 &p, const Loop2 &l) {
+    double d = INFINITY;
+    for (size_t k = 0; k < l.size(); ++k) {
+        const V2 a = l[k], e = l[(k + 1) % l.size()] - a;
+        const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+        d = std::min(d, (p - (a + t * e)).norm());
+    }
+    return d;
+}
+
+// Straight runs are decided from a wedge of directions kept for the run's
+// first corner, other cases by walking the run: on squares whose sides
+// are runs of corners jittered across (below and above the tolerance) and
+// along them (some backwards), every corner dropped stays within the
+// tolerance of what is kept; a square of exactly collinear runs keeps its
+// four corners.
+TEST(SimplifyLoop, RunsOfCornersStayWithinTheTolerance) {
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 60; ++trial) {
+        const double tol = 1e-3, across = (trial % 3 == 0 ? 0.5 : trial % 3 == 1 ? 1.2 : 3.0) * tol;
+        const int per_side = 50 + trial * 10;
+        std::uniform_real_distribution<double> jitter(-across, across), along(-0.3, 1.0);
+        Loop2 l;
+        for (int s = 0; s < 4; ++s)
+            for (int k = 0; k < per_side; ++k) {
+                const double t = (k + (k > 0 && k % 7 == 0 ? along(rng) : 0.0)) / per_side, j = k == 0 ? 0 : jitter(rng);
+                const V2 p = s == 0 ? V2(t, j) : s == 1 ? V2(1 + j, t) : s == 2 ? V2(1 - t, 1 + j) : V2(j, 1 - t);
+                l.push_back(p);
+            }
+        Loop2 kept;
+        for (size_t i : simplify_loop(l, tol)) kept.push_back(l[i]);
+        double worst = 0;
+        for (const V2 &p : l) worst = std::max(worst, distance_to_loop(p, kept));
+        EXPECT_LE(worst, tol) << "trial " << trial;
+        EXPECT_LT(kept.size(), l.size()) << "trial " << trial;
+    }
+    Loop2 square;
+    for (int s = 0; s < 4; ++s)
+        for (int k = 0; k < 5000; ++k) {
+            const double t = k / 5000.0;
+            square.push_back(s == 0 ? V2(t, 0) : s == 1 ? V2(1, t) : s == 2 ? V2(1 - t, 1) : V2(0, 1 - t));
+        }
+    EXPECT_EQ(simplify_loop(square, 1e-9).size(), 4u);
 }
