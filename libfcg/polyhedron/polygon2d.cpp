@@ -309,11 +309,15 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
     // tolerance of a scan's noise leaves between larger faces) can lose the
     // corners of both its sides and come out turned the other way, a hole
     // without an outer boundary: a loop whose signed area would change sign
-    // (or vanish) is kept as it is.
-    Loop2 kept;
-    for (std::size_t i : keep) kept.push_back(loop[i]);
-    const double before = twice_signed_area(loop), after = twice_signed_area(kept);
-    if (!(before > 0 ? after > 0 : after < 0)) {
+    // (or vanish), or had none, is kept as it is. The areas are taken about
+    // the loop's first corner: about the origin, a sliver 1e6 away had the
+    // sign of its area wrong more often than right.
+    if (keep.size() == n) return keep;
+    Loop2 whole, kept;
+    for (const Eigen::Vector2d &p : loop) whole.push_back(p - loop[0]);
+    for (std::size_t i : keep) kept.push_back(whole[i]);
+    const double before = twice_signed_area(whole), after = twice_signed_area(kept);
+    if (!((before > 0 && after > 0) || (before < 0 && after < 0))) {
         keep.resize(loop.size());
         std::iota(keep.begin(), keep.end(), std::size_t{0});
     }

@@ -230,6 +230,35 @@ TEST(SimplifyLoop, ALoopNarrowerThanTheToleranceKeepsItsTurn) {
     EXPECT_GT(twice_signed_area(kept), 0);
 }
 
+// Slivers 1e6 from the origin, a micrometre wide and narrower than the
+// tolerance: the products of large coordinates round by more than their
+// area, and judged about the origin the turn came out wrong for one in
+// eight. Judged about a corner of the loop (as here), none may flip.
+TEST(SimplifyLoop, SliversFarFromTheOriginKeepTheirTurn) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto area_about = [](const Loop2 &l, const V2 &o) {
+        Loop2 m;
+        for (const V2 &p : l) m.push_back(p - o);
+        return twice_signed_area(m);
+    };
+    int simplified = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const double off = 1e6, w = 1e-6 * (1 + u(rng)), tol = 1e-5;
+        Loop2 l;
+        for (int k = 0; k < 20; ++k) l.emplace_back(off + k * 0.05, off + u(rng) * w * 0.3);
+        for (int k = 19; k >= 0; --k) l.emplace_back(off + k * 0.05, off + w + u(rng) * w * 0.3);
+        const auto keep = simplify_loop(l, tol);
+        if (keep.size() == l.size()) continue;
+        ++simplified;
+        Loop2 kept;
+        for (size_t i : keep) kept.push_back(l[i]);
+        const double before = area_about(l, l[0]), after = area_about(kept, l[0]);
+        EXPECT_TRUE((before > 0 && after > 0) || (before < 0 && after < 0)) << "trial " << trial;
+    }
+    EXPECT_GT(simplified, 100);
+}
+
 // Each corner is judged with its neighbours, which move as corners go: on
 // a finely divided circle every corner lies within the tolerance of its
 // neighbours' chord, and dropping them in turn walked the loop off the
