@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <set>
 
@@ -131,8 +131,9 @@ bool ear_clip(const std::vector<PVert> &poly, std::vector<std::array<uint32_t, 3
 // only at the merged diagonal's two ends: elsewhere each corner keeps its
 // two neighbours. (The shared-corner test below looks at whole pieces, but
 // a merge only adds corners to a piece, so it can only refuse more later,
-// never accept an edge it refused.) So after a merge only the (at most eight) edges at those
-// ends that lie before it are looked at again, and the scan goes on.
+// never accept an edge it refused.) So after a merge only the (at most
+// eight) edges at those ends that lie before it are looked at again, and
+// the scan goes on.
 // Pieces keep their slots, and the emptied ones are dropped at the end,
 // so the pieces come out in the order the rebuilding scan left them.
 std::vector<std::vector<uint32_t>> hertel_mehlhorn(std::vector<std::vector<uint32_t>> pieces,
