@@ -255,7 +255,7 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
     // corners a side. So the corners seen from the left end a are kept as a
     // wedge of directions: a corner p farther than the tolerance from a is
     // within it of segment a-c only if the angle between c - a and p - a is
-    // at most asin(tol / |p - a|), and then is when |c - a| >= |p - a|. The
+    // at most asin(tol / |p - a|), and is whenever also |c - a| >= |p - a|. The
     // wedge decides the clear cases (bounds widened and narrowed by far more
     // than their rounding); the walk decides the rest.
     struct Wedge {
@@ -314,10 +314,10 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
     // the loop's first corner: about the origin, a sliver 1e6 away had the
     // sign of its area wrong more often than right.
     if (keep.size() == n) return keep;
-    Loop2 whole, kept;
-    for (const Eigen::Vector2d &p : loop) whole.push_back(p - loop[0]);
-    for (std::size_t i : keep) kept.push_back(whole[i]);
-    const double before = twice_signed_area(whole), after = twice_signed_area(kept);
+    const Eigen::Vector2d &o = loop[0];
+    double before = 0, after = 0;  // twice the signed areas
+    for (std::size_t i = 0; i < n; ++i) before += cross2(loop[i] - o, loop[(i + 1) % n] - o);
+    for (std::size_t i = 0, m = keep.size(); i < m; ++i) after += cross2(loop[keep[i]] - o, loop[keep[(i + 1) % m]] - o);
     if (!((before > 0 && after > 0) || (before < 0 && after < 0))) {
         keep.resize(loop.size());
         std::iota(keep.begin(), keep.end(), std::size_t{0});

@@ -100,6 +100,17 @@ void expect_tiling(const Loop2 &outer, const std::vector<Loop2> &holes, const st
     EXPECT_GT(checked, 2000) << what;
 }
 
+// The distance of p from the loop's outline.
+double distance_to_loop(const V2 &p, const Loop2 &l) {
+    double d = INFINITY;
+    for (size_t k = 0; k < l.size(); ++k) {
+        const V2 a = l[k], e = l[(k + 1) % l.size()] - a;
+        const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+        d = std::min(d, (p - (a + t * e)).norm());
+    }
+    return d;
+}
+
 // A star-shaped outline around the origin with `holes` small convex holes.
 void random_polygon(std::mt19937 &rng, int corners, int holes, Loop2 &outer, std::vector<Loop2> &hv) {
     std::uniform_real_distribution<double> u(0, 1);
@@ -272,15 +283,7 @@ TEST(SimplifyLoop, DroppedCornersStayWithinTheToleranceOfTheLoop) {
     for (size_t i : simplify_loop(circle, tol)) kept.push_back(circle[i]);
     EXPECT_LT(kept.size(), 400u);  // it does simplify
     double worst = 0;
-    for (const V2 &p : circle) {
-        double d = INFINITY;
-        for (size_t k = 0; k < kept.size(); ++k) {
-            const V2 a = kept[k], e = kept[(k + 1) % kept.size()] - a;
-            const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-            d = std::min(d, (p - (a + t * e)).norm());
-        }
-        worst = std::max(worst, d);
-    }
+    for (const V2 &p : circle) worst = std::max(worst, distance_to_loop(p, kept));
     EXPECT_LE(worst, tol);
 }
 
@@ -293,17 +296,6 @@ TEST(ConvexDecomposition, AnEdgeTwoTrianglesRunTheSameWayIsNotMergedAcross) {
     const auto pieces = convex_decomposition({}, {}, 1e-9, pts, tris);
     ASSERT_EQ(pieces.size(), 3u);
     for (const Loop2 &p : pieces) EXPECT_EQ(p.size(), 3u);
-}
-
-// The distance of p from the loop's outline.
-double distance_to_loop(const V2 &p, const Loop2 &l) {
-    double d = INFINITY;
-    for (size_t k = 0; k < l.size(); ++k) {
-        const V2 a = l[k], e = l[(k + 1) % l.size()] - a;
-        const double t = e.squaredNorm() > 0 ? std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
-        d = std::min(d, (p - (a + t * e)).norm());
-    }
-    return d;
 }
 
 // Straight runs are decided from a wedge of directions kept for the run's
