@@ -30,7 +30,8 @@ typedef struct fcg_load_options {
     double weld_tolerance;      /* relative; vertices closer than this are one.
                                    Default 1e-9; 0 welds exact duplicates only */
     double coplanar_angle_rad;  /* triangles whose normals differ by less than
-                                   this may form one face. Default 1e-3 rad */
+                                   this may form one face. Default 1e-3 rad,
+                                   at most 0.1 (1 with FCG_LOAD_FIT_FACE_PLANES) */
     double coplanar_distance;   /* relative; largest distance of a vertex from
                                    its face's plane. Default 1e-6. At least
                                    8 roundings of the largest coordinate are
@@ -45,6 +46,16 @@ typedef struct fcg_load_options {
  * malformed files (LWS/LWO, MD2/MD3/MD5, MDL, HMP, SMD, IRR, OpenGEX, ASE,
  * CSM, Blender, IFC, ...): only for files you trust. */
 #define FCG_LOAD_ALLOW_RISKY_FORMATS 1u
+/* Judge each triangle against the plane fitted to its face (area-weighted
+ * normal through the area-weighted centroid) rather than against the face's
+ * first, largest triangle: for a scanned part, whose small triangles tilt
+ * by tens of degrees while its flat sides stay within coplanar_distance of
+ * a plane. Every corner of a face then lies within coplanar_distance of the
+ * face's fitted plane, and each triangle's normal within coplanar_angle_rad
+ * of that plane's normal, which may then be up to 1 rad (57 degrees). Raise
+ * both for a scan: coplanar_distance above the scan's noise, the angle
+ * above its triangles' tilt. */
+#define FCG_LOAD_FIT_FACE_PLANES 2u
 
 /* Fill *opts with the defaults. struct_size is sizeof(*opts) as the caller
  * was compiled: older, smaller structs are filled only as far as they go. */

@@ -29,9 +29,10 @@ LoadSettings read_options(const fcg_load_options *in) {
         FCG_COPY_FIELD(o, in, coplanar_distance);
         FCG_COPY_FIELD(o, in, flags);
     }
-    if (o.flags & ~FCG_LOAD_ALLOW_RISKY_FORMATS)
+    if (o.flags & ~(FCG_LOAD_ALLOW_RISKY_FORMATS | FCG_LOAD_FIT_FACE_PLANES))
         fcg::fail(FCG_E_INVALID_ARGUMENT, "fcg_load_options.flags has unknown bits set (got " +
-                                              std::to_string(o.flags) + "; known: FCG_LOAD_ALLOW_RISKY_FORMATS = 1)");
+                                              std::to_string(o.flags) +
+                                              "; known: FCG_LOAD_ALLOW_RISKY_FORMATS = 1, FCG_LOAD_FIT_FACE_PLANES = 2)");
     fcg::polyhedron::BuildOptions b;
     if (o.bodies == FCG_BODIES_LARGEST) b.bodies = fcg::mesh::BodiesPolicy::kKeepLargest;
     else if (o.bodies == FCG_BODIES_REJECT) b.bodies = fcg::mesh::BodiesPolicy::kReject;
@@ -40,6 +41,7 @@ LoadSettings read_options(const fcg_load_options *in) {
     b.weld_tolerance = o.weld_tolerance;
     b.coplanar_angle_rad = o.coplanar_angle_rad;
     b.coplanar_distance = o.coplanar_distance;
+    b.fit_planes = (o.flags & FCG_LOAD_FIT_FACE_PLANES) != 0;
     fcg::mesh::ReadOptions r;
     r.allow_risky_formats = (o.flags & FCG_LOAD_ALLOW_RISKY_FORMATS) != 0;
     return {b, r};

@@ -20,7 +20,7 @@ constexpr double kLargestTilt = 0.01;
 }  // namespace
 
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
-                                           double distance_tol, double vertex_rounding) {
+                                           double distance_tol, double vertex_rounding, bool fit_planes) {
     const auto &V = surface.vertices;
     const auto &T = surface.triangles;
     const std::size_t n = T.size();
@@ -64,6 +64,18 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
     std::vector<char> assigned(n, 0);
     std::vector<TriangleRegion> regions;
     std::vector<uint32_t> stack;  // the flood fill's, shared by every region (a scan has one per triangle)
+    // fit_planes: the first growth's marks, by seed (a triangle is in the
+    // region grown from seed s when seen[t] == s + 1).
+    std::vector<uint32_t> seen(fit_planes ? n : 0, 0);
+    auto centroid_of = [&](uint32_t t) { return Eigen::Vector3d((V[T[t][0]] + V[T[t][1]] + V[T[t][2]]) / 3.0); };
+    // Whether triangle u lies on the plane {x : pn . x = pd} (pn unit): its
+    // normal within cos_tol of pn, its corners within distance_tol.
+    auto on_plane = [&](uint32_t u, const Eigen::Vector3d &pn, double pd) {
+        if (normal[u].dot(pn) < cos_tol) return false;
+        for (uint32_t v : T[u])
+            if (std::abs(pn.dot(V[v]) - pd) > distance_tol) return false;
+        return true;
+    };
     for (uint32_t seed : order) {
         if (assigned[seed]) continue;
         const Eigen::Vector3d sn = normal[seed];
@@ -78,6 +90,33 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
                 if (std::abs(sn.dot(V[v]) - sd) > distance_tol) return false;
             return true;
         };
+        // fit_planes: the plane the second growth holds, fitted by the first.
+        Eigen::Vector3d fn = sn;
+        double fd = sd;
+        if (fit_planes) {
+            Eigen::Vector3d nsum = area[seed] * normal[seed], csum = area[seed] * centroid_of(seed);
+            double asum = area[seed];
+            seen[seed] = seed + 1;
+            stack.assign(1, seed);
+            while (!stack.empty()) {
+                const uint32_t t = stack.back();
+                stack.pop_back();
+                for (int k = 0; k < 3; ++k) {
+                    const uint32_t u = across[3 * uint64_t{t} + k];
+                    if (assigned[u] || seen[u] == seed + 1) continue;
+                    const Eigen::Vector3d pn = nsum.normalized();
+                    if (!on_plane(u, pn, pn.dot(csum / asum))) continue;
+                    seen[u] = seed + 1;
+                    nsum += area[u] * normal[u], csum += area[u] * centroid_of(u), asum += area[u];
+                    stack.push_back(u);
+                }
+            }
+            fn = nsum.normalized();
+            fd = fn.dot(csum / asum);
+            // A seed off the plane fitted about it (a curved strip's
+            // largest triangle) keeps its own plane, which it lies on.
+            if (!on_plane(seed, fn, fd)) fn = sn, fd = sd;
+        }
         TriangleRegion r;
         assigned[seed] = 1;
         stack.assign(1, seed);
@@ -87,7 +126,7 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
             r.triangles.push_back(t);
             for (int k = 0; k < 3; ++k) {
                 const uint32_t u = across[3 * uint64_t{t} + k];
-                if (!assigned[u] && coplanar(u)) {
+                if (!assigned[u] && (fit_planes ? on_plane(u, fn, fd) : coplanar(u))) {
                     assigned[u] = 1;
                     stack.push_back(u);
                 }
@@ -102,6 +141,11 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         }
         r.outward_normal = nsum.normalized();
         r.point = csum / r.area;
+        if (fit_planes) {
+            // The face's plane is the one its corners were held to.
+            r.outward_normal = fn;
+            r.point -= (fn.dot(r.point) - fd) * fn;
+        }
         regions.push_back(std::move(r));
     }
     // Faces numbered in the order of their first triangle, as the file has

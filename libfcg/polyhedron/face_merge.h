@@ -29,7 +29,21 @@ struct TriangleRegion {
 // 0.01 rad in all, is added to `angle_tol` (the corners must still lie
 // within distance_tol of the plane). The surface must be
 // closed and manifold (every edge in two triangles).
+//
+// With `fit_planes` (for a scan, whose small triangles tilt by far more
+// than its flat sides curve), a triangle is judged against the plane fitted
+// to the region instead: its area-weighted normal through its area-weighted
+// centroid. The region is grown twice from the seed: first against the
+// plane as it grows (refitted at every triangle taken), then, from the
+// seed again, against that first region's final plane held fixed, so that
+// every corner of the face lies within `distance_tol` of one plane (a plane
+// followed as it grows could turn along a curved strip); that plane is the
+// region's outward_normal and point. A seed not on the plane fitted about
+// it keeps its own. `angle_tol` then bounds a triangle's normal against
+// that plane's; below pi / 2, so that the two sides of a plate thinner
+// than `distance_tol` stay apart. The rounding allowance does not apply.
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
-                                           double distance_tol, double vertex_rounding = 0);
+                                           double distance_tol, double vertex_rounding = 0,
+                                           bool fit_planes = false);
 
 }  // namespace fcg::polyhedron

@@ -101,8 +101,11 @@ void check_options(const BuildOptions &o) {
     };
     if (!std::isfinite(o.weld_tolerance) || o.weld_tolerance < 0 || o.weld_tolerance > 1e-2)
         bad("weld_tolerance (relative, 0 to 1e-2)", o.weld_tolerance);
-    if (!std::isfinite(o.coplanar_angle_rad) || o.coplanar_angle_rad < 0 || o.coplanar_angle_rad > 0.1)
-        bad("coplanar_angle_rad (0 to 0.1)", o.coplanar_angle_rad);
+    if (!std::isfinite(o.coplanar_angle_rad) || o.coplanar_angle_rad < 0 ||
+        o.coplanar_angle_rad > (o.fit_planes ? kMaxFittedAngle : kMaxCoplanarAngle))
+        bad(o.fit_planes ? "coplanar_angle_rad (0 to 1 with FCG_LOAD_FIT_FACE_PLANES)"
+                         : "coplanar_angle_rad (0 to 0.1; up to 1 with FCG_LOAD_FIT_FACE_PLANES)",
+            o.coplanar_angle_rad);
     if (!std::isfinite(o.coplanar_distance) || o.coplanar_distance < 0 || o.coplanar_distance > 1e-2)
         bad("coplanar_distance (relative, 0 to 1e-2)", o.coplanar_distance);
 }
@@ -178,7 +181,7 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     const double dist_tol = std::max(options.coplanar_distance * diag,
                                      kCoplanarRoundings * P.coordinate_rounding * largest_coordinate(P));
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol,
-                                        P.coordinate_rounding * largest_coordinate(P));
+                                        P.coordinate_rounding * largest_coordinate(P), options.fit_planes);
     // The faces' outlines are the exact projections of their boundary edges
     // onto the face's plane, so they are straightened (collinear corners
     // dropped) and split into convex pieces with the default distance, not

@@ -29,7 +29,15 @@ struct BuildOptions {
     double weld_tolerance = 1e-9;       // relative to the bounding-box diagonal
     double coplanar_angle_rad = 1e-3;
     double coplanar_distance = 1e-6;    // relative to the bounding-box diagonal
+    // Judge triangles against the plane fitted to the face, not its first
+    // triangle's (merge_coplanar); coplanar_angle_rad may then reach
+    // kMaxFittedAngle.
+    bool fit_planes = false;
 };
+// The largest coplanar_angle_rad: 0.1 rad, or with fit_planes 1 rad (a
+// scan's small triangles tilt by tens of degrees; below pi / 2 the sides
+// of a thin plate stay apart).
+inline constexpr double kMaxCoplanarAngle = 0.1, kMaxFittedAngle = 1.0;
 
 struct BuildReport {
     std::size_t input_vertices = 0;

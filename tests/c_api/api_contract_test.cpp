@@ -59,6 +59,8 @@ TEST(ApiContract, PinnedStatusValues) {
     EXPECT_EQ(FCG_E_INTERNAL, 99);
     EXPECT_EQ(FCG_BODIES_LARGEST, 0);
     EXPECT_EQ(FCG_BODIES_REJECT, 1);
+    EXPECT_EQ(FCG_LOAD_ALLOW_RISKY_FORMATS, 1u);
+    EXPECT_EQ(FCG_LOAD_FIT_FACE_PLANES, 2u);
 }
 
 TEST(ApiContract, VersionMatchesHeader) {
@@ -488,6 +490,25 @@ TEST(ApiContract, FlagAndCountFieldsAreCheckedWithTheCallersValue) {
     EXPECT_EQ(fcg::test::from_mesh(fcg::shapes::cube(1), &refused, &lo), nullptr);
     EXPECT_EQ(refused, FCG_E_INVALID_ARGUMENT);
     EXPECT_CONTAINS(fcg_last_error(), "fcg_load_options.flags has unknown bits set (got 6;");
+    // An angle beyond 0.1 rad only with FCG_LOAD_FIT_FACE_PLANES, and never beyond 1.
+    lo.flags = 0;
+    lo.coplanar_angle_rad = 0.5;
+    EXPECT_EQ(fcg::test::from_mesh(fcg::shapes::cube(1), &refused, &lo), nullptr);
+    EXPECT_EQ(refused, FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "up to 1 with FCG_LOAD_FIT_FACE_PLANES");
+    lo.flags = FCG_LOAD_FIT_FACE_PLANES;
+    fcg_object *fitted = fcg::test::from_mesh(fcg::shapes::cube(1), &refused, &lo);
+    ASSERT_NE(fitted, nullptr) << fcg_last_error();
+    size_t faces = 0;
+    EXPECT_EQ(fcg_object_face_count(&faces, fitted), FCG_OK);
+    EXPECT_EQ(faces, 6u);
+    fcg_object_destroy(fitted);
+    lo.coplanar_angle_rad = 1.5;
+    EXPECT_EQ(fcg::test::from_mesh(fcg::shapes::cube(1), &refused, &lo), nullptr);
+    EXPECT_EQ(refused, FCG_E_INVALID_ARGUMENT);
+    EXPECT_CONTAINS(fcg_last_error(), "got 1.5");
+    lo = fcg_load_options{};
+    fcg_load_options_init(&lo, sizeof lo);
     for (uint32_t edges : {2u, 65u, 70000u, 0xFFFFFFFFu}) {
         po.cone_edges = edges;
         EXPECT_EQ(fcg_plan_grasps(&r, obj, &po), FCG_E_INVALID_ARGUMENT) << edges;

@@ -2,12 +2,15 @@
 // every file does: assimp reads into floats). A float's rounding is relative
 // to each coordinate, so a part far from its file's origin has the triangles
 // of one face off their common plane by far more than 1e-6 of its own size.
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "common/error.h"
 #include "polyhedron/polyhedron.h"
 #include "shapes.h"
 
@@ -99,3 +102,111 @@ TEST(FaceMerge, CylinderFacetsFarFromTheOriginAreNeverMerged) {
     }
 }
 
+
+// ---- Faces of fitted planes (BuildOptions::fit_planes, FCG_LOAD_FIT_FACE_PLANES)
+
+namespace {
+
+polyhedron::Polyhedron build(const shapes::Mesh &m, double angle, double distance, bool fit) {
+    mesh::TriangleMesh t;
+    for (const auto &v : m.vertices) t.vertices.emplace_back(v[0], v[1], v[2]);
+    for (const auto &f : m.triangles) t.triangles.push_back({f[0], f[1], f[2]});
+    polyhedron::BuildOptions o;
+    o.coplanar_angle_rad = angle;
+    o.coplanar_distance = distance;
+    o.fit_planes = fit;
+    return polyhedron::build_polyhedron(t, o);
+}
+
+// The largest distance of a corner of any face's triangles from that face's
+// plane, and the largest angle of a triangle's normal from its face's.
+struct Spread {
+    double distance = 0, angle = 0;
+};
+Spread spread(const shapes::Mesh &m, const polyhedron::Polyhedron &p) {
+    Spread s;
+    for (const polyhedron::Face &f : p.faces)
+        for (uint32_t id : f.triangle_ids) {
+            Eigen::Vector3d x[3];
+            for (int k = 0; k < 3; ++k) {
+                const auto &v = m.vertices[m.triangles[id][k]];
+                x[k] = Eigen::Vector3d(v[0], v[1], v[2]);
+                s.distance = std::max(s.distance, std::abs(f.normal.dot(x[k]) - f.offset));
+            }
+            const Eigen::Vector3d inward = -(x[1] - x[0]).cross(x[2] - x[0]).normalized();
+            s.angle = std::max(s.angle, std::acos(std::clamp(inward.dot(f.normal), -1.0, 1.0)));
+        }
+    return s;
+}
+
+double diagonal(const polyhedron::Polyhedron &p) { return (p.bounds_max - p.bounds_min).norm(); }
+
+}  // namespace
+
+// A scanned box, each side's vertices 0.01 off its plane (its triangles
+// tilted by up to ~8 degrees): judged against each face's first triangle
+// nothing merges at the widest seed-plane settings; against the fitted
+// plane the six sides come back, each within the distance of its plane.
+TEST(FaceMerge, FittedPlanesMergeAScansSides) {
+    const shapes::Mesh scan = shapes::scanned_box(20, 0.01, 11);
+    const double distance = 0.025 / std::sqrt(12.0);  // 0.025 of the box, in its diagonal's terms
+    const polyhedron::Polyhedron seeded = build(scan, 0.1, distance, false);
+    EXPECT_GT(seeded.faces.size(), 1000u);
+    const polyhedron::Polyhedron fitted = build(scan, 0.5, distance, true);
+    ASSERT_EQ(fitted.faces.size(), 6u);
+    for (const polyhedron::Face &f : fitted.faces) {
+        EXPECT_GT(f.normal.cwiseAbs().maxCoeff(), 1 - 1e-4) << f.normal.transpose();  // an axis
+        EXPECT_NEAR(f.area, 4.0, 0.05);  // its triangles' own area, bumps and all
+        EXPECT_EQ(f.triangle_ids.size(), 800u);
+    }
+    const Spread s = spread(scan, fitted);
+    EXPECT_LE(s.distance, distance * diagonal(fitted) * (1 + 1e-12));
+    EXPECT_LE(s.angle, 0.5);
+    EXPECT_GT(s.angle, 0.1);  // the seed-plane cap could not have merged these
+}
+
+// Every corner within the distance of its face's plane also where the
+// faces are patches of a curved surface, along which a plane refitted as
+// the face grows turns (the second growth holds the first one's plane):
+// a finely divided cylinder and a scanned one.
+TEST(FaceMerge, FittedPlaneFacesOfACurvedSurfaceStayWithinTheDistance) {
+    const struct {
+        std::string name;
+        shapes::Mesh mesh;
+        std::vector<double> distances;  // (the scan's above its noise, 0.002 of 3.5)
+    } cases[] = {{"400-gon prism", shapes::prism(shapes::regular_polygon(400), 0, 1), {1e-4, 1e-3, 1e-2}},
+                 {"scanned cylinder", shapes::scanned_cylinder(96, 32, 16, 0.002, 5), {2e-3, 1e-2}}};
+    for (const auto &c : cases)
+        for (double distance : c.distances) {
+            const polyhedron::Polyhedron p = build(c.mesh, 1.0, distance, true);
+            const Spread s = spread(c.mesh, p);
+            EXPECT_LE(s.distance, distance * diagonal(p) * (1 + 1e-12)) << c.name << " at " << distance;
+            EXPECT_LE(s.angle, 1.0) << c.name << " at " << distance;
+            // ... and the faces did take several facets each.
+            EXPECT_LT(p.faces.size(), c.mesh.triangles.size() / 4) << c.name << " at " << distance;
+        }
+}
+
+// A plate thinner than the distance: its sides, at right angles to the
+// top, lie within the distance of its plane, and so does the bottom; the
+// angle (below pi / 2) keeps the six faces apart.
+TEST(FaceMerge, FittedPlanesKeepAThinPlatesSidesApart) {
+    const shapes::Mesh plate = shapes::box({1, 1, 1e-4}, {0, 0, 0});
+    const polyhedron::Polyhedron p = build(plate, polyhedron::kMaxFittedAngle, 1e-2, true);
+    EXPECT_EQ(p.faces.size(), 6u);
+}
+
+// Beyond 0.1 rad only with fitted planes, and never beyond 1 rad.
+TEST(FaceMerge, WideAnglesNeedFittedPlanes) {
+    const shapes::Mesh cube = shapes::box({1, 1, 1}, {0, 0, 0});
+    try {
+        build(cube, 0.5, 1e-6, false);
+        ADD_FAILURE() << "0.5 rad accepted without fit_planes";
+    } catch (const fcg::Error &e) {
+        EXPECT_EQ(e.code(), FCG_E_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(e.what()).find("FCG_LOAD_FIT_FACE_PLANES"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(build(cube, 1.0, 1e-6, true).faces.size(), 6u);
+    EXPECT_THROW(build(cube, 1.0 + 1e-9, 1e-6, true), fcg::Error);
+    EXPECT_THROW(build(cube, 0.1 + 1e-9, 1e-6, false), fcg::Error);
+}

@@ -111,7 +111,7 @@ def test_coplanar_angle_merges_a_bent_side_and_check_loads_it_the_same_way(tool,
     assert face_count("--coplanar-angle", "0.5", "--coplanar-distance", "3e-3") == 6
     load = json.loads(run(tool, "faces", "--json", mesh, "--weld-tolerance", "0", "--one-body").stdout)["load"]
     assert load == {"coplanar_angle_rad": 1e-3, "coplanar_distance": 1e-6, "weld_tolerance": 0, "bodies": "one",
-                    "allow_risky_formats": False}
+                    "allow_risky_formats": False, "fit_face_planes": False}
     doc = grasp_json(tool, mesh, "--coplanar-angle", "0.5", "--coplanar-distance", "3e-3")
     assert doc["faces"] == 6
     assert abs(doc["load"]["coplanar_angle_rad"] - math.radians(0.5)) < 1e-15
@@ -148,7 +148,9 @@ def test_bad_option_values_name_the_option(tool, tmp_path):
         (["grasp", mesh, "--center-of-mass", "1,2,3,4"], "--center-of-mass needs three numbers"),
         (["grasp", mesh, "--center-of-mass", "1e300,0,0"], "times its size"),
         (["grasp", mesh, "--cone-edges", "2"], "--cone-edges must be a whole number from 3 to 64"),
-        (["grasp", mesh, "--coplanar-angle", "6"], "--coplanar-angle must be a number of degrees from 0 to"),
+        (["grasp", mesh, "--coplanar-angle", "6"], "--coplanar-angle above 5.7296 degrees (0.1 rad) needs --fit-face-planes"),
+        (["grasp", mesh, "--fit-face-planes", "--coplanar-angle", "58"],
+         "--coplanar-angle must be a number of degrees from 0 to"),
         (["faces", mesh, "--coplanar-distance", "-1"], "--coplanar-distance must be"),
         (["check", mesh, "x.json", "--weld-tolerance", "0.5"], "--weld-tolerance must be"),
         (["faces", mesh, "--coplanar-angle"], "--coplanar-angle needs a value"),
@@ -158,11 +160,51 @@ def test_bad_option_values_name_the_option(tool, tmp_path):
         assert r.returncode == 2 and message in r.stderr, (args, r.stderr)
     # A document whose recorded options are malformed is refused, not half-read.
     doc = grasp_json(tool, mesh)
-    for key, bad in (("load", {"coplanar_angle_rad": 1}), ("cone_edges", 2.5), ("center_of_mass", [1, 2])):
+    for key, bad in (("load", {"coplanar_angle_rad": 0.5}), ("load", {"coplanar_angle_rad": 1.5, "fit_face_planes": True}),
+                     ("load", {"fit_face_planes": 1}), ("cone_edges", 2.5), ("center_of_mass", [1, 2])):
         path = tmp_path / "bad.json"
         path.write_text(json.dumps({**doc, key: bad}))
         r = run(tool, "check", mesh, str(path))
         assert r.returncode == 2 and key in r.stderr, (key, r.stderr)
+
+
+def audit_meshes():
+    """tools/first_grasp_audit.py, whose scan-like meshes these tests load."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+    import first_grasp_audit
+    return first_grasp_audit
+
+
+def assert_pieces_cover_triangles(doc, verts, tris, size, what):
+    """Each face's convex pieces cover exactly its triangles projected onto
+    its plane, each piece is convex, and the faces partition the triangles."""
+    cross = np.cross(verts[tris[:, 1]] - verts[tris[:, 0]], verts[tris[:, 2]] - verts[tris[:, 0]])
+    covered = []
+    for f in doc["face_table"]:
+        inward = np.array(f["normal"])
+        covered += f["triangles"]
+        # Triangles wound outward: their area vectors point against the inward normal.
+        projected = -cross[f["triangles"]].dot(inward).sum() / 2
+        pieces = 0.0
+        for piece in f["convex_pieces"]:
+            p = np.array(piece)
+            # Each corner's distance from the line of its neighbours. The
+            # outline tolerance t is 1e-6 of the size: merges keep corners
+            # that turn right by up to t, and straightening each piece
+            # afterwards (dropping flat corners) can turn its neighbours
+            # by about as much again; 3.4 t was seen on 600 scan loads.
+            e1, e2 = np.roll(p, -1, 0) - p, np.roll(p, -2, 0) - np.roll(p, -1, 0)
+            turns = np.cross(e1, e2).dot(-inward) / np.linalg.norm(e1 + e2, axis=1)
+            assert turns.min() > -4e-6 * size, (what, f["id"], "a piece turns right")
+            pieces += -np.cross(p, np.roll(p, -1, 0)).sum(0).dot(inward) / 2
+        # Outlines are straightened within 1e-6 of the size (the default
+        # coplanar distance, whatever the one asked): so much per unit of
+        # outline, doubled for the pieces' own straightening along the
+        # diagonals between them (the most seen was a sixth of this).
+        perimeter = sum(np.linalg.norm(np.roll(np.array(l), -1, 0) - np.array(l), axis=1).sum()
+                        for l in [f["polygon"]] + f["holes"])
+        assert abs(pieces - projected) <= 2e-6 * size * perimeter, (what, f["id"], pieces, projected)
+    assert sorted(covered) == list(range(len(tris))), what
 
 
 def test_scan_tolerances_give_faces_whose_pieces_cover_their_triangles(tool, tmp_path):
@@ -172,9 +214,7 @@ def test_scan_tolerances_give_faces_whose_pieces_cover_their_triangles(tool, tmp
     crash fcg-tool (a division by zero in the convex split), fail with "a face
     has no outer boundary" (internal error), or cut faces' outlines across by
     the coplanar distance (a noisy cone's faces lost 31% of their area)."""
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-    import first_grasp_audit as audit
-
+    audit = audit_meshes()
     for kind, triangles, noise, angle, distance in (("box", 1000, 0.001, "2", "0.002"),
                                                     ("cylinder", 5000, 0.001, "5", "0.003"),
                                                     ("cone", 5000, 0.001, "5.7", "0.01")):
@@ -186,30 +226,57 @@ def test_scan_tolerances_give_faces_whose_pieces_cover_their_triangles(tool, tmp
         assert r.returncode == 0, (what, r.returncode, r.stderr)
         doc = json.loads(r.stdout)
         assert doc["faces"] < len(tris) / 2, what  # the tolerances did merge
-        cross = np.cross(verts[tris[:, 1]] - verts[tris[:, 0]], verts[tris[:, 2]] - verts[tris[:, 0]])
-        covered = []
+        assert_pieces_cover_triangles(doc, verts, tris, size, what)
+
+
+def test_fit_face_planes_merge_a_noisy_scans_flat_sides(tool, tmp_path):
+    """--fit-face-planes: a scan whose vertices were moved by up to 0.1% of
+    its size along their normals, so that its small triangles tilt by up to
+    ~19 degrees, gets its flat sides back as faces, each triangle's corners
+    within the distance of its face's plane; the grasp document records the
+    option, and check loads the mesh the same way."""
+    audit = audit_meshes()
+    fit = ["--coplanar-distance", "2.5e-3", "--coplanar-angle", "30", "--fit-face-planes"]
+    for kind, triangles, flat_sides in (("box", 5000, 6), ("cylinder", 5000, 2), ("disc", 20000, 2)):
+        verts, tris, size = audit.mesh(kind, triangles, 0.001, 7)
+        path = str(tmp_path / f"{kind}.off")
+        audit.write_off(path, verts, tris)
+        what = f"{kind} {triangles}"
+        r = run(tool, "faces", path, "--json", *fit)
+        assert r.returncode == 0, (what, r.stderr)
+        doc = json.loads(r.stdout)
+        assert doc["load"]["fit_face_planes"] is True
+        assert_pieces_cover_triangles(doc, verts, tris, size, what)
+        lo, hi = verts.min(0), verts.max(0)
+        diagonal = np.linalg.norm(hi - lo)  # what the distance is relative to
+        surface = sum(f["area"] for f in doc["face_table"])
+        sides = 0
         for f in doc["face_table"]:
-            inward = np.array(f["normal"])
-            covered += f["triangles"]
-            # Triangles wound outward: their area vectors point against the inward normal.
-            projected = -cross[f["triangles"]].dot(inward).sum() / 2
-            pieces = 0.0
-            for piece in f["convex_pieces"]:
-                p = np.array(piece)
-                # Each corner's distance from the line of its neighbours. The
-                # outline tolerance t is 1e-6 of the size: merges keep corners
-                # that turn right by up to t, and straightening each piece
-                # afterwards (dropping flat corners) can turn its neighbours
-                # by about as much again; 3.4 t was seen on 600 scan loads.
-                e1, e2 = np.roll(p, -1, 0) - p, np.roll(p, -2, 0) - np.roll(p, -1, 0)
-                turns = np.cross(e1, e2).dot(-inward) / np.linalg.norm(e1 + e2, axis=1)
-                assert turns.min() > -4e-6 * size, (what, f["id"], "a piece turns right")
-                pieces += -np.cross(p, np.roll(p, -1, 0)).sum(0).dot(inward) / 2
-            # Outlines are straightened within 1e-6 of the size (the default
-            # coplanar distance, whatever the one asked): so much per unit of
-            # outline, doubled for the pieces' own straightening along the
-            # diagonals between them (the most seen was a sixth of this).
-            perimeter = sum(np.linalg.norm(np.roll(np.array(l), -1, 0) - np.array(l), axis=1).sum()
-                            for l in [f["polygon"]] + f["holes"])
-            assert abs(pieces - projected) <= 2e-6 * size * perimeter, (what, f["id"], pieces, projected)
-        assert sorted(covered) == list(range(len(tris))), what
+            n = np.array(f["normal"])
+            corners = verts[tris[f["triangles"]].ravel()]
+            off = corners.dot(n) - np.dot(f["polygon"][0], n)
+            # (the file's coordinates are read as floats: 1e-6 for their rounding)
+            assert np.abs(off).max() <= (2.5e-3 + 1e-6) * diagonal, (what, f["id"], np.abs(off).max())
+            if f["area"] > 0.08 * surface:
+                # A flat side: its normal along an axis, its corners on the bounding box's side.
+                axis = int(np.argmax(np.abs(n)))
+                assert abs(n[axis]) > 1 - 1e-4, (what, f["id"], n)
+                at = corners[:, axis].mean()
+                assert min(abs(at - lo[axis]), abs(at - hi[axis])) < 2e-3 * size, (what, f["id"])
+                sides += 1
+        assert sides == flat_sides, (what, sides)
+        # Without the option the same settings are refused, not clamped.
+        r = run(tool, "faces", path, *fit[:-1])
+        assert r.returncode == 2 and "needs --fit-face-planes" in r.stderr, (what, r.stderr)
+    # The disc: by default its caps stay some 9,000 faces each, and no grasp
+    # came within 65,536 face sets; with its caps merged, within 64.
+    doc = grasp_json(tool, path, "--max-face-sets", "64", "--edge-margin", repr(0.001 * size), *fit)
+    assert doc["grasps"] and doc["load"]["fit_face_planes"] is True
+    gpath = tmp_path / "g.json"
+    gpath.write_text(json.dumps(doc))
+    r = run(tool, "check", path, str(gpath), "--json")
+    assert r.returncode == 0, r.stderr
+    checked = json.loads(r.stdout)
+    assert checked["load"]["fit_face_planes"] is True
+    for g, s in zip(doc["grasps"], checked["results"], strict=True):
+        assert sorted(s["faces"]) == sorted(g["faces"]) and abs(s["epsilon"] - g["epsilon"]) < 1e-9

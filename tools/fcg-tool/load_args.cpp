@@ -16,8 +16,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // The library's ranges (fcg_load_options), checked here so that the
 // message names the option the user typed.
-constexpr double kMaxCoplanarAngleRad = 0.1, kMaxRelative = 1e-2;
-enum : unsigned { kGivenAngle = 1, kGivenDistance = 2, kGivenWeld = 4, kGivenBodies = 8, kGivenRisky = 16 };
+// (The angle's bound is 0.1 rad without --fit-face-planes, checked when
+// the mesh is loaded, since the flag may come after the angle.)
+constexpr double kMaxCoplanarAngleRad = 1.0, kMaxRelative = 1e-2;
+enum : unsigned {
+    kGivenAngle = 1,
+    kGivenDistance = 2,
+    kGivenWeld = 4,
+    kGivenBodies = 8,
+    kGivenRisky = 16,
+    kGivenFit = 32
+};
 
 bool in_range(const char *cmd, const std::string &flag, const std::string &text, double lo, double hi,
               const char *what, double &out) {
@@ -36,11 +45,16 @@ const char *const kLoadOptionsHelp =
     "  Loading the mesh (fcg_load_options; grasp --json records them under \"load\", and check\n"
     "  loads the mesh the same way, each option given on its command line aside):\n"
     "  --coplanar-angle DEG      triangles whose normals differ by less than DEG degrees may\n"
-    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.7295 = 0.1 rad):\n"
-    "                            raise it, and --coplanar-distance, for a scanned or tessellated\n"
-    "                            part whose flat sides come out as many faces (fcg-tool faces)\n"
+    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.7295 = 0.1 rad,\n"
+    "                            57.2957 = 1 rad with --fit-face-planes): raise it, and\n"
+    "                            --coplanar-distance, for a scanned or tessellated part whose flat\n"
+    "                            sides come out as many faces (fcg-tool faces)\n"
     "  --coplanar-distance REL   largest distance of a face's corner from its plane, relative to\n"
     "                            the bounding-box diagonal (default 1e-6, at most 1e-2)\n"
+    "  --fit-face-planes         judge each triangle against the plane fitted to its face, not\n"
+    "                            against the face's first triangle: for a noisy scan, with the\n"
+    "                            distance above its noise and the angle above its triangles' tilt\n"
+    "                            (say --coplanar-distance 3e-3 --coplanar-angle 30)\n"
     "  --weld-tolerance REL      corners closer than REL of the diagonal are one (default 1e-9,\n"
     "                            at most 1e-2; 0: exact duplicates only)\n"
     "  --one-body                refuse a mesh of several bodies (default: keep the largest, warn)\n"
@@ -72,6 +86,10 @@ int parse_load_option(const char *cmd, const std::string &flag, const std::funct
         field = kGivenRisky;
         o.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
         ok = true;
+    } else if (flag == "--fit-face-planes") {
+        field = kGivenFit;
+        o.flags |= FCG_LOAD_FIT_FACE_PLANES;
+        ok = true;
     } else {
         return 0;
     }
@@ -86,6 +104,7 @@ void apply_given(const LoadArgs &cli, fcg_load_options &into) {
     if (cli.given_fields & kGivenWeld) into.weld_tolerance = o.weld_tolerance;
     if (cli.given_fields & kGivenBodies) into.bodies = o.bodies;
     if (cli.given_fields & kGivenRisky) into.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
+    if (cli.given_fields & kGivenFit) into.flags |= FCG_LOAD_FIT_FACE_PLANES;
 }
 
 bool read_load_object(const JsonValue &load, fcg_load_options &out, std::string &error) {
@@ -117,13 +136,24 @@ bool read_load_object(const JsonValue &load, fcg_load_options &out, std::string 
             return false;
         }
     }
-    if (const JsonValue *r = load.find("allow_risky_formats")) {
+    struct Flag {
+        const char *key;
+        uint32_t bit;
+    };
+    for (const Flag &f : {Flag{"allow_risky_formats", FCG_LOAD_ALLOW_RISKY_FORMATS},
+                          Flag{"fit_face_planes", FCG_LOAD_FIT_FACE_PLANES}}) {
+        const JsonValue *r = load.find(f.key);
+        if (!r) continue;
         if (r->kind != JsonValue::Kind::kBool) {
-            error = "\"load\": \"allow_risky_formats\" must be true or false";
+            error = std::string("\"load\": \"") + f.key + "\" must be true or false";
             return false;
         }
-        if (r->boolean) out.flags |= FCG_LOAD_ALLOW_RISKY_FORMATS;
-        else out.flags &= ~FCG_LOAD_ALLOW_RISKY_FORMATS;
+        if (r->boolean) out.flags |= f.bit;
+        else out.flags &= ~f.bit;
+    }
+    if (out.coplanar_angle_rad > 0.1 && !(out.flags & FCG_LOAD_FIT_FACE_PLANES)) {
+        error = "\"load\": \"coplanar_angle_rad\" above 0.1 needs \"fit_face_planes\": true";
+        return false;
     }
     return true;
 }
@@ -135,6 +165,7 @@ void write_load_object(JsonWriter &j, const fcg_load_options &o) {
     j.key("weld_tolerance").value(o.weld_tolerance);
     j.key("bodies").value(o.bodies == FCG_BODIES_REJECT ? "one" : "largest");
     j.key("allow_risky_formats").value((o.flags & FCG_LOAD_ALLOW_RISKY_FORMATS) != 0);
+    j.key("fit_face_planes").value((o.flags & FCG_LOAD_FIT_FACE_PLANES) != 0);
     j.end_object();
 }
 

@@ -9,6 +9,11 @@
 namespace fcg::tool {
 
 bool load_object(const std::string &path, ObjectSource &out, const fcg_load_options *options) {
+    // The library's bound, said in the command line's terms.
+    if (options && options->coplanar_angle_rad > 0.1 && !(options->flags & FCG_LOAD_FIT_FACE_PLANES)) {
+        std::fprintf(stderr, "fcg-tool: --coplanar-angle above 5.7296 degrees (0.1 rad) needs --fit-face-planes\n");
+        return false;
+    }
     fcg_status st;
     if (path.empty()) {
         const auto mesh = fcg::shapes::rhombicuboctahedron(1.0);
