@@ -12,10 +12,13 @@ For each mesh, `fcg-tool grasp --json` runs with face-set caps 1, 2, 4, ...
 until a grasp comes (or the last cap passes), with an edge margin of 0.001 of
 the mesh's bounding-box diagonal, and the plan time of that run is printed
 (fcg-tool's own `time_s.total`, loading not counted). This prints figures; it
-is not a test (tests/bench runs it once on two small meshes).
+is not a test (tests/bench runs it once on two small meshes). --load passes
+load options to every run, for the faces a scan gets with its flat sides
+merged.
 
     tools/first_grasp_audit.py --fcg-tool build/tools/fcg-tool/fcg-tool
     tools/first_grasp_audit.py --kinds cone,disc --triangles 20000 --max-cap 65536
+    tools/first_grasp_audit.py --load="--fit-face-planes --coplanar-angle 30 --coplanar-distance 2.5e-3"
 """
 import argparse
 import json
@@ -170,12 +173,12 @@ def write_off(path, verts, tris):
             f.write("3 %d %d %d\n" % tuple(t))
 
 
-def first_grasp(tool, path, margin, max_cap, threads):
+def first_grasp(tool, path, margin, max_cap, threads, load=()):
     """(faces, excluded, cap or None, plan seconds of the last run)."""
     cap = 1
     while True:
         r = subprocess.run([tool, "grasp", path, "--edge-margin", repr(margin), "--max-face-sets", str(cap),
-                            "--threads", str(threads), "--json"], capture_output=True, text=True, timeout=600)
+                            "--threads", str(threads), "--json", *load], capture_output=True, text=True, timeout=600)
         if r.returncode not in (0, 3):
             raise RuntimeError("%s: fcg-tool exit %d: %s" % (path, r.returncode, r.stderr.strip()))
         doc = json.loads(r.stdout)
@@ -196,6 +199,7 @@ def main(argv):
     ap.add_argument("--max-cap", type=int, default=65536)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--load", default="", help="load options for fcg-tool, in one string")
     a = ap.parse_args(argv)
     kinds = a.kinds.split(",")
     for k in kinds:
@@ -212,7 +216,8 @@ def main(argv):
                     verts, tris, size = mesh(kind, n, noise, a.seed)
                     path = os.path.join(tmp, "%s_%d_%g.off" % (kind, n, noise))
                     write_off(path, verts, tris)
-                    faces, excl, cap, t = first_grasp(a.fcg_tool, path, 0.001 * size, a.max_cap, a.threads)
+                    faces, excl, cap, t = first_grasp(a.fcg_tool, path, 0.001 * size, a.max_cap, a.threads,
+                                                      a.load.split())
                     total += 1
                     under += cap is not None and t < 0.010
                     print("%-16s %9d %6g %6d %10s %10.2f%s" % (kind, len(tris), noise, faces,

@@ -59,3 +59,14 @@ def test_first_grasp_caps_double_until_a_grasp():
     assert out.returncode == 0, out.stderr
     rows = out.stdout.strip().splitlines()
     assert len(rows) == 4 and rows[-1].startswith("first grasp under 10 ms: ") and rows[-1].endswith(" of 2")
+
+
+def test_load_options_reach_every_run():
+    # --load: a box scanned at 0.1% noise has its six sides back as faces.
+    out = subprocess.run([sys.executable, os.path.join(HERE, "..", "..", "tools", "first_grasp_audit.py"),
+                          "--fcg-tool", tool(), "--kinds", "box", "--triangles", "1000", "--noise", "0.001",
+                          "--max-cap", "64", "--load=--fit-face-planes --coplanar-angle 30 --coplanar-distance 2.5e-3"],
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    row = out.stdout.strip().splitlines()[1].split()
+    assert row[:4] == ["box", row[1], "0.001", "6"] and row[4] != "none", row
