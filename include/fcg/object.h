@@ -52,7 +52,8 @@ typedef struct fcg_load_options {
  * by tens of degrees while its flat sides stay within coplanar_distance of
  * a plane. Every corner of a face then lies within coplanar_distance of the
  * face's fitted plane, and each triangle's normal within coplanar_angle_rad
- * of that plane's normal, which may then be up to 1 rad (57 degrees). Raise
+ * of that plane's normal, which may then be up to 1 rad (57 degrees); the
+ * face's outer loop is straightened within coplanar_distance too. Raise
  * both for a scan: coplanar_distance above the scan's noise, the angle
  * above its triangles' tilt. */
 #define FCG_LOAD_FIT_FACE_PLANES 2u

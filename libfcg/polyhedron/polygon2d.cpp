@@ -325,6 +325,59 @@ std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance) {
     return keep;
 }
 
+bool loop_is_clear(const Loop2 &loop, const std::vector<Loop2> &others) {
+    // The edges by the smallest x they reach, swept: only edges whose x
+    // ranges overlap are compared. Loop 0 is `loop`, 1.. the others.
+    struct Edge {
+        Eigen::Vector2d a, b;
+        double lo, hi;
+        std::size_t loop, index, count;
+    };
+    std::vector<Edge> edges;
+    auto add = [&](const Loop2 &q, std::size_t l) {
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const Eigen::Vector2d &a = q[i], &b = q[(i + 1) % q.size()];
+            edges.push_back({a, b, std::min(a.x(), b.x()), std::max(a.x(), b.x()), l, i, q.size()});
+        }
+    };
+    if (loop.size() < 3) return false;
+    for (std::size_t i = 0; i < loop.size(); ++i)
+        if (loop[i] == loop[(i + 1) % loop.size()]) return false;
+    add(loop, 0);
+    for (std::size_t l = 0; l < others.size(); ++l) add(others[l], l + 1);
+    std::sort(edges.begin(), edges.end(), [](const Edge &x, const Edge &y) { return x.lo < y.lo; });
+    // Twice the signed area of a, b, c as computed (0: on one line, as rounded).
+    auto orient = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
+        return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    };
+    auto within = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
+        return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= c.y() &&
+               c.y() <= std::max(a.y(), b.y());
+    };
+    for (std::size_t i = 0; i < edges.size(); ++i)
+        for (std::size_t j = i + 1; j < edges.size() && edges[j].lo <= edges[i].hi; ++j) {
+            const Edge &e = edges[i], &f = edges[j];
+            if (e.loop != 0 && f.loop != 0) continue;
+            const double d1 = orient(e.a, e.b, f.a), d2 = orient(e.a, e.b, f.b);
+            if (e.loop == f.loop && ((e.index + 1) % e.count == f.index || (f.index + 1) % f.count == e.index)) {
+                // Consecutive: they share a corner, and meet elsewhere only
+                // when the other ends fold back onto one line.
+                const bool e_first = (e.index + 1) % e.count == f.index;
+                const Eigen::Vector2d &f_far = e_first ? f.b : f.a, &e_far = e_first ? e.a : e.b;
+                const Eigen::Vector2d &shared = e_first ? e.b : e.a;
+                if (orient(e_far, shared, f_far) == 0 && (e_far - shared).dot(f_far - shared) > 0) return false;
+                continue;
+            }
+            const double d3 = orient(f.a, f.b, e.a), d4 = orient(f.a, f.b, e.b);
+            if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+                return false;  // crossing
+            if ((d1 == 0 && within(e.a, e.b, f.a)) || (d2 == 0 && within(e.a, e.b, f.b)) ||
+                (d3 == 0 && within(f.a, f.b, e.a)) || (d4 == 0 && within(f.a, f.b, e.b)))
+                return false;  // touching
+        }
+    return true;
+}
+
 bool is_convex(const Loop2 &loop, double tolerance) {
     for (std::size_t i = 0; i < loop.size(); ++i) {
         const auto &a = loop[(i + loop.size() - 1) % loop.size()], &b = loop[i], &c = loop[(i + 1) % loop.size()];

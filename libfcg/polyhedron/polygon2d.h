@@ -21,6 +21,12 @@ double twice_signed_area(const Loop2 &loop);
 // whole. Returns the kept indices.
 std::vector<std::size_t> simplify_loop(const Loop2 &loop, double tolerance);
 
+// Whether `loop` is simple and apart from `others`: none of its edges meets
+// (or touches) another of its edges, except consecutive ones at their shared
+// corner, or an edge of the others. Edges of the others are not compared
+// among themselves. A loop of fewer than three corners is not clear.
+bool loop_is_clear(const Loop2 &loop, const std::vector<Loop2> &others);
+
 // True when the counter-clockwise loop has no reflex vertex (beyond `tolerance`).
 bool is_convex(const Loop2 &loop, double tolerance);
 

@@ -196,7 +196,8 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     // here, and left the faces' pieces where the planner's passes over every
     // face read them 15% slower: 2.4 ms more on a 97,175-face scan.)
     P.faces.reserve(regions.size());
-    std::vector<Loop2> outer_candidates, holes;
+    std::vector<Loop2> raw_loops, outer_candidates, holes;
+    const double fitted_outline_tol = options.fit_planes ? dist_tol : outline_tol;
     for (const TriangleRegion &r : regions) {
         Face f;
         f.normal = -r.outward_normal;
@@ -215,15 +216,40 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
             return Eigen::Vector3d(origin + q.x() * u + q.y() * v);
         };
 
+        raw_loops.clear();
+        for (const auto &ids : boundary_loops(surface.mesh, r)) {
+            raw_loops.emplace_back();
+            for (uint32_t id : ids) raw_loops.back().push_back(to2(surface.mesh.vertices[id]));
+        }
         outer_candidates.clear();
         holes.clear();
-        for (const auto &ids : boundary_loops(surface.mesh, r)) {
-            Loop2 loop;
-            for (uint32_t id : ids) loop.push_back(to2(surface.mesh.vertices[id]));
+        for (const Loop2 &loop : raw_loops) {
             Loop2 clean;
             for (std::size_t i : simplify_loop(loop, outline_tol)) clean.push_back(loop[i]);
             if (clean.size() < 3) continue;
             (twice_signed_area(clean) > 0 ? outer_candidates : holes).push_back(std::move(clean));
+        }
+        // A face of fitted planes stands for its triangles to within the
+        // distance across its plane, and its outer loop is straightened as
+        // far within it: a scan's outlines are jagged by its noise, and
+        // their hundreds of convex pieces made each face set's position
+        // test cost milliseconds. Only a lone outer loop that touches
+        // nothing (a region touching itself shares a corner, where a
+        // straightened loop could cross) and stays clear of itself and the
+        // holes once straightened (a neck narrower than the distance).
+        if (fitted_outline_tol > outline_tol && outer_candidates.size() == 1) {
+            const auto outer_raw = std::max_element(raw_loops.begin(), raw_loops.end(), [](const Loop2 &a, const Loop2 &b) {
+                return twice_signed_area(a) < twice_signed_area(b);
+            });
+            std::vector<Loop2> rest;
+            for (auto it = raw_loops.begin(); it != raw_loops.end(); ++it)
+                if (it != outer_raw) rest.push_back(*it);
+            if (loop_is_clear(*outer_raw, rest)) {
+                Loop2 straight;
+                for (std::size_t i : simplify_loop(*outer_raw, fitted_outline_tol)) straight.push_back((*outer_raw)[i]);
+                if (straight.size() >= 3 && twice_signed_area(straight) > 0 && loop_is_clear(straight, holes))
+                    outer_candidates[0] = std::move(straight);
+            }
         }
         if (outer_candidates.empty()) fail(FCG_E_INTERNAL, "a face has no outer boundary");
         // One connected planar region has one outer loop; should numerics give

@@ -332,3 +332,103 @@ TEST(SimplifyLoop, RunsOfCornersStayWithinTheTolerance) {
         }
     EXPECT_EQ(simplify_loop(square, 1e-9).size(), 4u);
 }
+
+// ---- loop_is_clear: whether a straightened outline may replace the exact one
+
+using fcg::polyhedron::loop_is_clear;
+
+TEST(LoopIsClear, KnownLoops) {
+    const Loop2 square = loop({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+    EXPECT_TRUE(loop_is_clear(square, {}));
+    EXPECT_TRUE(loop_is_clear(square, {loop({{0.4, 0.4}, {0.4, 0.6}, {0.6, 0.6}, {0.6, 0.4}})}));  // a hole inside
+    EXPECT_FALSE(loop_is_clear(loop({{0, 0}, {1, 1}, {1, 0}, {0, 1}}), {}));                        // a bow tie
+    EXPECT_FALSE(loop_is_clear(square, {loop({{0.9, 0.4}, {0.9, 0.6}, {1.2, 0.6}, {1.2, 0.4}})}));  // a hole across an edge
+    EXPECT_FALSE(loop_is_clear(square, {loop({{0.5, 0.5}, {0.5, 0.7}, {1.0, 0.6}})}));             // touching an edge
+    EXPECT_FALSE(loop_is_clear(square, {loop({{0.5, 0.5}, {0.5, 0.7}, {1.0, 1.0}})}));             // sharing a corner
+    // A spike that folds back along its own edge, and one that passes a corner twice.
+    EXPECT_FALSE(loop_is_clear(loop({{0, 0}, {2, 0}, {1, 0}, {1, 1}}), {}));
+    EXPECT_FALSE(loop_is_clear(loop({{0, 0}, {2, 0}, {2, 2}, {1, 0}, {0, 2}}), {}));
+    EXPECT_FALSE(loop_is_clear(loop({{0, 0}, {1, 0}, {1, 0}, {0, 1}}), {}));  // a repeated corner
+    EXPECT_FALSE(loop_is_clear(loop({{0, 0}, {1, 0}}), {}));
+    // The others' own edges are not compared: two holes touching each other.
+    EXPECT_TRUE(loop_is_clear(square, {loop({{0.2, 0.2}, {0.2, 0.4}, {0.4, 0.4}}), loop({{0.4, 0.4}, {0.6, 0.4}, {0.6, 0.2}})}));
+}
+
+namespace {
+
+// Whether segments ab and cd share a point, by exact rationals-free means:
+// the parameter of each on the other, in long double, with ties counted.
+bool segments_meet(const V2 &a, const V2 &b, const V2 &c, const V2 &d) {
+    auto orient = [](const V2 &p, const V2 &q, const V2 &r) {
+        const long double v = (static_cast<long double>(q.x()) - p.x()) * (static_cast<long double>(r.y()) - p.y()) -
+                              (static_cast<long double>(q.y()) - p.y()) * (static_cast<long double>(r.x()) - p.x());
+        return (v > 0) - (v < 0);
+    };
+    auto on = [](const V2 &p, const V2 &q, const V2 &r) {
+        return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) && std::min(p.y(), q.y()) <= r.y() &&
+               r.y() <= std::max(p.y(), q.y());
+    };
+    const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+    if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+    return (o1 == 0 && on(a, b, c)) || (o2 == 0 && on(a, b, d)) || (o3 == 0 && on(c, d, a)) || (o4 == 0 && on(c, d, b));
+}
+
+// The same question asked of every pair of edges: non-consecutive edges of
+// the loop, and each loop edge against every edge of the others, must not
+// meet; consecutive ones must meet only at their shared corner.
+bool brute_clear(const Loop2 &l, const std::vector<Loop2> &others) {
+    const size_t n = l.size();
+    if (n < 3) return false;
+    for (size_t i = 0; i < n; ++i) {
+        if (l[i] == l[(i + 1) % n]) return false;
+        for (size_t j = i + 1; j < n; ++j) {
+            const V2 &a = l[i], &b = l[(i + 1) % n], &c = l[j], &d = l[(j + 1) % n];
+            const bool consecutive = j == i + 1 || (i == 0 && j == n - 1);
+            if (!consecutive) {
+                if (segments_meet(a, b, c, d)) return false;
+                continue;
+            }
+            // Consecutive: the far end of one on the other (folding back).
+            const V2 &shared = j == i + 1 ? b : a, &far_e = j == i + 1 ? a : b, &far_f = j == i + 1 ? d : c;
+            const long double cross = (static_cast<long double>(far_e.x()) - shared.x()) * (far_f.y() - shared.y()) -
+                                      (static_cast<long double>(far_e.y()) - shared.y()) * (far_f.x() - shared.x());
+            if (cross == 0 && (far_e - shared).dot(far_f - shared) > 0) return false;
+        }
+        for (const Loop2 &o : others)
+            for (size_t k = 0; k < o.size(); ++k)
+                if (segments_meet(l[i], l[(i + 1) % n], o[k], o[(k + 1) % o.size()])) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+// Random loops on a coarse grid (so that touching and collinear cases are
+// common) and random others: the sweep agrees with the pairwise check.
+TEST(LoopIsClear, AgreesWithEveryPairOnRandomGridLoops) {
+    std::mt19937 rng(20261224);
+    std::uniform_int_distribution<int> coord(0, 6), size(3, 9), count(0, 2);
+    int clear = 0, total = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        auto random_loop = [&] {
+            Loop2 l;
+            for (int k = size(rng); k > 0; --k) l.emplace_back(coord(rng), coord(rng));
+            return l;
+        };
+        // Half of the loops star-shaped about the grid's centre (mostly simple).
+        Loop2 l = random_loop();
+        if (trial % 2) {
+            std::sort(l.begin(), l.end(), [](const V2 &p, const V2 &q) {
+                return std::atan2(p.y() - 3.1, p.x() - 3.05) < std::atan2(q.y() - 3.1, q.x() - 3.05);
+            });
+        }
+        std::vector<Loop2> others;
+        for (int k = count(rng); k > 0; --k) others.push_back(random_loop());
+        const bool expected = brute_clear(l, others);
+        ASSERT_EQ(loop_is_clear(l, others), expected) << "trial " << trial;
+        clear += expected, ++total;
+    }
+    // Both answers were asked for often.
+    EXPECT_GT(clear, total / 20);
+    EXPECT_LT(clear, total - total / 20);
+}

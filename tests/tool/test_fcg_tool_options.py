@@ -175,9 +175,11 @@ def audit_meshes():
     return first_grasp_audit
 
 
-def assert_pieces_cover_triangles(doc, verts, tris, size, what):
+def assert_pieces_cover_triangles(doc, verts, tris, size, what, straightened=0.0):
     """Each face's convex pieces cover exactly its triangles projected onto
-    its plane, each piece is convex, and the faces partition the triangles."""
+    its plane, each piece is convex, and the faces partition the triangles.
+    straightened: how far (of the size) outlines may be straightened beyond
+    the default 1e-6 (--fit-face-planes: the coplanar distance)."""
     cross = np.cross(verts[tris[:, 1]] - verts[tris[:, 0]], verts[tris[:, 2]] - verts[tris[:, 0]])
     covered = []
     for f in doc["face_table"]:
@@ -203,7 +205,7 @@ def assert_pieces_cover_triangles(doc, verts, tris, size, what):
         # diagonals between them (the most seen was a sixth of this).
         perimeter = sum(np.linalg.norm(np.roll(np.array(l), -1, 0) - np.array(l), axis=1).sum()
                         for l in [f["polygon"]] + f["holes"])
-        assert abs(pieces - projected) <= 2e-6 * size * perimeter, (what, f["id"], pieces, projected)
+        assert abs(pieces - projected) <= (2e-6 + straightened) * size * perimeter, (what, f["id"], pieces, projected)
     assert sorted(covered) == list(range(len(tris))), what
 
 
@@ -233,8 +235,10 @@ def test_fit_face_planes_merge_a_noisy_scans_flat_sides(tool, tmp_path):
     """--fit-face-planes: a scan whose vertices were moved by up to 0.1% of
     its size along their normals, so that its small triangles tilt by up to
     ~19 degrees, gets its flat sides back as faces, each triangle's corners
-    within the distance of its face's plane; the grasp document records the
-    option, and check loads the mesh the same way."""
+    within the distance of its face's plane, and its outline straightened
+    within the distance (a box's sides are rectangles, one convex piece
+    each); the grasp document records the option, and check loads the mesh
+    the same way."""
     audit = audit_meshes()
     fit = ["--coplanar-distance", "2.5e-3", "--coplanar-angle", "30", "--fit-face-planes"]
     for kind, triangles, flat_sides in (("box", 5000, 6), ("cylinder", 5000, 2), ("disc", 20000, 2)):
@@ -246,7 +250,7 @@ def test_fit_face_planes_merge_a_noisy_scans_flat_sides(tool, tmp_path):
         assert r.returncode == 0, (what, r.stderr)
         doc = json.loads(r.stdout)
         assert doc["load"]["fit_face_planes"] is True
-        assert_pieces_cover_triangles(doc, verts, tris, size, what)
+        assert_pieces_cover_triangles(doc, verts, tris, size, what, straightened=2.5e-3 * 1.01)
         lo, hi = verts.min(0), verts.max(0)
         diagonal = np.linalg.norm(hi - lo)  # what the distance is relative to
         surface = sum(f["area"] for f in doc["face_table"])
@@ -263,6 +267,8 @@ def test_fit_face_planes_merge_a_noisy_scans_flat_sides(tool, tmp_path):
                 assert abs(n[axis]) > 1 - 1e-4, (what, f["id"], n)
                 at = corners[:, axis].mean()
                 assert min(abs(at - lo[axis]), abs(at - hi[axis])) < 2e-3 * size, (what, f["id"])
+                if kind == "box":
+                    assert len(f["polygon"]) == 4 and len(f["convex_pieces"]) == 1, (what, f["id"])
                 sides += 1
         assert sides == flat_sides, (what, sides)
         # Without the option the same settings are refused, not clamped.
