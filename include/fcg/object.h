@@ -46,16 +46,19 @@ typedef struct fcg_load_options {
  * malformed files (LWS/LWO, MD2/MD3/MD5, MDL, HMP, SMD, IRR, OpenGEX, ASE,
  * CSM, Blender, IFC, ...): only for files you trust. */
 #define FCG_LOAD_ALLOW_RISKY_FORMATS 1u
-/* Judge each triangle against the plane fitted to its face (area-weighted
- * normal through the area-weighted centroid) rather than against the face's
- * first, largest triangle: for a scanned part, whose small triangles tilt
- * by tens of degrees while its flat sides stay within coplanar_distance of
- * a plane. Every corner of a face then lies within coplanar_distance of the
- * face's fitted plane, and each triangle's normal within coplanar_angle_rad
- * of that plane's normal, which may then be up to 1 rad (57 degrees); the
- * face's outer loop is straightened within coplanar_distance too. Raise
- * both for a scan: coplanar_distance above the scan's noise, the angle
- * above its triangles' tilt. */
+/* Judge each triangle against a fitted plane rather than against the plane
+ * of the face's first, largest triangle: for a scanned part, whose small
+ * triangles tilt by tens of degrees while its flat sides stay within
+ * coplanar_distance of a plane. The plane is fitted (area-weighted normal
+ * through the area-weighted centroid) to the triangles grown around the
+ * first one, then held while the face is grown; a first triangle off it
+ * keeps its own plane (as do the rest, with a warning, should fitting take
+ * more than 8 triangles' work per triangle). Every corner of a face lies
+ * within coplanar_distance of the face's plane, each triangle's normal
+ * within coplanar_angle_rad of its normal (which may then be up to 1 rad,
+ * 57 degrees), and the face's outer loop is straightened within
+ * coplanar_distance. Raise both for a scan: coplanar_distance above the
+ * scan's noise, the angle above its triangles' tilt. */
 #define FCG_LOAD_FIT_FACE_PLANES 2u
 
 /* Fill *opts with the defaults. struct_size is sizeof(*opts) as the caller

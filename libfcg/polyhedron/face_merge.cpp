@@ -20,7 +20,8 @@ constexpr double kLargestTilt = 0.01;
 }  // namespace
 
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
-                                           double distance_tol, double vertex_rounding, bool fit_planes) {
+                                           double distance_tol, double vertex_rounding, bool fit_planes,
+                                           FitStats *fit_stats) {
     const auto &V = surface.vertices;
     const auto &T = surface.triangles;
     const std::size_t n = T.size();
@@ -67,6 +68,13 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
     // fit_planes: the first growth's marks, by seed (a triangle is in the
     // region grown from seed s when seen[t] == s + 1).
     std::vector<uint32_t> seen(fit_planes ? n : 0, 0);
+    // The first growths' triangles taken, over all seeds, at most
+    // kFitWorkPerTriangle per triangle: a first growth is lost when its seed
+    // is off the plane it fitted or the second takes less, and its triangles
+    // are grown again from the next seeds (a plate with bumps took ~1,000
+    // per triangle, minutes for 100,000). Past it, seeds keep their planes.
+    const uint64_t fit_budget = kFitWorkPerTriangle * uint64_t{n};
+    FitStats stats;
     auto centroid_of = [&](uint32_t t) { return Eigen::Vector3d((V[T[t][0]] + V[T[t][1]] + V[T[t][2]]) / 3.0); };
     // Whether triangle u lies on the plane {x : pn . x = pd} (pn unit): its
     // normal within cos_tol of pn, its corners within distance_tol.
@@ -93,12 +101,14 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
         // fit_planes: the plane the second growth holds, fitted by the first.
         Eigen::Vector3d fn = sn;
         double fd = sd;
-        if (fit_planes) {
+        if (fit_planes && stats.first_growth_taken >= fit_budget) {
+            ++stats.seed_planes;
+        } else if (fit_planes) {
             Eigen::Vector3d nsum = area[seed] * normal[seed], csum = area[seed] * centroid_of(seed);
             double asum = area[seed];
             seen[seed] = seed + 1;
             stack.assign(1, seed);
-            while (!stack.empty()) {
+            while (!stack.empty() && stats.first_growth_taken < fit_budget) {
                 const uint32_t t = stack.back();
                 stack.pop_back();
                 for (int k = 0; k < 3; ++k) {
@@ -109,13 +119,16 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
                     seen[u] = seed + 1;
                     nsum += area[u] * normal[u], csum += area[u] * centroid_of(u), asum += area[u];
                     stack.push_back(u);
+                    if (++stats.first_growth_taken == fit_budget) break;
                 }
             }
             fn = nsum.normalized();
             fd = fn.dot(csum / asum);
             // A seed off the plane fitted about it (a curved strip's
-            // largest triangle) keeps its own plane, which it lies on.
-            if (!on_plane(seed, fn, fd)) fn = sn, fd = sd;
+            // largest triangle) keeps its own plane, which it lies on; so
+            // does one whose first growth the budget cut short.
+            if (stats.first_growth_taken >= fit_budget) fn = sn, fd = sd, ++stats.seed_planes;
+            else if (!on_plane(seed, fn, fd)) fn = sn, fd = sd;
         }
         TriangleRegion r;
         assigned[seed] = 1;
@@ -151,6 +164,7 @@ std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, do
     // Faces numbered in the order of their first triangle, as the file has
     // them: placed by it (regions share no triangle), not sorted, which
     // moved every region of a scan some twenty times.
+    if (fit_stats) *fit_stats = stats;
     std::vector<uint32_t> region_from(n, UINT32_MAX);
     for (uint32_t i = 0; i < regions.size(); ++i) region_from[regions[i].triangles[0]] = i;
     std::vector<TriangleRegion> numbered;

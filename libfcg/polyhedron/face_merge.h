@@ -1,6 +1,7 @@
 // Faces from triangles: maximal edge-connected sets of coplanar triangles.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -42,8 +43,18 @@ struct TriangleRegion {
 // it keeps its own. `angle_tol` then bounds a triangle's normal against
 // that plane's; below pi / 2, so that the two sides of a plate thinner
 // than `distance_tol` stay apart. The rounding allowance does not apply.
+//
+// The first growths together take at most kFitWorkPerTriangle triangles per
+// triangle of the surface (growths lost to a seed off its fitted plane are
+// grown again from later seeds); past that, the seeds left keep their own
+// planes (counted in FitStats::seed_planes).
+inline constexpr uint64_t kFitWorkPerTriangle = 8;
+struct FitStats {
+    uint64_t first_growth_taken = 0;  // triangles the first growths took, over all seeds
+    std::size_t seed_planes = 0;      // faces held to their seed's plane because the budget ran out
+};
 std::vector<TriangleRegion> merge_coplanar(const mesh::TriangleMesh &surface, double angle_tol,
                                            double distance_tol, double vertex_rounding = 0,
-                                           bool fit_planes = false);
+                                           bool fit_planes = false, FitStats *fit_stats = nullptr);
 
 }  // namespace fcg::polyhedron

@@ -180,8 +180,15 @@ Polyhedron build_polyhedron(const mesh::TriangleMesh &input, const BuildOptions 
     // least kCoplanarRoundings roundings of the largest coordinate.
     const double dist_tol = std::max(options.coplanar_distance * diag,
                                      kCoplanarRoundings * P.coordinate_rounding * largest_coordinate(P));
+    FitStats fit;
     const auto regions = merge_coplanar(surface.mesh, options.coplanar_angle_rad, dist_tol,
-                                        P.coordinate_rounding * largest_coordinate(P), options.fit_planes);
+                                        P.coordinate_rounding * largest_coordinate(P), options.fit_planes, &fit);
+    if (fit.seed_planes > 0)
+        P.warnings.push_back("fitting face planes (FCG_LOAD_FIT_FACE_PLANES) took the most work allowed (" +
+                             std::to_string(kFitWorkPerTriangle) + " triangles per triangle), so " +
+                             std::to_string(fit.seed_planes) + " of the " + std::to_string(regions.size()) +
+                             " faces were grown against their largest triangle's plane instead; a smaller "
+                             "coplanar angle or distance leaves fewer triangles that tilt off their face");
     // The faces' outlines are the exact projections of their boundary edges
     // onto the face's plane, so they are straightened (collinear corners
     // dropped) and split into convex pieces with the default distance, not

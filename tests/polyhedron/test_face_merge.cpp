@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "polyhedron/face_merge.h"
 #include "polyhedron/polyhedron.h"
 #include "shapes.h"
 
@@ -209,4 +210,62 @@ TEST(FaceMerge, WideAnglesNeedFittedPlanes) {
     EXPECT_EQ(build(cube, 1.0, 1e-6, true).faces.size(), 6u);
     EXPECT_THROW(build(cube, 1.0 + 1e-9, 1e-6, true), fcg::Error);
     EXPECT_THROW(build(cube, 0.1 + 1e-9, 1e-6, false), fcg::Error);
+}
+
+// A plate whose top has every third vertex raised (its triangles tilt by
+// 0.9 rad): each seed's first growth took the whole flat around it and was
+// lost, since the seed lay off the plane fitted there, and every later seed
+// grew it again (about 1,000 triangles taken per triangle; 24 s for 116,000
+// triangles). The first growths are now capped at kFitWorkPerTriangle per
+// triangle, the seeds left keep their planes, and every corner still lies
+// within the distance of its face's plane.
+TEST(FaceMerge, FittedPlanesTakeBoundedWork) {
+    const int N = 100;
+    const double s = 1.0 / (N - 1), rise = std::tan(0.9) * s;
+    mesh::TriangleMesh m;
+    for (int bottom = 0; bottom < 2; ++bottom)
+        for (int i = 0; i < N; ++i)
+            for (int j = 0; j < N; ++j) {
+                const bool raised = !bottom && i % 3 == 1 && j % 3 == 1 && i < N - 1 && j < N - 1;
+                m.vertices.emplace_back(i * s, j * s, bottom ? -0.2 : raised ? rise : 0.0);
+            }
+    const uint32_t B = N * N;
+    auto at = [&](int i, int j) { return static_cast<uint32_t>(i * N + j); };
+    for (int i = 0; i + 1 < N; ++i)
+        for (int j = 0; j + 1 < N; ++j) {
+            const uint32_t a = at(i, j), b = at(i + 1, j), c = at(i, j + 1), d = at(i + 1, j + 1);
+            m.triangles.push_back({a, b, d}), m.triangles.push_back({a, d, c});
+            m.triangles.push_back({B + a, B + d, B + b}), m.triangles.push_back({B + a, B + c, B + d});
+        }
+    std::vector<uint32_t> ring;
+    for (int i = 0; i + 1 < N; ++i) ring.push_back(at(i, 0));
+    for (int j = 0; j + 1 < N; ++j) ring.push_back(at(N - 1, j));
+    for (int i = N - 1; i > 0; --i) ring.push_back(at(i, N - 1));
+    for (int j = N - 1; j > 0; --j) ring.push_back(at(0, j));
+    for (size_t k = 0; k < ring.size(); ++k) {
+        const uint32_t p = ring[k], q = ring[(k + 1) % ring.size()];
+        m.triangles.push_back({p, B + p, B + q}), m.triangles.push_back({p, B + q, q});
+    }
+    polyhedron::FitStats stats;
+    const auto regions = polyhedron::merge_coplanar(m, 1.0, s, 0, true, &stats);
+    const uint64_t n = m.triangles.size();
+    EXPECT_LE(stats.first_growth_taken, polyhedron::kFitWorkPerTriangle * n);
+    EXPECT_GT(stats.seed_planes, 0u);  // this mesh does reach the cap
+    size_t covered = 0;
+    for (const polyhedron::TriangleRegion &r : regions) {
+        covered += r.triangles.size();
+        for (uint32_t t : r.triangles)
+            for (uint32_t v : m.triangles[t])
+                ASSERT_LE(std::abs(r.outward_normal.dot(m.vertices[v] - r.point)), s * (1 + 1e-12));
+    }
+    EXPECT_EQ(covered, n);
+    // An ordinary scan stays far below the cap, and every face is fitted.
+    const shapes::Mesh scan = shapes::scanned_box(20, 0.01, 11);
+    mesh::TriangleMesh t;
+    for (const auto &v : scan.vertices) t.vertices.emplace_back(v[0], v[1], v[2]);
+    for (const auto &f : scan.triangles) t.triangles.push_back({f[0], f[1], f[2]});
+    polyhedron::FitStats scan_stats;
+    polyhedron::merge_coplanar(t, 0.5, 0.025, 0, true, &scan_stats);
+    EXPECT_EQ(scan_stats.seed_planes, 0u);
+    EXPECT_LE(scan_stats.first_growth_taken, 2 * t.triangles.size());
 }

@@ -148,7 +148,8 @@ def test_bad_option_values_name_the_option(tool, tmp_path):
         (["grasp", mesh, "--center-of-mass", "1,2,3,4"], "--center-of-mass needs three numbers"),
         (["grasp", mesh, "--center-of-mass", "1e300,0,0"], "times its size"),
         (["grasp", mesh, "--cone-edges", "2"], "--cone-edges must be a whole number from 3 to 64"),
-        (["grasp", mesh, "--coplanar-angle", "6"], "--coplanar-angle above 5.7296 degrees (0.1 rad) needs --fit-face-planes"),
+        (["grasp", mesh, "--coplanar-angle", "6"], "a coplanar angle above 0.1 rad (5.7295779 degrees; --coplanar-angle"),
+        (["grasp", mesh, "--coplanar-angle", "5.7296"], "needs --fit-face-planes"),
         (["grasp", mesh, "--fit-face-planes", "--coplanar-angle", "58"],
          "--coplanar-angle must be a number of degrees from 0 to"),
         (["faces", mesh, "--coplanar-distance", "-1"], "--coplanar-distance must be"),
@@ -286,3 +287,14 @@ def test_fit_face_planes_merge_a_noisy_scans_flat_sides(tool, tmp_path):
     assert checked["load"]["fit_face_planes"] is True
     for g, s in zip(doc["grasps"], checked["results"], strict=True):
         assert sorted(s["faces"]) == sorted(g["faces"]) and abs(s["epsilon"] - g["epsilon"]) < 1e-9
+    # A document whose angle needs the flag it lacks: refused as it stands,
+    # taken once check's own command line gives the flag.
+    doc["load"]["fit_face_planes"] = False
+    gpath.write_text(json.dumps(doc))
+    r = run(tool, "check", path, str(gpath))
+    assert r.returncode == 2 and "needs --fit-face-planes" in r.stderr, r.stderr
+    r = run(tool, "check", path, str(gpath), "--json", "--fit-face-planes")
+    assert r.returncode == 0, r.stderr
+    rechecked = json.loads(r.stdout)
+    assert rechecked["load"]["fit_face_planes"] is True
+    assert [s["epsilon"] for s in rechecked["results"]] == [s["epsilon"] for s in checked["results"]]

@@ -17,7 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 // The library's ranges (fcg_load_options), checked here so that the
 // message names the option the user typed.
 // (The angle's bound is 0.1 rad without --fit-face-planes, checked when
-// the mesh is loaded, since the flag may come after the angle.)
+// the mesh is loaded: the flag may come after the angle, or from check's
+// document.)
 constexpr double kMaxCoplanarAngleRad = 1.0, kMaxRelative = 1e-2;
 enum : unsigned {
     kGivenAngle = 1,
@@ -45,10 +46,10 @@ const char *const kLoadOptionsHelp =
     "  Loading the mesh (fcg_load_options; grasp --json records them under \"load\", and check\n"
     "  loads the mesh the same way, each option given on its command line aside):\n"
     "  --coplanar-angle DEG      triangles whose normals differ by less than DEG degrees may\n"
-    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.7295 = 0.1 rad,\n"
-    "                            57.2957 = 1 rad with --fit-face-planes): raise it, and\n"
-    "                            --coplanar-distance, for a scanned or tessellated part whose flat\n"
-    "                            sides come out as many faces (fcg-tool faces)\n"
+    "                            form one face (default 0.0573 = 1e-3 rad; at most 5.7295779\n"
+    "                            = 0.1 rad, or 57.2957 = 1 rad with --fit-face-planes): raise it,\n"
+    "                            and --coplanar-distance, for a scanned or tessellated part whose\n"
+    "                            flat sides come out as many faces (fcg-tool faces)\n"
     "  --coplanar-distance REL   largest distance of a face's corner from its plane, relative to\n"
     "                            the bounding-box diagonal (default 1e-6, at most 1e-2)\n"
     "  --fit-face-planes         judge each triangle against the plane fitted to its face, not\n"
@@ -151,10 +152,8 @@ bool read_load_object(const JsonValue &load, fcg_load_options &out, std::string 
         if (r->boolean) out.flags |= f.bit;
         else out.flags &= ~f.bit;
     }
-    if (out.coplanar_angle_rad > 0.1 && !(out.flags & FCG_LOAD_FIT_FACE_PLANES)) {
-        error = "\"load\": \"coplanar_angle_rad\" above 0.1 needs \"fit_face_planes\": true";
-        return false;
-    }
+    // (An angle above 0.1 rad without fit_face_planes is refused when the
+    // mesh is loaded, once check's command line has had its say.)
     return true;
 }
 

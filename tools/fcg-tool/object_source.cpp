@@ -9,9 +9,11 @@
 namespace fcg::tool {
 
 bool load_object(const std::string &path, ObjectSource &out, const fcg_load_options *options) {
-    // The library's bound, said in the command line's terms.
+    // The library's bound, said in the command line's terms (the angle may
+    // come from --coplanar-angle or from a grasp document's "load").
     if (options && options->coplanar_angle_rad > 0.1 && !(options->flags & FCG_LOAD_FIT_FACE_PLANES)) {
-        std::fprintf(stderr, "fcg-tool: --coplanar-angle above 5.7296 degrees (0.1 rad) needs --fit-face-planes\n");
+        std::fprintf(stderr, "fcg-tool: a coplanar angle above 0.1 rad (5.7295779 degrees; --coplanar-angle, or "
+                             "\"load\" in a grasp document) needs --fit-face-planes\n");
         return false;
     }
     fcg_status st;
