@@ -118,7 +118,19 @@ bool ear_clip(const std::vector<PVert> &poly, std::vector<std::array<uint32_t, 3
     }
     if (idx.size() == 3 && orient(poly[idx[0]].p, poly[idx[1]].p, poly[idx[2]].p) > 0)
         out.push_back({idx[0], idx[1], idx[2]});
-    return true;
+    // The ears must tile the polygon: a corner lying on an ear's diagonal
+    // may test outside it by rounding, and then ears overlap and the last
+    // triangle comes out turned over (a 19-corner outline of a scan's face
+    // got pieces of 3.6% more than its area). Their areas then add up to
+    // more than the polygon's.
+    double twice = 0, sum = 0, size = 0;
+    for (std::size_t i = 0; i < poly.size(); ++i) twice += cross2(poly[i].p, poly[(i + 1) % poly.size()].p);
+    for (const auto &t : out) {
+        const double a = orient(poly[t[0]].p, poly[t[1]].p, poly[t[2]].p);
+        sum += a;
+        size += std::abs(a);
+    }
+    return std::abs(sum - twice) <= 1e-9 * size;
 }
 
 // Hertel–Mehlhorn: drop diagonals while both ends stay convex. Pieces are

@@ -333,6 +333,39 @@ TEST(SimplifyLoop, RunsOfCornersStayWithinTheTolerance) {
     EXPECT_EQ(simplify_loop(square, 1e-9).size(), 4u);
 }
 
+// A 19-corner outline of a scan's face (a jagged staircase, from a review's
+// fuzzing): a corner lying on an ear's diagonal tested outside it by
+// rounding, the ears overlapped, the turned-over last triangle was dropped,
+// and the pieces came to 3.6% more than the outline's area. Ear clipping
+// now checks that its ears tile the polygon.
+TEST(ConvexDecomposition, EarsThatOverlapAreNotKept) {
+    const Loop2 outline = loop({
+                           {-0.005112593348340827, 0.062628946532229904},
+                           {-0.005112593348340827, 0.045387583789036186},
+                           {-0.022353642883094525, 0.045387321505007724},
+                           {-0.022353642883094525, 0.028146018366266502},
+                           {-0.039594692417848222, 0.028145756082238037},
+                           {-0.022353642883094525, 0.010904715227525279},
+                           {-0.022353642883094525, -0.023577950654409662},
+                           {-0.03961568111413212, -0.023569311654371164},
+                           {-0.022353642883094525, -0.040819253793150878},
+                           {0.012132187843637102, -0.040820286538285816},
+                           {0.029369565324742344, -0.058059829683352472},
+                           {0.029369565324742344, -0.0063358606626763084},
+                           {0.012128515789988643, -0.0063361229467047741},
+                           {-0.005112593348340827, 0.010904977511553745},
+                           {-0.005112593348340827, 0.02814628065029497},
+                           {0.012128515789988643, 0.028146542935230171},
+                           {0.029369565324742344, 0.010905502080517413},
+                           {0.029369565324742344, 0.045388108357999855},
+                           {0.012128515789988643, 0.045387846073971387}});
+    const auto pieces = convex_decomposition(outline, {}, 1.4308e-6, {}, {});
+    ASSERT_FALSE(pieces.empty());
+    double area = 0;
+    for (const auto &p : pieces) area += twice_signed_area(p) / 2;
+    EXPECT_NEAR(area, twice_signed_area(outline) / 2, 1e-12);
+}
+
 // ---- loop_is_clear: whether a straightened outline may replace the exact one
 
 using fcg::polyhedron::loop_is_clear;
