@@ -358,10 +358,6 @@ bool loop_is_clear(const Loop2 &loop, const std::vector<Loop2> &others) {
     add(loop, 0);
     for (std::size_t l = 0; l < others.size(); ++l) add(others[l], l + 1);
     std::sort(edges.begin(), edges.end(), [](const Edge &x, const Edge &y) { return x.lo < y.lo; });
-    // Twice the signed area of a, b, c as computed (0: on one line, as rounded).
-    auto orient = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
-        return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    };
     auto within = [](const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c) {
         return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= c.y() &&
                c.y() <= std::max(a.y(), b.y());
@@ -380,9 +376,8 @@ bool loop_is_clear(const Loop2 &loop, const std::vector<Loop2> &others) {
                 if (orient(e_far, shared, f_far) == 0 && (e_far - shared).dot(f_far - shared) > 0) return false;
                 continue;
             }
+            if (segments_cross(e.a, e.b, f.a, f.b)) return false;
             const double d3 = orient(f.a, f.b, e.a), d4 = orient(f.a, f.b, e.b);
-            if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
-                return false;  // crossing
             if ((d1 == 0 && within(e.a, e.b, f.a)) || (d2 == 0 && within(e.a, e.b, f.b)) ||
                 (d3 == 0 && within(f.a, f.b, e.a)) || (d4 == 0 && within(f.a, f.b, e.b)))
                 return false;  // touching
